@@ -1,0 +1,40 @@
+#pragma once
+// Reader for Gmsh .msh files into the kernel's 2D Mesh.
+#include <filesystem>
+#include <istream>
+#include <string>
+
+#include "mesh/mesh.hpp"
+
+namespace vfsim {
+
+/// Reads a Gmsh mesh file (ASCII MSH 2.2 or MSH 4.1, detected from $MeshFormat).
+///
+/// Units: every coordinate in the file is multiplied by `scale` to give metres (a mesh drawn
+/// in cm needs scale = 0.01). `scale` must be positive and finite.
+///
+/// What is read:
+///  - $PhysicalNames → Mesh::groups (name, dim, tag) for dimensions 0–2;
+///  - $Nodes → Mesh::nodes, in file order; node ids may be non-contiguous and are mapped to
+///    0-based indices (all nodes are kept, used or not);
+///  - $Elements of type 2 (3-node triangle) → triangles, type 1 (2-node line) → lines,
+///    type 15 (point) → points, each with its physical tag. In 2.2 the physical tag is the
+///    element's first tag; in 4.1 it is the first physical tag of the element's entity in
+///    $Entities. Elements with no physical tag (2.2 tag 0, 4.1 entity without physical
+///    groups) are skipped;
+///  - any other section ($Periodic, $NodeData, $Comments, ...) is skipped.
+///
+/// What is refused (vfsim::Error naming file:line and what was expected): binary files,
+/// versions other than 2.2 and 4.1, partitioned 4.1 meshes, any other element type
+/// (quadrangles, second-order or 3D elements), nodes off the z = 0 plane (|z| above 1e-12 of
+/// the mesh extent: "not a 2D mesh"), truncated sections, malformed numbers, duplicate node
+/// ids and elements that reference unknown node ids.
+///
+/// The triangles are reoriented counter-clockwise (Mesh::orient_triangles, which also refuses
+/// zero-area triangles). Mesh::source is set to the file path.
+Mesh read_gmsh(const std::filesystem::path& file, double scale = 1.0);
+
+/// As read_gmsh, from a stream; `source_name` is used in messages and as Mesh::source.
+Mesh parse_gmsh(std::istream& in, const std::string& source_name, double scale = 1.0);
+
+}  // namespace vfsim

@@ -1,0 +1,24 @@
+// Out-of-line virtual destructors: the key functions that give each plugin interface exactly
+// one vtable and one type_info, inside libvfsim_kernel (so RTTI and exceptions work across
+// the plugin boundary).
+#include <vfsim/contact.hpp>
+#include <vfsim/error.hpp>
+#include <vfsim/flow.hpp>
+#include <vfsim/material.hpp>
+#include <vfsim/plugin.hpp>
+#include <vfsim/surface_law.hpp>
+#include <vfsim/viscosity.hpp>
+
+namespace vfsim {
+
+Error::Error(const std::string& what) : std::runtime_error(what) {}
+Error::~Error() = default;
+Material::~Material() = default;
+Viscosity::~Viscosity() = default;
+SurfaceLaw::~SurfaceLaw() = default;
+Flow::~Flow() = default;
+Contact::~Contact() = default;
+
+const char* kernel_fingerprint() { return VFSIM_BUILD_FINGERPRINT; }
+
+}  // namespace vfsim

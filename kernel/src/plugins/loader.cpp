@@ -1,0 +1,97 @@
+#include "plugins/loader.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+#include <boost/dll/shared_library.hpp>
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <vfsim/error.hpp>
+#include <vfsim/plugin.hpp>
+
+namespace vfsim {
+
+namespace fs = std::filesystem;
+
+struct PluginManager::Libraries {
+    std::vector<boost::dll::shared_library> libs;
+    std::set<std::string> paths;  // canonical paths already loaded
+};
+
+PluginManager::PluginManager() : libs_(new Libraries), registry_(new Registry) {}
+
+PluginManager::~PluginManager() {
+    // Objects made by plugins live in the registry's factories: drop them before unloading.
+    registry_.reset();
+    libs_.reset();
+}
+
+fs::path executable_dir() { return fs::path(boost::dll::program_location().parent_path().string()); }
+
+void PluginManager::load_default_folders() {
+    load_folder(executable_dir() / ".." / VFSIM_PLUGIN_SUBDIR);
+    if (const char* env = std::getenv("VFSIM_PLUGIN_PATH")) {
+        std::stringstream ss(env);
+        std::string dir;
+        while (std::getline(ss, dir, ':'))
+            if (!dir.empty()) load_folder(dir);
+    }
+}
+
+void PluginManager::load_folder(const fs::path& dir) {
+    std::error_code ec;
+    fs::path canon = fs::weakly_canonical(dir, ec);
+    searched_.push_back((ec ? dir : canon).string());
+    if (!fs::is_directory(dir, ec)) return;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const std::string name = e.path().filename().string();
+        if (e.is_regular_file() && name.rfind("libvfsim_", 0) == 0 && e.path().extension() == ".so")
+            files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());  // deterministic order
+    for (const auto& f : files) load_library(f);
+}
+
+void PluginManager::load_library(const fs::path& file) {
+    std::error_code ec;
+    const fs::path canon = fs::canonical(file, ec);
+    if (ec) throw Error("cannot load plugin library '" + file.string() + "': file not found");
+    if (libs_->paths.count(canon.string())) return;
+
+    boost::dll::shared_library lib;
+    boost::system::error_code bec;
+    lib.load(boost::dll::fs::path(canon.string()), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local,
+             bec);
+    if (bec) throw Error("cannot load plugin library '" + canon.string() + "': " + bec.message());
+    if (!lib.has("vfsim_plugin_v1"))
+        throw Error("'" + canon.string() + "' is not a vfsim plugin: it exports no entry point 'vfsim_plugin_v1'");
+    auto& entry = lib.get_alias<PluginEntry>("vfsim_plugin_v1");
+    const PluginInfo* info = entry();
+    const std::string kver = std::to_string(VFSIM_ABI_MAJOR) + "." + std::to_string(VFSIM_ABI_MINOR);
+    const std::string pver = std::to_string(info->abi_major) + "." + std::to_string(info->abi_minor);
+    if (info->abi_major != VFSIM_ABI_MAJOR || info->abi_minor > VFSIM_ABI_MINOR)
+        throw Error("plugin library '" + canon.string() + "' (" + info->name + ") was built for vfsim plugin ABI " +
+                    pver + ", but this kernel has ABI " + kver +
+                    " (the major must match and the plugin's minor must not be newer); rebuild the plugin "
+                    "against this vfsim");
+    if (std::string(info->fingerprint) != kernel_fingerprint())
+        throw Error("plugin library '" + canon.string() + "' (" + info->name + ") was built with '" +
+                    info->fingerprint + "' but the kernel with '" + kernel_fingerprint() +
+                    "' (compiler, NDEBUG, Eigen version and index width must match); rebuild the plugin");
+    registry_->set_current_library(canon.string());
+    try {
+        info->register_all(*registry_);
+    } catch (const Error&) {
+        registry_->set_current_library("<kernel>");
+        libs_->libs.push_back(std::move(lib));  // entries made before the throw reference its code
+        throw;
+    }
+    registry_->set_current_library("<kernel>");
+    loaded_.push_back({canon.string(), info->name, info->version});
+    libs_->paths.insert(canon.string());
+    libs_->libs.push_back(std::move(lib));
+}
+
+}  // namespace vfsim
