@@ -1,0 +1,29 @@
+# libvfsim_kernel: mesh, dofs, assembly, Newton, linear solver, drivers, registry, deck, writers.
+# It knows no constitutive law by name; every law is a plugin loaded at run time.
+file(GLOB_RECURSE VFSIM_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(vfsim_kernel SHARED ${VFSIM_KERNEL_SOURCES})
+add_library(vfsim::kernel ALIAS vfsim_kernel)
+target_include_directories(vfsim_kernel
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(vfsim_kernel
+  PUBLIC Eigen3::Eigen Boost::headers
+  PRIVATE Boost::filesystem tomlplusplus::tomlplusplus SuiteSparse::KLU ${CMAKE_DL_LIBS})
+target_compile_definitions(vfsim_kernel PRIVATE
+  VFSIM_PLUGIN_SUBDIR="${VFSIM_PLUGIN_SUBDIR}" VFSIM_VERSION="${PROJECT_VERSION}")
+vfsim_warnings(vfsim_kernel)
+
+# Kernel internals for the kernel's own unit tests (not part of the installed SDK).
+add_library(vfsim_kernel_internal INTERFACE)
+target_include_directories(vfsim_kernel_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(vfsim_kernel_internal INTERFACE vfsim_kernel tomlplusplus::tomlplusplus
+  SuiteSparse::KLU Boost::filesystem)
+
+add_executable(vfsim app/main.cpp)
+target_link_libraries(vfsim PRIVATE vfsim_kernel_internal)
+vfsim_warnings(vfsim)
+set_target_properties(vfsim PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+
+install(TARGETS vfsim_kernel LIBRARY DESTINATION lib)
+install(TARGETS vfsim RUNTIME DESTINATION bin)
+install(DIRECTORY include/vfsim DESTINATION include)

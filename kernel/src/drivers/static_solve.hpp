@@ -1,0 +1,22 @@
+#pragma once
+// Static equilibrium by load stepping: for k = 1 … n the load factor ℓ = k/n scales the dead
+// loads and the laws' eigenstrains (swelling); each level is solved by Newton from the
+// previous one (starting at u = 0). No inertia, no viscosity; pressure and contact are
+// excluded (the static swollen state of the vocal fold is solved without fluid or contact).
+#include <vector>
+
+#include "fem/system.hpp"
+#include "solve/newton.hpp"
+
+namespace vfsim {
+
+struct StaticResult {
+    bool converged = false;
+    int failed_level = -1;              ///< 1-based load level that failed
+    std::vector<NewtonRecord> levels;   ///< one record per load level
+};
+
+StaticResult solve_static(System& sys, Vector& u, int load_steps, SparseMatrix& J, KluSolver& solver,
+                          const NewtonSettings& settings);
+
+}  // namespace vfsim

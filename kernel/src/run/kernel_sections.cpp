@@ -1,0 +1,109 @@
+#include "run/kernel_sections.hpp"
+
+namespace vfsim::sections {
+
+ParamList mesh() {
+    ParamList p;
+    p.string("file", "Gmsh mesh file (MSH 2.2 or 4.1 ASCII), relative to the deck's folder");
+    p.real("scale", "m", "length of one mesh unit in metres (0.01 for a mesh drawn in cm)").fallback(1.0).positive();
+    return p;
+}
+
+ParamList time() {
+    ParamList p;
+    p.real("dt", "s", "time step Δt").positive();
+    p.real("t_end", "s", "final time; 0 solves the static state only").non_negative();
+    return p;
+}
+
+ParamList newmark() {
+    ParamList p;
+    p.real("gamma", "1", "Newmark γ (½ = no numerical damping)").fallback(0.5).positive();
+    p.real("beta", "1", "Newmark β (¼ = average acceleration)").fallback(0.25).positive();
+    return p;
+}
+
+ParamList newton() {
+    ParamList p;
+    p.real("abs_tol", "N/m", "converged when ‖R‖ ≤ abs_tol (residual per unit depth)").fallback(1e-11).positive();
+    p.real("rel_tol", "1", "converged when ‖R‖ ≤ rel_tol ‖R₀‖").fallback(1e-10).positive();
+    p.integer("max_iterations", "1", "iteration limit per solve").fallback(std::int64_t{50}).at_least(1);
+    p.integer("divergence_window", "1", "fail when ‖R_k‖ > ‖R_{k−window}‖").fallback(std::int64_t{4}).at_least(1);
+    return p;
+}
+
+ParamList statics() {
+    ParamList p;
+    p.integer("load_steps", "1", "load levels of the static solve (ramp of dead loads and swelling)")
+        .fallback(std::int64_t{1})
+        .at_least(1);
+    return p;
+}
+
+ParamList dirichlet() {
+    ParamList p;
+    p.string("facets", "line group whose nodes are fixed").fallback(std::string());
+    p.string("points", "point group whose nodes are fixed").fallback(std::string());
+    p.string("components", "fixed displacement components (u = 0)").fallback(std::string("xy")).one_of({"x", "y", "xy"});
+    return p;
+}
+
+ParamList region() {
+    ParamList p;
+    p.string("cells", "triangle group of the region; its name prefixes the region's summary keys");
+    return p;
+}
+
+ParamList surface() {
+    ParamList p;
+    p.string("facets", "line group the surface law acts on");
+    return p;
+}
+
+ParamList traction() {
+    ParamList p;
+    p.string("facets", "line group loaded by a dead traction");
+    p.real_list("value", "Pa", "traction vector [t_x, t_y] (force per reference area)");
+    p.string("active", "when the load acts").fallback(std::string("always")).one_of({"always", "static", "dynamic"});
+    return p;
+}
+
+ParamList glottis() {
+    ParamList p;
+    p.real("half_gap", "m", "symmetry plane above the highest node: Y_mid = y_max + half_gap").fallback(3e-4).positive();
+    p.real("contact_offset", "m", "contact plane below the symmetry plane: Y_c = Y_mid − offset; A_lb = 2·offset")
+        .fallback(3e-5)
+        .positive();
+    p.string("y_max_from", "configuration whose highest node sets Y_mid (swollen = constant prephonatory gap)")
+        .fallback(std::string("reference"))
+        .one_of({"reference", "swollen"});
+    return p;
+}
+
+ParamList model() {
+    ParamList p;
+    p.string("density", "mass density in the inertia: the law's current (e.g. swollen) or reference value")
+        .fallback(std::string("current"))
+        .one_of({"current", "reference"});
+    return p;
+}
+
+ParamList output() {
+    ParamList p;
+    p.integer("fields_every", "1", "write ParaView fields every N steps (0: static state and last step only)")
+        .fallback(std::int64_t{0})
+        .non_negative();
+    p.string("probes", "comma-separated point groups whose displacement goes to timeseries.csv")
+        .fallback(std::string());
+    return p;
+}
+
+const std::vector<std::string>& top_level_keys() {
+    static const std::vector<std::string> keys = {"params",   "plugins", "mesh",    "time",    "newmark",
+                                                  "newton",   "static",  "dirichlet", "region", "surface",
+                                                  "traction", "flow",    "contact", "glottis", "model",
+                                                  "output"};
+    return keys;
+}
+
+}  // namespace vfsim::sections

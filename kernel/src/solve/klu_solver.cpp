@@ -1,0 +1,61 @@
+#include "solve/klu_solver.hpp"
+
+#include <klu.h>
+
+#include <vfsim/error.hpp>
+
+namespace vfsim {
+
+struct KluSolver::Impl {
+    klu_common common;
+    klu_symbolic* symbolic = nullptr;
+    klu_numeric* numeric = nullptr;
+    const int* pattern_outer = nullptr;  // identity of the analysed pattern
+    int n = 0, nnz = 0;
+};
+
+KluSolver::KluSolver() : impl_(new Impl) { klu_defaults(&impl_->common); }
+KluSolver::~KluSolver() {
+    release();
+    delete impl_;
+}
+
+void KluSolver::release() {
+    if (impl_->numeric) klu_free_numeric(&impl_->numeric, &impl_->common);
+    if (impl_->symbolic) klu_free_symbolic(&impl_->symbolic, &impl_->common);
+}
+
+bool KluSolver::factor(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& A) {
+    if (!A.isCompressed()) throw Error("internal: KluSolver needs a compressed matrix");
+    auto* Ap = const_cast<int*>(A.outerIndexPtr());
+    auto* Ai = const_cast<int*>(A.innerIndexPtr());
+    auto* Ax = const_cast<double*>(A.valuePtr());
+    const int n = static_cast<int>(A.rows());
+    const int nnz = static_cast<int>(A.nonZeros());
+    Impl& m = *impl_;
+    if (!m.symbolic || m.n != n || m.nnz != nnz || m.pattern_outer != A.outerIndexPtr()) {
+        release();
+        m.symbolic = klu_analyze(n, Ap, Ai, &m.common);
+        if (!m.symbolic) throw Error("KLU symbolic analysis failed (status " + std::to_string(m.common.status) + ")");
+        m.n = n, m.nnz = nnz, m.pattern_outer = A.outerIndexPtr();
+    }
+    if (m.numeric) {
+        // Reuse the pivot order; fall back to a fresh factorisation if it became poor.
+        if (klu_refactor(Ap, Ai, Ax, m.symbolic, m.numeric, &m.common) && klu_rcond(m.symbolic, m.numeric, &m.common) &&
+            m.common.rcond > 1e-12) {
+            ++refactor_;
+            return true;
+        }
+        klu_free_numeric(&m.numeric, &m.common);
+    }
+    m.numeric = klu_factor(Ap, Ai, Ax, m.symbolic, &m.common);
+    ++full_;
+    return m.numeric != nullptr && m.common.status == KLU_OK;
+}
+
+void KluSolver::solve(Eigen::VectorXd& b) {
+    if (!impl_->numeric) throw Error("internal: KluSolver::solve before a successful factor");
+    klu_solve(impl_->symbolic, impl_->numeric, impl_->n, 1, b.data(), &impl_->common);
+}
+
+}  // namespace vfsim
