@@ -1,0 +1,5 @@
+# One folder per law; each builds one plugin library.
+add_subdirectory(linear_elastic)
+add_subdirectory(swelling_svk)
+add_subdirectory(kelvin_voigt)
+add_subdirectory(epithelium_membrane)
