@@ -1,0 +1,7 @@
+# End-to-end tests of the vfsim command line (bad input → message + exit status), run by a
+# stdlib-only Python script. The broken plugins it loads are built by tests/abi (part of `all`).
+add_test(NAME cli_bad_input
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_tests.py
+          $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/abi
+          ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+set_tests_properties(cli_bad_input PROPERTIES LABELS "cli" TIMEOUT 600)

@@ -1,0 +1,392 @@
+// Gmsh reader: MSH 2.2 and 4.1 texts of the same unit square (2 triangles; groups "body",
+// "fixed", "top", "corner"), real gmsh output, the shared vocal-fold mesh, and every refusal.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <vfsim/error.hpp>
+
+#include "mesh/gmsh_reader.hpp"
+
+using vfsim::Mesh;
+using Catch::Contains;
+
+namespace {
+
+Mesh parse(const std::string& text, double scale = 1.0) {
+    std::istringstream in(text);
+    return vfsim::parse_gmsh(in, "mem.msh", scale);
+}
+
+// The text with one occurrence of `from` replaced; fails the test if `from` is absent so a
+// typo cannot turn an error case into a silently passing one.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    return text.replace(at, from.size(), to);
+}
+
+std::string cut_after(const std::string& text, const std::string& last) {
+    auto at = text.find(last);
+    REQUIRE(at != std::string::npos);
+    return text.substr(0, at + last.size());
+}
+
+// Node ids 1, 2, 7, 9 (non-contiguous); triangle 5 is clockwise; an unknown $NodeData
+// section follows the elements. Line numbers matter to the error tests below.
+const std::string square_22 = R"($MeshFormat
+2.2 0 8
+$EndMeshFormat
+$PhysicalNames
+4
+0 4 "corner"
+1 2 "fixed"
+1 3 "top"
+2 1 "body"
+$EndPhysicalNames
+$Nodes
+4
+1 0 0 0
+2 1 0 0
+7 1 1 0
+9 0 1 0
+$EndNodes
+$Elements
+5
+1 15 2 4 3 7
+2 1 2 2 1 1 2
+3 1 2 3 3 7 9
+4 2 2 1 1 1 2 7
+5 2 2 1 1 1 9 7
+$EndElements
+$NodeData
+1
+"u"
+1
+0.0
+3
+0
+1
+4
+1 0
+2 0
+7 0
+9 0
+$EndNodeData
+)";
+
+// Same square in 4.1: node 2 sits in a parametric curve block (x y z u), curve 4 has no
+// physical group (its element is skipped), triangle 6 is clockwise.
+const std::string square_41 = R"($MeshFormat
+4.1 0 8
+$EndMeshFormat
+$PhysicalNames
+4
+0 4 "corner"
+1 2 "fixed"
+1 3 "top"
+2 1 "body"
+$EndPhysicalNames
+$Entities
+4 4 1 0
+1 0 0 0 0
+2 1 0 0 0
+3 1 1 0 1 4
+4 0 1 0 0
+1 0 0 0 1 0 0 1 2 2 1 -2
+2 1 0 0 1 1 0 0 2 2 -3
+3 0 1 0 1 1 0 1 3 2 3 -4
+4 0 0 0 0 1 0 0 2 4 -1
+1 0 0 0 1 1 0 1 1 4 1 2 3 4
+$EndEntities
+$Periodic
+0
+$EndPeriodic
+$Nodes
+4 4 1 9
+0 1 0 1
+1
+0 0 0
+1 1 1 1
+2
+1 0 0 1
+0 3 0 1
+7
+1 1 0
+0 4 0 1
+9
+0 1 0
+$EndNodes
+$Elements
+5 6 1 6
+0 3 15 1
+1 7
+1 1 1 1
+2 1 2
+1 3 1 1
+3 7 9
+1 4 1 1
+4 9 1
+2 1 2 2
+5 1 2 7
+6 1 9 7
+$EndElements
+)";
+
+// Written by gmsh 4.8.4 (`gmsh -2 sq.geo -format msh41`) from a transfinite unit square with
+// Physical Surface("body") = {1}; Physical Curve("fixed") = {1}; Physical Curve("top") = {3};
+// Physical Curve("lid") = {3}; Physical Point("corner") = {3}. Curve 3 carries two physical
+// tags (3 and 4); its line goes to the first one only. Trailing blanks are gmsh's.
+const std::string gmsh_41 =
+    "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+    "$PhysicalNames\n5\n0 5 \"corner\"\n1 2 \"fixed\"\n1 3 \"top\"\n1 4 \"lid\"\n2 1 \"body\"\n$EndPhysicalNames\n"
+    "$Entities\n4 4 1 0\n"
+    "1 0 0 0 0 \n2 1 0 0 0 \n3 1 1 0 1 5 \n4 0 1 0 0 \n"
+    "1 0 0 0 1 0 0 1 2 2 1 -2 \n2 1 0 0 1 1 0 0 2 2 -3 \n3 0 1 0 1 1 0 2 3 4 2 3 -4 \n4 0 0 0 0 1 0 0 2 4 -1 \n"
+    "1 0 0 0 1 1 0 1 1 4 1 2 3 4 \n"
+    "$EndEntities\n"
+    "$Nodes\n7 4 1 4\n0 1 0 1\n1\n0 0 0\n0 2 0 1\n2\n1 0 0\n0 3 0 1\n3\n1 1 0\n0 4 0 1\n4\n0 1 0\n"
+    "1 1 0 0\n1 3 0 0\n2 1 0 0\n$EndNodes\n"
+    "$Elements\n4 5 1 5\n0 3 15 1\n1 3 \n1 1 1 1\n2 1 2 \n1 3 1 1\n3 3 4 \n2 1 2 2\n4 1 2 4 \n5 4 2 3 \n"
+    "$EndElements\n";
+
+// The same geometry written by gmsh as MSH 2.2: 2.2 has no entities, so gmsh repeats the
+// line of curve 3 once per physical group (elements 3 and 4).
+const std::string gmsh_22 =
+    "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n"
+    "$PhysicalNames\n5\n0 5 \"corner\"\n1 2 \"fixed\"\n1 3 \"top\"\n1 4 \"lid\"\n2 1 \"body\"\n$EndPhysicalNames\n"
+    "$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n"
+    "$Elements\n6\n1 15 2 5 3 3\n2 1 2 2 1 1 2\n3 1 2 3 3 3 4\n4 1 2 4 3 3 4\n5 2 2 1 1 1 2 4\n6 2 2 1 1 4 2 3\n"
+    "$EndElements\n";
+
+void check_square(const Mesh& m, double scale) {
+    REQUIRE(m.nodes.size() == 4);
+    REQUIRE(m.triangles.size() == 2);
+    REQUIRE(m.triangle_tag.size() == 2);
+    REQUIRE(m.lines.size() == 2);
+    REQUIRE(m.line_tag.size() == 2);
+    REQUIRE(m.points.size() == 1);
+    REQUIRE(m.point_tag.size() == 1);
+    CHECK(m.source == "mem.msh");
+
+    // Ids 1, 2, 7, 9 map to indices 0..3 in file order.
+    const double xy[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (int i = 0; i < 4; ++i) {
+        CHECK(m.nodes[i].x() == Approx(scale * xy[i][0]));
+        CHECK(m.nodes[i].y() == Approx(scale * xy[i][1]));
+    }
+
+    REQUIRE(m.groups.size() == 4);
+    CHECK(m.group("body", 2).tag == 1);
+    CHECK(m.group("fixed", 1).tag == 2);
+    CHECK(m.group("top", 1).tag == 3);
+    CHECK(m.group("corner", 0).tag == 4);
+    CHECK(m.triangle_tag == std::vector<int>{1, 1});
+    CHECK(m.line_tag == std::vector<int>{2, 3});
+    CHECK(m.point_tag == std::vector<int>{4});
+
+    CHECK(m.cells_of("body") == std::vector<int>{0, 1});
+    CHECK(m.facets_of("fixed") == std::vector<int>{0});
+    CHECK(m.facets_of("top") == std::vector<int>{1});
+    CHECK(m.points_of("corner") == std::vector<int>{0});
+    CHECK(m.nodes_of("fixed", 1) == std::vector<int>{0, 1});
+    CHECK(m.nodes_of("top", 1) == std::vector<int>{2, 3});
+    CHECK(m.nodes_of("corner", 0) == std::vector<int>{2});
+    CHECK(m.nodes_of("body", 2) == std::vector<int>{0, 1, 2, 3});
+
+    // The first triangle was already counter-clockwise; the second was (0, 3, 2) and is flipped.
+    CHECK(m.triangles[0] == std::array<int, 3>{0, 1, 2});
+    CHECK(m.triangles[1] == std::array<int, 3>{0, 2, 3});
+    for (int t = 0; t < 2; ++t) CHECK(m.triangle_area(t) == Approx(0.5 * scale * scale));
+}
+
+}  // namespace
+
+TEST_CASE("MSH 2.2 unit square", "[gmsh]") {
+    SECTION("scale 1") { check_square(parse(square_22), 1.0); }
+    SECTION("scale 0.01 (cm to m)") { check_square(parse(square_22, 0.01), 0.01); }
+    SECTION("Windows line ends") {
+        std::string crlf;
+        for (char c : square_22) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+        check_square(parse(crlf), 1.0);
+    }
+    SECTION("elements without a physical tag are skipped") {
+        Mesh m = parse(replaced(replaced(square_22, "$Elements\n5\n", "$Elements\n6\n"), "$EndElements",
+                                "6 1 2 0 4 9 1\n$EndElements"));
+        CHECK(m.lines.size() == 2);
+    }
+}
+
+TEST_CASE("MSH 4.1 unit square", "[gmsh]") {
+    SECTION("scale 1") { check_square(parse(square_41), 1.0); }
+    SECTION("scale 1e-3 (mm to m)") { check_square(parse(square_41, 1e-3), 1e-3); }
+}
+
+TEST_CASE("real gmsh 4.1 output", "[gmsh]") {
+    Mesh m = parse(gmsh_41);
+    CHECK(m.nodes.size() == 4);
+    CHECK(m.triangles.size() == 2);
+    CHECK(m.lines.size() == 2);
+    CHECK(m.points.size() == 1);
+    CHECK(m.groups.size() == 5);
+    CHECK(m.cells_of("body").size() == 2);
+    CHECK(m.nodes_of("fixed", 1) == std::vector<int>{0, 1});
+    CHECK(m.nodes_of("top", 1) == std::vector<int>{2, 3});
+    CHECK(m.facets_of("lid").empty());  // second physical tag of curve 3: not filled
+    CHECK(m.nodes_of("corner", 0) == std::vector<int>{2});
+    CHECK(m.triangle_area(0) + m.triangle_area(1) == Approx(1.0));
+}
+
+TEST_CASE("real gmsh 2.2 output", "[gmsh]") {
+    Mesh m = parse(gmsh_22);
+    CHECK(m.nodes.size() == 4);
+    CHECK(m.triangles.size() == 2);
+    CHECK(m.lines.size() == 3);  // the duplicated line of curve 3 is kept, once per group
+    CHECK(m.nodes_of("top", 1) == std::vector<int>{2, 3});
+    CHECK(m.nodes_of("lid", 1) == std::vector<int>{2, 3});
+    CHECK(m.nodes_of("corner", 0) == std::vector<int>{2});
+    for (int t = 0; t < 2; ++t) CHECK(m.triangle_area(t) > 0);
+}
+
+TEST_CASE("a missing group lists the groups the file has", "[gmsh]") {
+    Mesh m = parse(square_41);
+    REQUIRE_THROWS_AS(m.cells_of("tissue"), vfsim::Error);
+    REQUIRE_THROWS_WITH(m.cells_of("tissue"), Contains("'tissue'") && Contains("'body'") &&
+                                                  Contains("'fixed'") && Contains("'top'") && Contains("'corner'"));
+    // Right name, wrong dimension.
+    REQUIRE_THROWS_WITH(m.facets_of("body"), Contains("no physical group 'body'") && Contains("lines"));
+}
+
+TEST_CASE("gmsh reader refusals", "[gmsh]") {
+    SECTION("missing file") {
+        REQUIRE_THROWS_AS(vfsim::read_gmsh("/nonexistent/dir/none.msh"), vfsim::Error);
+        REQUIRE_THROWS_WITH(vfsim::read_gmsh("/nonexistent/dir/none.msh"),
+                            Contains("cannot open mesh file '/nonexistent/dir/none.msh'"));
+    }
+    SECTION("not a gmsh file") {
+        REQUIRE_THROWS_WITH(parse("solid cube\nfacet normal 0 0 1\n"),
+                            Contains("mem.msh:1") && Contains("expected $MeshFormat"));
+        REQUIRE_THROWS_WITH(parse(""), Contains("expected $MeshFormat") && Contains("end of file"));
+    }
+    SECTION("binary") {
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "4.1 0 8", "4.1 1 8")),
+                            Contains("mem.msh:2") && Contains("binary") && Contains("ASCII"));
+    }
+    SECTION("unsupported version") {
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "4.1 0 8", "4 0 8")),
+                            Contains("mem.msh:2") && Contains("unsupported MSH version 4") && Contains("2.2") &&
+                                Contains("4.1"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "2.2 0 8", "3 0 8")), Contains("unsupported MSH version 3"));
+    }
+    SECTION("truncated sections") {
+        // $Nodes announces 5 nodes, holds 4: $EndNodes (line 17) comes too early.
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "$Nodes\n4\n", "$Nodes\n5\n")),
+                            Contains("mem.msh:17") && Contains("$Nodes section is truncated") &&
+                                Contains("node id") && Contains("'$EndNodes'"));
+        // More entries than announced.
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "$Nodes\n4\n", "$Nodes\n3\n")),
+                            Contains("mem.msh:16") && Contains("expected $EndNodes"));
+        // The file stops in the middle of $Elements / before $EndElements.
+        REQUIRE_THROWS_WITH(parse(cut_after(square_22, "4 2 2 1 1 1 2 7\n")),
+                            Contains("$Elements section is truncated") && Contains("end of file"));
+        REQUIRE_THROWS_WITH(parse(cut_after(square_22, "5 2 2 1 1 1 9 7\n")),
+                            Contains("mem.msh:24") && Contains("expected $EndElements") && Contains("end of file"));
+        REQUIRE_THROWS_WITH(parse(cut_after(square_41, "3 0 1 0 1 1 0 1 3 2 3 -4\n")),
+                            Contains("$Entities section is truncated"));
+        // An unknown section that is never closed.
+        REQUIRE_THROWS_WITH(parse(cut_after(square_22, "\"u\"\n")),
+                            Contains("mem.msh:26") && Contains("$NodeData is truncated") &&
+                                Contains("$EndNodeData"));
+        REQUIRE_THROWS_WITH(parse(cut_after(square_22, "$EndMeshFormat\n")), Contains("no $Nodes section"));
+    }
+    SECTION("bad numbers") {
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "2 1 0 0", "2 1.0.0 0 0")),
+                            Contains("mem.msh:14") && Contains("x coordinate") && Contains("'1.0.0'"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "2 1 0 0", "2 1 nan 0")),
+                            Contains("mem.msh:14") && Contains("finite number") && Contains("'nan'"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "3 1 2 3 3 7 9", "3 1 2 3 3 7 9.5")),
+                            Contains("mem.msh:22") && Contains("integer") && Contains("'9.5'"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "5 6 1 6", "5 six 1 6")),
+                            Contains("number of elements") && Contains("'six'"));
+    }
+    SECTION("unknown node id") {
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "3 1 2 3 3 7 9", "3 1 2 3 3 7 99")),
+                            Contains("mem.msh:22") && Contains("element 3") && Contains("node id 99") &&
+                                Contains("unknown node"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "5 1 2 7", "5 1 2 8")),
+                            Contains("element 5") && Contains("unknown node"));
+    }
+    SECTION("duplicate node id") {
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "7 1 1 0", "2 1 1 0")),
+                            Contains("mem.msh:15") && Contains("duplicate node id 2") &&
+                                Contains("first defined at line 14"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "0 4 0 1\n9\n", "0 4 0 1\n7\n")),
+                            Contains("duplicate node id 7"));
+    }
+    SECTION("unsupported element types") {
+        std::string tet = replaced(replaced(square_22, "$Elements\n5\n", "$Elements\n6\n"), "$EndElements",
+                                   "6 4 2 1 1 1 2 7 9\n$EndElements");
+        REQUIRE_THROWS_WITH(parse(tet), Contains("mem.msh:25") && Contains("type 4") && Contains("tetrahedron") &&
+                                            Contains("only linear triangles"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "2 1 2 2\n", "2 1 9 2\n")),
+                            Contains("type 9") && Contains("6-node") && Contains("only linear triangles"));
+    }
+    SECTION("not a 2D mesh") {
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "7 1 1 0", "7 1 1 0.25")),
+                            Contains("mem.msh:15") && Contains("node 7") && Contains("not a 2D mesh"));
+        // Round-off far below the mesh size is accepted.
+        CHECK(parse(replaced(square_22, "7 1 1 0", "7 1 1 1e-17")).nodes.size() == 4);
+    }
+    SECTION("4.1 structure") {
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "2 1 2 2\n", "2 5 2 2\n")),
+                            Contains("entity (dimension 2, tag 5)") && Contains("not in $Entities"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "4 4 1 9", "4 5 1 9")),
+                            Contains("announces 5 nodes") && Contains("hold 4"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "$PhysicalNames", "$PartitionedEntities\n$EndPartitionedEntities\n$PhysicalNames")),
+                            Contains("partitioned"));
+        std::string no_entities = square_41.substr(0, square_41.find("$Entities")) +
+                                  square_41.substr(square_41.find("$Periodic"));
+        REQUIRE_THROWS_WITH(parse(no_entities), Contains("no $Entities section"));
+    }
+    SECTION("bad scale") {
+        REQUIRE_THROWS_WITH(parse(square_22, 0.0), Contains("scale must be a positive number"));
+        REQUIRE_THROWS_WITH(parse(square_22, -1.0), Contains("scale must be a positive number"));
+    }
+    SECTION("zero-area triangle") {
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "4 2 2 1 1 1 2 7", "4 2 2 1 1 1 2 2")),
+                            Contains("zero area"));
+    }
+}
+
+TEST_CASE("shared vocal-fold mesh M5 (MSH 2.2, cm)", "[gmsh][shared]") {
+#ifdef VFSIM_SOURCE_DIR
+    std::filesystem::path shared = std::filesystem::path(VFSIM_SOURCE_DIR) / ".." / "shared";
+#else
+    std::filesystem::path shared = "../shared";
+#endif
+    if (const char* env = std::getenv("VFSIM_SHARED_DIR")) shared = env;
+    auto file = shared / "meshes" / "M5_BC--GA3.00--DZ0.00e+00--NZ1--CL5.00e-01.msh";
+    if (!std::filesystem::exists(file)) {
+        WARN("skipped: " << file.string() << " not found (set VFSIM_SHARED_DIR)");
+        return;
+    }
+    Mesh m = vfsim::read_gmsh(file, 1.0);
+    CHECK(m.source == file.string());
+    CHECK(m.nodes.size() == 296);
+    CHECK(m.triangles.size() == 521);
+    for (const char* g : {"cover", "body"}) CHECK_NOTHROW(m.group(g, 2));
+    for (const char* g : {"pressure", "fixed"}) CHECK_NOTHROW(m.group(g, 1));
+    CHECK(m.cells_of("cover").size() + m.cells_of("body").size() == 521);
+    CHECK(m.facets_of("pressure").size() == 50);
+    CHECK(m.facets_of("fixed").size() == 19);
+    double max_y = -1e300;
+    for (const auto& p : m.nodes) max_y = std::max(max_y, p.y());
+    CHECK(max_y == Approx(0.5));
+    bool all_ccw = true;
+    for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t) all_ccw = all_ccw && m.triangle_area(t) > 0;
+    CHECK(all_ccw);
+}
