@@ -1,0 +1,2 @@
+vfsim_add_plugin(vfsim_cubic_penalty SOURCES plugin.cpp cubic_penalty.cpp)
+vfsim_add_test(test_cubic_penalty SOURCES test_cubic_penalty.cpp cubic_penalty.cpp)

@@ -1,0 +1,2 @@
+vfsim_add_plugin(vfsim_bernoulli_separation SOURCES plugin.cpp bernoulli_separation.cpp)
+vfsim_add_test(test_bernoulli_separation SOURCES test_bernoulli_separation.cpp bernoulli_separation.cpp)

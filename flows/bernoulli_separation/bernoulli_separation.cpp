@@ -1,0 +1,82 @@
+// Quasi-steady Bernoulli flow with separation at r_sep·A_min; the physics is written out in
+// bernoulli_separation.hpp:  A_i = max(2(Y_mid − y_i), A_lb),  A_sep = r_sep A_min,
+// q = sign(Δp) sqrt(2|Δp|/ρ) A_sep,  p_i = p_sub − ½ρq²/A_i² (i < i_sep), p_sup (i ≥ i_sep).
+#include "bernoulli_separation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <sstream>
+
+#include <vfsim/error.hpp>
+
+namespace vfsim::laws {
+
+double flow_rate(double p_sub, double p_sup, double rho_air, double A_sep) {
+    const double dp = p_sub - p_sup;
+    const double sign = dp > 0 ? 1.0 : (dp < 0 ? -1.0 : 0.0);
+    return sign * std::sqrt(2.0 * std::abs(dp) / rho_air) * A_sep;
+}
+
+BernoulliSeparation::BernoulliSeparation(const BernoulliSeparationParameters& p) : par_(p) {
+    std::ostringstream why;
+    if (!std::isfinite(p.p_sub)) why << "p_sub = " << p.p_sub << " Pa must be finite. ";
+    if (!std::isfinite(p.p_sup)) why << "p_sup = " << p.p_sup << " Pa must be finite. ";
+    if (!(p.r_sep >= 1) || !std::isfinite(p.r_sep)) why << "r_sep = " << p.r_sep << " must be finite and >= 1. ";
+    if (!(p.rho_air > 0) || !std::isfinite(p.rho_air))
+        why << "rho_air = " << p.rho_air << " kg/m^3 must be finite and > 0. ";
+    if (!why.str().empty()) throw Error("bernoulli_separation: " + why.str());
+}
+
+void BernoulliSeparation::setup(const FlowGeometry& g) {
+    std::ostringstream why;
+    if (g.reference.empty()) why << "the flow surface has no nodes. ";
+    if (!std::isfinite(g.y_mid)) why << "Y_mid = " << g.y_mid << " m must be finite. ";
+    if (!std::isfinite(g.area_floor)) why << "the area floor A_lb = " << g.area_floor << " m must be finite. ";
+    if (!why.str().empty()) throw Error("bernoulli_separation: " + why.str());
+    n_nodes_ = g.reference.size();
+    y_mid_ = g.y_mid;
+    area_floor_ = g.area_floor;
+    ready_ = true;
+}
+
+Status BernoulliSeparation::evaluate(const std::vector<Vec2>& x, FlowResult& out) const noexcept {
+    if (!ready_ || x.size() != n_nodes_) return Status::failed;
+    for (const Vec2& xi : x)
+        if (!xi.allFinite()) return Status::inadmissible;
+    const std::size_t n = x.size();
+    try {
+        out.p.resize(n);
+        out.area.resize(n);
+    } catch (const std::bad_alloc&) {
+        return Status::failed;
+    }
+
+    // safe widths A_i and the first minimum
+    std::size_t i_min = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double A_raw = 2.0 * (y_mid_ - x[i].y());
+        out.area[i] = std::max(A_raw, area_floor_);
+        if (out.area[i] < out.area[i_min]) i_min = i;  // strict: the first index wins ties
+    }
+    const double A_min = out.area[i_min];
+    if (!(A_min > 0)) return Status::failed;  // only possible with A_lb ≤ 0: no division by 0
+
+    // separation: the first node at or after the minimum whose width is closest to A_sep
+    const double A_sep = par_.r_sep * A_min;
+    std::size_t i_sep = i_min;
+    for (std::size_t i = i_min + 1; i < n; ++i)
+        if (std::abs(out.area[i] - A_sep) < std::abs(out.area[i_sep] - A_sep)) i_sep = i;
+
+    const double q = flow_rate(par_.p_sub, par_.p_sup, par_.rho_air, A_sep);
+    const double dynamic = 0.5 * par_.rho_air * q * q;  // ½ρq² (Pa·m²)
+    for (std::size_t i = 0; i < n; ++i)
+        out.p[i] = i < i_sep ? par_.p_sub - dynamic / (out.area[i] * out.area[i]) : par_.p_sup;
+
+    out.q = q;
+    out.i_min = static_cast<int>(i_min);
+    out.i_sep = static_cast<int>(i_sep);
+    return Status::ok;
+}
+
+}  // namespace vfsim::laws

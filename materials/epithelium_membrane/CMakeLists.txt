@@ -1,0 +1,2 @@
+vfsim_add_plugin(vfsim_epithelium_membrane SOURCES plugin.cpp epithelium_membrane.cpp)
+vfsim_add_test(test_epithelium_membrane SOURCES test_epithelium_membrane.cpp epithelium_membrane.cpp)

@@ -1,0 +1,181 @@
+// Tests of the epithelium membrane bar (physics-spec §3.2(d), Appendix B).
+//
+// Tolerances: exact arithmetic is compared exactly; the quoted E* d to its quoted digits;
+// round-off-only identities to 100 ε_mach times the size of the cancelling terms; K uses
+// the criteria of tests/support/fd.hpp (r is linear in u, so the difference is exact to
+// round-off).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <Eigen/Geometry>
+
+#include <vfsim/error.hpp>
+
+#include "../../tests/support/fd.hpp"
+#include "epithelium_membrane.hpp"
+
+using vfsim::Facet;
+using vfsim::Mat2;
+using vfsim::Mat4;
+using vfsim::Status;
+using vfsim::Vec2;
+using vfsim::Vec4;
+using vfsim::laws::EpitheliumMembrane;
+
+namespace {
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+/// The paper's epithelium in SI: E = 50 kPa, ν = 0.4, d = 50 µm.
+EpitheliumMembrane epithelium() { return EpitheliumMembrane(50e3, 0.4, 50e-6); }
+
+/// A facet of length L (m) at angle θ to the x axis, starting at a point on the M5 surface.
+Facet facet(double L, double theta) {
+    Facet f;
+    f.Xa = Vec2(1.2e-3, 4.1e-3);
+    f.Xb = f.Xa + L * Vec2(std::cos(theta), std::sin(theta));
+    f.normal = Vec2(std::sin(theta), -std::cos(theta));
+    return f;
+}
+
+Vec4 force(const EpitheliumMembrane& m, const Facet& f, const Vec2& ua, const Vec2& ub,
+           Mat4* K = nullptr) {
+    Vec4 r = Vec4::Constant(NAN);
+    REQUIRE(m.facet_force(f, ua, ub, r, K) == Status::ok);
+    return r;
+}
+
+Mat2 rotation(double angle) { return Eigen::Rotation2Dd(angle).toRotationMatrix(); }
+
+}  // namespace
+
+TEST_CASE("epithelium_membrane: E* d matches Appendix B", "[epithelium_membrane]") {
+    CHECK(epithelium().axial_stiffness() == Approx(2.97619).margin(5e-6));  // N/m
+    CHECK(vfsim::laws::plane_stress_modulus(50e3, 0.4) == Approx(59523.8).margin(0.05));  // Pa
+}
+
+TEST_CASE("epithelium_membrane: bar stiffness, stretch along t gives E* d delta / L",
+          "[epithelium_membrane]") {
+    const EpitheliumMembrane m = epithelium();
+    for (const double theta : {0.0, 0.7, 2.0, -1.3}) {
+        for (const double L : {2e-4, 1e-5}) {
+            CAPTURE(theta, L);
+            const Facet f = facet(L, theta);
+            const Vec2 t = (f.Xb - f.Xa) / L;
+            const double delta = 1e-3 * L;  // stretch of the facet (m)
+            const Vec2 ua(3e-6, -1e-6);     // plus an arbitrary common translation
+            const Vec4 r = force(m, f, ua, ua + delta * t);
+            const double N = 2.97619047619 * delta / L;  // E* d δ / L (N/m)
+            CHECK(r.tail<2>().dot(t) == Approx(N).epsilon(1e-9));
+            CHECK(r.head<2>().dot(t) == Approx(-N).epsilon(1e-9));
+            // the force is along t: no normal component
+            const Vec2 n(-t.y(), t.x());
+            CHECK(std::abs(r.tail<2>().dot(n)) <= 100 * eps * N);
+            CHECK(std::abs(r.head<2>().dot(n)) <= 100 * eps * N);
+            // equilibrium of the facet: r_a + r_b = 0
+            CHECK((r.head<2>() + r.tail<2>()).norm() == 0.0);
+            // compression by the same δ reverses the force
+            const Vec4 rc = force(m, f, ua + delta * t, ua);
+            CHECK(rc.tail<2>().dot(t) == Approx(-N).epsilon(1e-9));
+        }
+    }
+}
+
+TEST_CASE("epithelium_membrane: a transverse displacement gives no first-order force",
+          "[epithelium_membrane]") {
+    const EpitheliumMembrane m = epithelium();
+    const Facet f = facet(2e-4, 0.7);
+    const Vec2 t = (f.Xb - f.Xa) / 2e-4;
+    const Vec2 n(-t.y(), t.x());
+    const Vec4 r = force(m, f, Vec2::Zero(), 1e-5 * n);
+    CHECK(r.norm() <= 100 * eps * epithelium().axial_stiffness() * (1e-5 / 2e-4));
+}
+
+TEST_CASE("epithelium_membrane: rigid translation gives zero force", "[epithelium_membrane]") {
+    const EpitheliumMembrane m = epithelium();
+    for (const Vec2& c : {Vec2(1e-4, 0.0), Vec2(-3e-5, 7e-5), Vec2(0.0, 1.0)}) {
+        const Vec4 r = force(m, facet(2e-4, 0.9), c, c);
+        CHECK(r.cwiseAbs().maxCoeff() == 0.0);
+    }
+}
+
+TEST_CASE("epithelium_membrane: small rigid rotation gives a second-order force",
+          "[epithelium_membrane]") {
+    // u = (R(θ) − I)(X − X0): ε_tt = t·(R − I)t = cos θ − 1 = −θ²/2 + O(θ⁴), so the force is
+    // −E* d (1 − cos θ) along t: second order in θ (the linear bar is not rotation invariant,
+    // which is the small-strain approximation of §3.2(d)).
+    const EpitheliumMembrane m = epithelium();
+    const Facet f = facet(2e-4, 0.4);
+    const Vec2 X0(0.5e-3, 2.0e-3);
+    const Vec2 t = (f.Xb - f.Xa).normalized();
+    std::vector<double> thetas, forces;
+    for (double theta = 1e-2; theta > 1e-4; theta *= 0.5) {
+        CAPTURE(theta);
+        const Mat2 Q = rotation(theta) - Mat2::Identity();
+        const Vec4 r = force(m, f, Q * (f.Xa - X0), Q * (f.Xb - X0));
+        const double N = r.tail<2>().dot(t);
+        // exact value; round-off of ε_tt ≈ ε_mach |X − X0| θ / L relative to θ²/2
+        const double expected = m.axial_stiffness() * (std::cos(theta) - 1.0);
+        const double roundoff = 100 * eps * m.axial_stiffness() * ((f.Xb - X0).norm() / 2e-4) * theta;
+        CHECK(std::abs(N - expected) <= roundoff);
+        thetas.push_back(theta);
+        forces.push_back(r.norm());
+    }
+    // fitted exponent of |r| against θ: 2 (a first-order force would give 1)
+    CHECK(vfsim::fd::fitted_exponent(thetas, forces) == Approx(2.0).margin(1e-3));
+}
+
+TEST_CASE("epithelium_membrane: K against central differences of r", "[epithelium_membrane]") {
+    const EpitheliumMembrane m = epithelium();
+    std::mt19937 gen(42);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (const double theta : {0.3, 1.9}) {
+        const Facet f = facet(1.5e-4, theta);
+        for (int k = 0; k < 5; ++k) {
+            CAPTURE(theta, k);
+            const Vec2 ua = 1e-5 * Vec2(u(gen), u(gen)), ub = 1e-5 * Vec2(u(gen), u(gen));
+            Vec4 dir;
+            for (int i = 0; i < 4; ++i) dir(i) = u(gen);
+            dir.normalize();
+            Mat4 K = Mat4::Constant(NAN);
+            force(m, f, ua, ub, &K);
+            const auto g = [&](double h) {
+                return force(m, f, ua + h * dir.head<2>(), ub + h * dir.tail<2>());
+            };
+            const auto study = vfsim::fd::central_difference(g, Vec4(K * dir), 1.5e-4);
+            INFO(study.table());
+            CHECK(study.best_relative_error() <= vfsim::fd::kTolerance);
+            CHECK(study.second_order());
+            // K is symmetric and annihilates rigid translations
+            CHECK((K - K.transpose()).cwiseAbs().maxCoeff() == 0.0);
+            CHECK((K * Vec4(1, 0, 1, 0)).cwiseAbs().maxCoeff() == 0.0);
+            CHECK((K * Vec4(0, 1, 0, 1)).cwiseAbs().maxCoeff() == 0.0);
+        }
+    }
+    // the explicit form: K = (E* d/L) [[t⊗t, −t⊗t], [−t⊗t, t⊗t]]
+    const Facet f = facet(1e-4, 0.0);  // t = (1, 0): only the xx entries
+    Mat4 K;
+    force(m, f, Vec2::Zero(), Vec2::Zero(), &K);
+    const double k = m.axial_stiffness() / 1e-4;
+    Mat4 expected = Mat4::Zero();
+    expected(0, 0) = expected(2, 2) = k;
+    expected(0, 2) = expected(2, 0) = -k;
+    CHECK((K - expected).cwiseAbs().maxCoeff() <= 100 * eps * k);
+}
+
+TEST_CASE("epithelium_membrane: bad input is refused", "[epithelium_membrane]") {
+    const EpitheliumMembrane m = epithelium();
+    Vec4 r;
+    Mat4 K;
+    Facet f = facet(1e-4, 0.3);
+    CHECK(m.facet_force(f, Vec2(NAN, 0), Vec2::Zero(), r, &K) == Status::inadmissible);
+    CHECK(m.facet_force(f, Vec2::Zero(), Vec2(0, INFINITY), r, &K) == Status::inadmissible);
+    f.Xb = f.Xa;  // zero length
+    CHECK(m.facet_force(f, Vec2::Zero(), Vec2::Zero(), r, &K) == Status::failed);
+    CHECK_THROWS_AS(EpitheliumMembrane(0.0, 0.4, 5e-5), vfsim::Error);
+    CHECK_THROWS_AS(EpitheliumMembrane(5e4, 0.5, 5e-5), vfsim::Error);
+    CHECK_THROWS_AS(EpitheliumMembrane(5e4, 0.4, 0.0), vfsim::Error);
+}
