@@ -25,6 +25,17 @@ std::unique_ptr<System> make_system(Mesh mesh, double E, double nu, double rho =
     return sys;
 }
 
+/// Dead traction on the line group "right", given per node by traction(X).
+template <class Fn>
+void load_right_face(System& sys, Fn traction) {
+    TractionTerm t;
+    t.name = "right";
+    t.facets = sys.facet_group("right");
+    t.nodal_traction.assign(sys.mesh().nodes.size(), Vec2::Zero());
+    for (int n : sys.mesh().nodes_of("right", 1)) t.nodal_traction[n] = traction(sys.mesh().nodes[n]);
+    sys.add_traction(std::move(t));
+}
+
 }  // namespace
 
 TEST_CASE("constant-strain patch test on a distorted mesh is exact to round-off", "[kernel][patch]") {
@@ -35,12 +46,7 @@ TEST_CASE("constant-strain patch test on a distorted mesh is exact to round-off"
     auto sys = make_system(testing::structured_rectangle(1.0, 1.0, 5, 4, 0.0, 0.3), E, nu);
     sys->constrain(sys->mesh().nodes_of("left", 1), {true, false});
     sys->constrain(sys->mesh().nodes_of("bottom", 1), {false, true});
-    TractionTerm t;
-    t.name = "right";
-    t.facets = sys->facet_group("right");
-    t.nodal_traction.assign(sys->mesh().nodes.size(), Vec2::Zero());
-    for (int n : sys->mesh().nodes_of("right", 1)) t.nodal_traction[n] = Vec2(tx, 0.0);
-    sys->add_traction(std::move(t));
+    load_right_face(*sys, [&](const Vec2&) { return Vec2(tx, 0.0); });
     sys->finalize();
 
     Vector u;
@@ -81,12 +87,7 @@ TEST_CASE("pure bending of a plane-strain beam converges to the closed form at O
         auto sys = make_system(testing::structured_rectangle(L, H, nx, ny, -H / 2), E, nu);
         sys->constrain(sys->mesh().nodes_of("left", 1), {true, false});
         sys->constrain(sys->mesh().nodes_of("origin", 0), {false, true});
-        TractionTerm t;
-        t.name = "right";
-        t.facets = sys->facet_group("right");
-        t.nodal_traction.assign(sys->mesh().nodes.size(), Vec2::Zero());
-        for (int n : sys->mesh().nodes_of("right", 1)) t.nodal_traction[n] = Vec2(-M * sys->mesh().nodes[n].y() / I, 0);
-        sys->add_traction(std::move(t));
+        load_right_face(*sys, [&](const Vec2& X) { return Vec2(-M * X.y() / I, 0.0); });
         sys->finalize();
         Vector u;
         SparseMatrix J = sys->pattern();

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "../../materials/swelling_svk/swelling_svk.hpp"
+#include "../support/fd_jacobian.hpp"
 #include "../support/structured_mesh.hpp"
 #include "drivers/static_solve.hpp"
 #include "fem/system.hpp"
@@ -114,20 +115,10 @@ TEST_CASE("global Jacobian of the M5 model matches finite differences", "[model]
     for (double p : sys.contacts().front().nodal_pressure) penetrating += p > 0;
     REQUIRE(penetrating > 0);
 
-    // Compare only the static part (K) and the dynamic part separately would hide nothing: the
-    // whole tangent is compared, each column by central differences with h = 1e-9 m.
-    Eigen::MatrixXd Jd = Eigen::MatrixXd(J), Jfd(nd, nd);
-    const double h = 1e-9;
-    Vector Rp, Rm;
-    for (int j = 0; j < nd; ++j) {
-        Vector up = u, um = u;
-        up[j] += h, um[j] -= h;
-        residual(up, Rp, nullptr);
-        residual(um, Rm, nullptr);
-        Jfd.col(j) = (Rp - Rm) / (2 * h);
-    }
-    for (int i = 0; i < nd; ++i)
-        if (sys.constrained()[i]) Jfd.row(i) = Jd.row(i);
+    // The whole tangent, each column by central differences with h = 1e-9 m.
+    const Eigen::MatrixXd Jd = Eigen::MatrixXd(J);
+    const Eigen::MatrixXd Jfd = testing::fd_jacobian([&](const Vector& x, Vector& R) { residual(x, R, nullptr); }, u,
+                                                     1e-9, Jd, sys.constrained());
     // The inertia term dominates the norm; check the stiffness part K = J − c_a M − c_v C too.
     const double rel = (Jd - Jfd).norm() / Jd.norm();
     INFO("penetrating nodes " << penetrating << ", relative Frobenius error " << rel);

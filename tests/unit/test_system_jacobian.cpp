@@ -5,6 +5,7 @@
 #include <random>
 
 #include "../../materials/linear_elastic/linear_elastic.hpp"
+#include "../support/fd_jacobian.hpp"
 #include "../support/structured_mesh.hpp"
 #include "fem/system.hpp"
 
@@ -99,20 +100,9 @@ TEST_CASE("assembled Jacobian matches central differences of the residual", "[ke
     residual(u, R0, &J);
     REQUIRE(sys->contacts()[0].nodal_pressure != std::vector<double>(sys->mesh().nodes.size(), 0.0));
 
-    Eigen::MatrixXd Jfd(nd, nd);
-    const double h = 1e-6;
-    Vector Rp, Rm;
-    for (int j = 0; j < nd; ++j) {
-        Vector up = u, um = u;
-        up[j] += h, um[j] -= h;
-        residual(up, Rp, nullptr);
-        residual(um, Rm, nullptr);
-        Jfd.col(j) = (Rp - Rm) / (2 * h);
-    }
-    // Dirichlet rows: the residual row is zero, the tangent row is the identity.
-    Eigen::MatrixXd Jd = Eigen::MatrixXd(J);
-    for (int i = 0; i < nd; ++i)
-        if (sys->constrained()[i]) Jfd.row(i) = Jd.row(i);
+    const Eigen::MatrixXd Jd = Eigen::MatrixXd(J);
+    const Eigen::MatrixXd Jfd = testing::fd_jacobian([&](const Vector& x, Vector& R) { residual(x, R, nullptr); }, u,
+                                                     1e-6, Jd, sys->constrained());
     const double rel = (Jd - Jfd).norm() / Jd.norm();
     INFO("relative Frobenius error " << rel);
     CHECK(rel < 1e-7);
