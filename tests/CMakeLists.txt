@@ -2,3 +2,5 @@
 add_subdirectory(unit)
 add_subdirectory(abi)
 add_subdirectory(cli)
+add_subdirectory(validation)
+add_subdirectory(physics)

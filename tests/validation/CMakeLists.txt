@@ -1,0 +1,24 @@
+# Validation against the reference implementation's outputs (../shared/reference, not part of
+# the repository). Without those data the tests are skipped (exit 77), unless CI=true.
+#   ctest -L validation --output-on-failure      (about 25 s on 2 cores)
+set(VFSIM_VALIDATION_WORK_DIR ${CMAKE_BINARY_DIR}/validation)
+
+# The static swollen state of every case (t_end = 0): areas, gap, surface nodes. < 1 s.
+add_test(NAME validation_reference_static
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reference.py
+          $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${VFSIM_VALIDATION_WORK_DIR} --part static)
+
+# The full 0.5 s run per case (10 000 steps, about 10 s each): series, f0, amplitude.
+# One test per case so that `ctest -j2` runs them side by side.
+foreach(case v1.00_m0.00 v1.30_m-0.80)
+  add_test(NAME validation_reference_transient_${case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reference.py
+            $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${VFSIM_VALIDATION_WORK_DIR}
+            --part transient --case ${case})
+  set_tests_properties(validation_reference_transient_${case} PROPERTIES TIMEOUT 300 COST 10)
+endforeach()
+
+set_tests_properties(validation_reference_static
+  validation_reference_transient_v1.00_m0.00 validation_reference_transient_v1.30_m-0.80
+  PROPERTIES LABELS validation SKIP_RETURN_CODE 77)
+set_tests_properties(validation_reference_static PROPERTIES TIMEOUT 120)
