@@ -192,6 +192,25 @@ TEST_CASE("Newton converges quadratically on a nonlinear system", "[kernel][newt
         }
     CHECK(std::abs(x[0] * x[0] + x[1] * x[1] - 4) < 1e-13);
 
+    SECTION("modified Newton (reused Jacobian) converges to the same root") {
+        Vector y(2);
+        y << -1.0, 1.0;
+        NewtonSettings reuse = ns;
+        reuse.reuse_jacobian = true;
+        reuse.refresh_ratio = 0.5;
+        NewtonCache cache;
+        NewtonRecord rr = newton_solve(f, y, J, solver, reuse, &cache);
+        REQUIRE(rr.converged);
+        CHECK((y - x).norm() < 1e-12);
+        // fewer factorisations than iterations: the Jacobian really was reused
+        CHECK(cache.factorisations < rr.iterations);
+        // a second solve from a nearby start reuses the last factorisation first
+        const long before = cache.factorisations;
+        y << y[0] + 1e-3, y[1];
+        REQUIRE(newton_solve(f, y, J, solver, reuse, &cache).converged);
+        CHECK(cache.factorisations - before <= 1);
+    }
+
     SECTION("an iteration limit and a divergence are failures with a reason") {
         Vector y(2);
         y << -1.0, 1.0;

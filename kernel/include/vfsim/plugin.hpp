@@ -14,7 +14,7 @@
 #include <vfsim/registry.hpp>
 
 #define VFSIM_ABI_MAJOR 1
-#define VFSIM_ABI_MINOR 0
+#define VFSIM_ABI_MINOR 1  // 1: postprocessor kind; TypeEntry::example and Registry::add(..., example)
 
 #define VFSIM_STR2(x) #x
 #define VFSIM_STR(x) VFSIM_STR2(x)

@@ -15,7 +15,7 @@ void Newmark::update_rates(const Vector& u, double dt) {
 }
 
 NewtonRecord Newmark::step(const DynamicAssemble& assemble, DynamicState& s, double dt, SparseMatrix& J,
-                           KluSolver& solver, const NewtonSettings& settings) {
+                           KluSolver& solver, const NewtonSettings& settings, NewtonCache* cache) {
     un_ = s.u, vn_ = s.v, an_ = s.a;
     const double c_v = gamma_ / (beta_ * dt), c_a = 1.0 / (beta_ * dt * dt);
     x_ = s.u;
@@ -24,7 +24,7 @@ NewtonRecord Newmark::step(const DynamicAssemble& assemble, DynamicState& s, dou
             update_rates(u, dt);
             return assemble(u, v_, a_, c_v, c_a, R, Jp);
         },
-        x_, J, solver, settings);
+        x_, J, solver, settings, cache);
     if (!rec.converged) return rec;
     update_rates(x_, dt);
     s.u = x_, s.v = v_, s.a = a_;

@@ -28,7 +28,7 @@ public:
     Newmark(double gamma, double beta);
     /// Advance `s` by dt. On failure `s` is left at the old level and the record says why.
     NewtonRecord step(const DynamicAssemble& assemble, DynamicState& s, double dt, SparseMatrix& J, KluSolver& solver,
-                      const NewtonSettings& settings);
+                      const NewtonSettings& settings, NewtonCache* cache = nullptr);
     double gamma() const { return gamma_; }
     double beta() const { return beta_; }
 

@@ -56,6 +56,58 @@ bool all_digits(const std::string& s) {
     return true;
 }
 
+// Length of the well-formed UTF-8 sequence at s[i] (no overlongs, surrogates or code points
+// above U+10FFFF, as TOML requires), or 0 if it is not one.
+std::size_t utf8_length(const std::string& s, std::size_t i) {
+    const auto byte = [&](std::size_t k) { return i + k < s.size() ? static_cast<unsigned char>(s[i + k]) : 0u; };
+    const auto cont = [&](std::size_t k, unsigned lo = 0x80, unsigned hi = 0xBF) {
+        return byte(k) >= lo && byte(k) <= hi;
+    };
+    const unsigned c = byte(0);
+    if (c < 0x80) return 1;
+    if (c >= 0xC2 && c <= 0xDF) return cont(1) ? 2 : 0;
+    if (c == 0xE0) return cont(1, 0xA0) && cont(2) ? 3 : 0;
+    if (c == 0xED) return cont(1, 0x80, 0x9F) && cont(2) ? 3 : 0;
+    if (c >= 0xE1 && c <= 0xEF) return cont(1) && cont(2) ? 3 : 0;
+    if (c == 0xF0) return cont(1, 0x90) && cont(2) && cont(3) ? 4 : 0;
+    if (c >= 0xF1 && c <= 0xF3) return cont(1) && cont(2) && cont(3) ? 4 : 0;
+    if (c == 0xF4) return cont(1, 0x80, 0x8F) && cont(2) && cont(3) ? 4 : 0;
+    return 0;
+}
+
+bool valid_utf8(const std::string& s) {
+    for (std::size_t i = 0; i < s.size();) {
+        const std::size_t n = utf8_length(s, i);
+        if (n == 0) return false;
+        i += n;
+    }
+    return true;
+}
+
+// Text that can stand in a TOML comment: control characters (TOML allows only the tab) and
+// bytes that are not UTF-8 (a file name can hold any) are written as escapes.
+std::string comment_text(const std::string& s) {
+    std::string out;
+    char buf[16];
+    for (std::size_t i = 0; i < s.size();) {
+        const auto u = static_cast<unsigned char>(s[i]);
+        const std::size_t n = utf8_length(s, i);
+        if (n == 0) {
+            std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(u));
+            out += buf;
+            ++i;
+        } else if ((u < 0x20 && u != '\t') || u == 0x7f) {
+            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(u));
+            out += buf;
+            ++i;
+        } else {
+            out.append(s, i, n);
+            i += n;
+        }
+    }
+    return out;
+}
+
 // TOML basic-string body: quotes, backslashes and control characters escaped.
 std::string escape(const std::string& s) {
     std::string out;
@@ -237,6 +289,9 @@ void Deck::apply_override(const std::string& text) {
     for (std::string& p : parts) {
         p = trim(p);
         if (p.empty()) throw bad("empty component in the key '" + key + "'");
+        // The value is checked by the TOML parser, the key is not: a key that is not UTF-8
+        // would make the resolved deck unreadable.
+        if (!valid_utf8(p)) throw bad("the key '" + comment_text(key) + "' is not valid UTF-8");
     }
 
     // The value as TOML; otherwise a bare word is a string. Quoted or bracketed text that does
@@ -247,7 +302,12 @@ void Deck::apply_override(const std::string& text) {
     } catch (const toml::parse_error& e) {
         if (std::string("\"'[{").find(value.front()) != std::string::npos)
             throw bad("the value is not valid TOML: " + std::string(e.description()));
-        parsed = toml::parse("v = \"" + escape(value) + "\"", origin);
+        // Escaping makes any text a valid string body except invalid UTF-8, which TOML refuses.
+        try {
+            parsed = toml::parse("v = \"" + escape(value) + "\"", origin);
+        } catch (const toml::parse_error& e2) {
+            throw bad("the value is neither TOML nor a plain string: " + std::string(e2.description()));
+        }
     }
     if (parsed.size() != 1 || !parsed.contains("v")) throw bad("the value is not a single TOML value");
     toml::node& new_value = *parsed.get("v");
@@ -258,8 +318,10 @@ void Deck::apply_override(const std::string& text) {
     const auto index_of = [&](const toml::array& a, const std::string& part) {
         if (!all_digits(part))
             throw bad("'" + walked + "' is an array; use a 0-based index such as '" + walked + ".0'");
-        const std::size_t i = std::stoul(part);
-        if (i >= a.size())
+        // from_chars, not stoul: a 30-digit index is out of range, not an escaping exception.
+        std::size_t i = 0;
+        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), i);
+        if (ec != std::errc() || end != part.data() + part.size() || i >= a.size())
             throw bad("index " + part + " is out of range: '" + walked + "' has " + std::to_string(a.size()) +
                       " entries (0-based)");
         return i;
@@ -301,6 +363,23 @@ void Deck::apply_override(const std::string& text) {
 
 namespace {
 
+// Bounds on what references may build. A deck that is read (by a person or a fuzzer) must not
+// take the machine with it: `a = "${b}${b}"`, `b = "${c}${c}"`, ... doubles the text at each
+// level, and exact references to tables or arrays copy them, so 30 lines could ask for
+// gigabytes. Real decks stay orders of magnitude below these.
+constexpr std::size_t max_substituted_text = std::size_t{1} << 20;  // bytes of one string
+constexpr std::size_t max_copied_nodes = 100000;                    // values copied by references
+constexpr std::size_t max_reference_depth = 100;                    // ${a} -> ${b} -> ... chains
+
+std::size_t node_count(const toml::node& n) {
+    std::size_t c = 1;
+    if (const auto* t = n.as_table())
+        for (auto&& [k, v] : *t) c += node_count(v);
+    if (const auto* a = n.as_array())
+        for (const toml::node& v : *a) c += node_count(v);
+    return c;
+}
+
 class Substituter {
 public:
     Substituter(const Deck& deck, toml::table* params,
@@ -329,6 +408,7 @@ private:
             }
             for (const auto& [key, p] : exact) {
                 const toml::node& old = *t->get(key);
+                charge_copy(*p, old);
                 const std::string note = origin_note(old, p);
                 forget_(old);
                 t->insert_or_assign(key, *p);  // a copy: the params value stays as it is
@@ -339,6 +419,7 @@ private:
                 toml::node& v = *a->get(i);
                 if (auto* s = v.as_string()) {
                     if (const toml::node* p = expand(*s)) {
+                        charge_copy(*p, v);
                         const std::string note = origin_note(v, p);
                         forget_(v);
                         a->replace(a->cbegin() + static_cast<std::ptrdiff_t>(i), *p);
@@ -349,6 +430,15 @@ private:
                 }
             }
         }
+    }
+
+    /// Counts the values an exact reference is about to copy against max_copied_nodes.
+    void charge_copy(const toml::node& p, const toml::node& use) {
+        copied_ += node_count(p);
+        if (copied_ > max_copied_nodes)
+            throw Error(deck_.where(use) + ": the ${...} references of the deck copy more than " +
+                        std::to_string(max_copied_nodes) +
+                        " values (tables or arrays referenced from tables or arrays that are referenced again?)");
     }
 
     std::string origin_note(const toml::node& use, const toml::node* p) const {
@@ -384,6 +474,10 @@ private:
             if (b == 0 && e + 1 == text.size()) return &p;
             out += text.substr(pos, b - pos) + as_text(p, name, s, text);
             pos = e + 1;
+            if (out.size() > max_substituted_text)
+                throw Error(deck_.where(s) + ": substituting the references in " + value_text(s) +
+                            " gives a string longer than " + std::to_string(max_substituted_text) +
+                            " bytes (references that repeat references?)");
         }
         s.get() = out;
         return nullptr;
@@ -423,11 +517,16 @@ private:
                 chain += "${" + *it + "} -> ";
             throw Error(deck_.where(v) + ": cyclic reference in [params]: " + chain + "${" + name + "}");
         }
+        if (stack_.size() >= max_reference_depth)
+            throw Error(deck_.where(v) + ": references in [params] are nested more than " +
+                        std::to_string(max_reference_depth) + " deep (${" + stack_.front() + "} -> ... -> ${" +
+                        name + "})");
         st = 1;
         stack_.push_back(name);
         // A string is replaced in the params table itself; containers are walked.
         if (auto* s = v.as_string()) {
             if (const toml::node* p = expand(*s)) {
+                charge_copy(*p, v);
                 const std::string note = origin_note(v, p);
                 forget_(v);
                 params_->insert_or_assign(name, *p);
@@ -446,6 +545,7 @@ private:
     const std::function<void(const toml::node&)>& forget_;
     std::map<std::string, int> state_;  // 1 = being resolved, 2 = done
     std::vector<std::string> stack_;
+    std::size_t copied_ = 0;  // values copied by exact references so far
 };
 
 }  // namespace
@@ -647,13 +747,18 @@ void emit_table(std::ostream& os, const toml::table& t, const std::string& path)
 
 }  // namespace
 
-void Deck::write_resolved(const fs::path& path) const {
+std::string Deck::resolved_text(bool provenance) const {
     std::ostringstream body;
-    body << "# Resolved deck: every ${...} substituted and every default filled in.\n";
-    body << "# Source: " << file_.string() << "\n";
-    for (const std::string& o : overrides_) body << "# " << set_prefix << o << "\n";
+    if (provenance) {
+        body << "# Resolved deck: every ${...} substituted and every default filled in.\n";
+        body << "# Source: " << comment_text(file_.string()) << "\n";
+        for (const std::string& o : overrides_) body << "# " << comment_text(set_prefix + o) << "\n";
+    }
     emit_table(body, root_, "");
+    return body.str();
+}
 
+void Deck::write_resolved(const fs::path& path) const {
     // A unique temporary name in the same folder, so the rename cannot cross file systems.
     static std::atomic<unsigned> counter{0};
     const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
@@ -667,7 +772,7 @@ void Deck::write_resolved(const fs::path& path) const {
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) throw fail(std::strerror(errno));
-        const std::string s = body.str();
+        const std::string s = resolved_text();
         out.write(s.data(), static_cast<std::streamsize>(s.size()));
         out.close();
         if (!out) throw fail("write error");

@@ -64,6 +64,12 @@ public:
     ParamValues validate(toml::table& t, const ParamList& spec, const std::string& context,
                          const std::vector<std::string>& extra_keys = {}) const;
 
+    /// The resolved deck as TOML text: every `${...}` substituted and, after validate(), every
+    /// default filled in. With `provenance` it starts with comment lines naming the source file
+    /// and the overrides (what write_resolved() writes); without, it is the content alone, which
+    /// is the same however the deck was reached (a restart compares this text's hash).
+    std::string resolved_text(bool provenance = true) const;
+
     /// Write the resolved deck as TOML to `path`, via a temporary file in the same folder and a
     /// rename, so a file under the final name is always complete.
     void write_resolved(const std::filesystem::path& path) const;

@@ -103,6 +103,22 @@ std::ostream& AtomicStream::out() {
     return stream_;
 }
 
+void AtomicStream::sync() {
+    std::ostream& o = out();  // throws after commit()
+    errno = 0;
+    o.flush();
+    if (!o) fail("write", partial_, errno);
+    // The ofstream's descriptor is hidden; fsync through a second one reaches the same inode.
+    int fd = ::open(partial_.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) fail("open", partial_, errno);
+    if (::fsync(fd) != 0 && !fsync_refused(errno)) {
+        int err = errno;
+        ::close(fd);
+        fail("sync", partial_, err);
+    }
+    ::close(fd);
+}
+
 void AtomicStream::commit() {
     if (committed_) return;
     errno = 0;

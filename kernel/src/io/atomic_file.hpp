@@ -50,6 +50,10 @@ public:
 
     /// The stream to write to; throws vfsim::Error after commit().
     std::ostream& out();
+    /// Flush the buffer and fsync `.partial`, without publishing: everything written so far
+    /// is then on disk under the partial name (a checkpoint refers to it). Throws vfsim::Error
+    /// naming the file on failure or after commit().
+    void sync();
     /// Flush, check, close, fsync and rename onto the final path; throws vfsim::Error naming the
     /// file on any failure (the `.partial` file then stays). A second call does nothing.
     void commit();

@@ -2,6 +2,7 @@
 #include "io/timeseries.hpp"
 
 #include <charconv>
+#include <string>
 #include <unordered_set>
 
 #include <vfsim/error.hpp>
@@ -13,15 +14,11 @@ namespace {
 // "-1.0000000000e-308" is 18 characters; the rest is headroom plus the separator.
 constexpr std::size_t chars_per_value = 32;
 
-}  // namespace
-
-TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path,
-                                   std::vector<std::string> columns)
-    : columns_(std::move(columns)) {
-    if (columns_.empty())
+void check_columns(const std::filesystem::path& path, const std::vector<std::string>& columns) {
+    if (columns.empty())
         throw Error("timeseries '" + path.string() + "' needs at least one column");
     std::unordered_set<std::string> seen;
-    for (const auto& c : columns_) {
+    for (const auto& c : columns) {
         if (c.empty() || c.find_first_of(",\"\r\n") != std::string::npos)
             throw Error("timeseries '" + path.string() + "': column name '" + c +
                         "' is not valid; names must be non-empty and contain no comma, "
@@ -30,15 +27,47 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path,
             throw Error("timeseries '" + path.string() + "': column '" + c +
                         "' appears twice");
     }
-    line_.resize(columns_.size() * chars_per_value);
+}
 
+std::string header_line(const std::vector<std::string>& columns) {
+    std::string h;
+    for (std::size_t i = 0; i < columns.size(); ++i) h += (i > 0 ? "," : "") + columns[i];
+    return h + '\n';
+}
+
+}  // namespace
+
+TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path,
+                                   std::vector<std::string> columns)
+    : columns_(std::move(columns)) {
+    check_columns(path, columns_);
+    line_.resize(columns_.size() * chars_per_value);
     stream_ = std::make_unique<AtomicStream>(path);
+    const std::string h = header_line(columns_);
+    put(h.data(), h.size());
+}
+
+TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, std::vector<std::string> columns,
+                                   const std::string& prefix, std::size_t rows)
+    : columns_(std::move(columns)), rows_(rows) {
+    check_columns(path, columns_);
+    const std::string h = header_line(columns_);
+    if (prefix.compare(0, h.size(), h) != 0 || prefix.back() != '\n')
+        throw Error("timeseries '" + path.string() + "': the file to continue does not start with the header " +
+                    h.substr(0, h.size() - 1) + " or does not end with a whole row");
+    line_.resize(columns_.size() * chars_per_value);
+    stream_ = std::make_unique<AtomicStream>(path);
+    put(prefix.data(), prefix.size());
+}
+
+void TimeseriesWriter::put(const char* data, std::size_t n) {
     std::ostream& out = stream_->out();
-    for (std::size_t i = 0; i < columns_.size(); ++i) {
-        if (i > 0) out << ',';
-        out << columns_[i];
-    }
-    out << '\n';
+    out.write(data, static_cast<std::streamsize>(n));
+    if (!out)
+        throw Error("cannot write timeseries '" + stream_->partial_path().string() +
+                    "' (the stream failed; is the disk full?)");
+    bytes_ += n;
+    hash_.bytes(data, n);
 }
 
 void TimeseriesWriter::append(std::span<const double> row) {
@@ -58,13 +87,11 @@ void TimeseriesWriter::append(const double* row) {
         p = std::to_chars(p, end, row[i], std::chars_format::scientific, 10).ptr;
         *p++ = i + 1 < n ? ',' : '\n';
     }
-    std::ostream& out = stream_->out();
-    out.write(line_.data(), p - line_.data());
-    if (!out)
-        throw Error("cannot write timeseries '" + stream_->partial_path().string() +
-                    "' (the stream failed; is the disk full?)");
+    put(line_.data(), static_cast<std::size_t>(p - line_.data()));
     ++rows_;
 }
+
+void TimeseriesWriter::sync() { stream_->sync(); }
 
 void TimeseriesWriter::commit() { stream_->commit(); }
 

@@ -171,14 +171,17 @@ std::string vtu_document(const Mesh& mesh, const FieldData& f, double time) {
 
 }  // namespace
 
-VtuSeries::VtuSeries(const std::filesystem::path& out_dir)
-    : out_dir_(out_dir), pvd_(out_dir / "fields.pvd") {
+VtuSeries::VtuSeries(const std::filesystem::path& out_dir) : VtuSeries(out_dir, {}) {}
+
+VtuSeries::VtuSeries(const std::filesystem::path& out_dir, std::vector<Entry> prior)
+    : out_dir_(out_dir), pvd_(out_dir / "fields.pvd"), entries_(std::move(prior)) {
     std::error_code ec;
     fs::create_directories(out_dir_ / "fields", ec);
     if (ec)
         throw Error("cannot create field output directory '" + (out_dir_ / "fields").string() +
                     "': " + ec.message());
-    // An empty but valid collection from the start: never a stale one from an earlier run.
+    // A valid collection from the start (empty, or the restarted run's earlier steps): never a
+    // stale one from an earlier run.
     write_pvd();
 }
 
@@ -197,12 +200,7 @@ void VtuSeries::write(int step, double time, const Mesh& mesh, const FieldData& 
         throw Error("field output '" + file.string() + "': the mesh has " +
                     std::to_string(mesh.triangles.size()) + " triangles but " +
                     std::to_string(mesh.triangle_tag.size()) + " triangle tags");
-    std::set<std::string> point_names, cell_names{"region"};
-    check_arrays(f.point_vectors, mesh.nodes.size(), "point vector", point_names, file);
-    check_arrays(f.point_scalars, mesh.nodes.size(), "point scalar", point_names, file);
-    check_arrays(f.cell_scalars, mesh.triangles.size(), "cell scalar", cell_names, file);
-
-    write_file_atomic(file, vtu_document(mesh, f, time));
+    write_vtu(file, time, mesh, f);
 
     std::string rel = "fields/" + name;
     bool replaced = false;
@@ -213,6 +211,14 @@ void VtuSeries::write(int step, double time, const Mesh& mesh, const FieldData& 
         }
     if (!replaced) entries_.push_back({step, time, std::move(rel)});
     write_pvd();
+}
+
+void write_vtu(const fs::path& file, double time, const Mesh& mesh, const FieldData& f) {
+    std::set<std::string> point_names, cell_names{"region"};
+    check_arrays(f.point_vectors, mesh.nodes.size(), "point vector", point_names, file);
+    check_arrays(f.point_scalars, mesh.nodes.size(), "point scalar", point_names, file);
+    check_arrays(f.cell_scalars, mesh.triangles.size(), "cell scalar", cell_names, file);
+    write_file_atomic(file, vtu_document(mesh, f, time));
 }
 
 void VtuSeries::finish() {

@@ -32,11 +32,25 @@ struct FieldData {
 /// Int32 cell array "region" with each triangle's physical tag, the FieldData arrays, and the
 /// time as a field-data "TimeValue". Values are ASCII with 10 significant digits ("%.9e").
 /// Files from an earlier run in the same directory are not removed, only overwritten.
+/// One VTU file (ASCII VTK XML UnstructuredGrid) written atomically; `time` goes into its
+/// TimeValue field (s). Arrays are checked for length and unique names.
+void write_vtu(const std::filesystem::path& file, double time, const Mesh& mesh, const FieldData& f);
+
 class VtuSeries {
 public:
+    /// One written step: its number, time (s) and file relative to the .pvd (with '/').
+    struct Entry {
+        int step;
+        double time;
+        std::string file;
+    };
+
     /// Creates `out_dir/fields/` if needed and writes an empty `out_dir/fields.pvd`; throws
     /// vfsim::Error when either fails.
     explicit VtuSeries(const std::filesystem::path& out_dir);
+    /// Continues a series (a restarted run): the .pvd starts with `prior`, the entries of the
+    /// earlier process, whose files are expected to be in `out_dir/fields/` already.
+    VtuSeries(const std::filesystem::path& out_dir, std::vector<Entry> prior);
 
     /// Writes `fields/step_<step, 6+ digits>.vtu`, then rewrites the .pvd. Writing a step
     /// number again replaces that file and its entry. Throws vfsim::Error on a negative step, a
@@ -47,13 +61,9 @@ public:
 
     const std::filesystem::path& pvd_path() const { return pvd_; }
     std::size_t steps_written() const { return entries_.size(); }
+    const std::vector<Entry>& entries() const { return entries_; }
 
 private:
-    struct Entry {
-        int step;
-        double time;
-        std::string file;  // relative to the .pvd, with '/'
-    };
     void write_pvd() const;
 
     std::filesystem::path out_dir_;

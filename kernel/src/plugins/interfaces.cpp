@@ -6,6 +6,7 @@
 #include <vfsim/flow.hpp>
 #include <vfsim/material.hpp>
 #include <vfsim/plugin.hpp>
+#include <vfsim/postprocessor.hpp>
 #include <vfsim/surface_law.hpp>
 #include <vfsim/viscosity.hpp>
 
@@ -18,6 +19,9 @@ Viscosity::~Viscosity() = default;
 SurfaceLaw::~SurfaceLaw() = default;
 Flow::~Flow() = default;
 Contact::~Contact() = default;
+StepView::~StepView() = default;
+Results::~Results() = default;
+Postprocessor::~Postprocessor() = default;
 
 const char* kernel_fingerprint() { return VFSIM_BUILD_FINGERPRINT; }
 

@@ -29,6 +29,12 @@ ParamList newton() {
     p.real("rel_tol", "1", "converged when ‖R‖ ≤ rel_tol ‖R₀‖").fallback(1e-10).positive();
     p.integer("max_iterations", "1", "iteration limit per solve").fallback(std::int64_t{50}).at_least(1);
     p.integer("divergence_window", "1", "fail when ‖R_k‖ > ‖R_{k−window}‖").fallback(std::int64_t{4}).at_least(1);
+    p.string("jacobian", "time steps: a fresh exact Jacobian every iteration, or reuse the last factorisation")
+        .fallback(std::string("exact"))
+        .one_of({"exact", "reuse"});
+    p.real("refresh_ratio", "1", "with jacobian = \"reuse\": refresh when an iteration reduces ‖R‖ by less")
+        .fallback(0.1)
+        .range(0.0, 1.0, /*hi_open=*/true, /*lo_open=*/true);
     return p;
 }
 
@@ -98,11 +104,24 @@ ParamList output() {
     return p;
 }
 
+ParamList failure() {
+    ParamList p;
+    p.string("policy",
+             "on a failed time step (Newton failure, a non-finite residual or J <= 0 in a cell): stop with the "
+             "results so far, or redo the step as two half steps, recursively")
+        .fallback(std::string("stop"))
+        .one_of({"stop", "cut_step"});
+    p.integer("max_cuts", "1", "with policy = \"cut_step\": how many times a step may be halved (Δt / 2^max_cuts)")
+        .fallback(std::int64_t{4})
+        .at_least(1);
+    return p;
+}
+
 const std::vector<std::string>& top_level_keys() {
     static const std::vector<std::string> keys = {"params",   "plugins", "mesh",    "time",    "newmark",
                                                   "newton",   "static",  "dirichlet", "region", "surface",
                                                   "traction", "flow",    "contact", "glottis", "model",
-                                                  "output"};
+                                                  "output",   "postprocess", "failure"};
     return keys;
 }
 

@@ -20,6 +20,7 @@ ParamList traction();    ///< [[traction]]
 ParamList glottis();     ///< [glottis]
 ParamList model();       ///< [model]
 ParamList output();      ///< [output]
+ParamList failure();     ///< [failure]
 /// Keys allowed at the top level of a deck.
 const std::vector<std::string>& top_level_keys();
 

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <vfsim/error.hpp>
@@ -18,7 +21,10 @@
 #include "io/timeseries.hpp"
 #include "io/vtu_writer.hpp"
 #include "mesh/gmsh_reader.hpp"
+#include "run/checkpoint.hpp"
+#include "run/interrupt.hpp"
 #include "run/kernel_sections.hpp"
+#include "run/step_view.hpp"
 #include "run/surface_chain.hpp"
 
 namespace vfsim {
@@ -143,6 +149,8 @@ struct Simulation::Impl {
     double dt = 0, t_end = 0;
     double gamma = 0.5, beta = 0.25;
     NewtonSettings newton;
+    bool cut_step = false;  ///< [failure] policy = "cut_step"
+    int max_cuts = 4;       ///< [failure] max_cuts
     int load_steps = 1;
     int fields_every = 0;
     std::vector<Probe> probes;
@@ -160,6 +168,8 @@ struct Simulation::Impl {
     bool has_contact = false;
     // tractions active only in one phase
     std::vector<std::pair<int, std::string>> traction_phase;
+    // postprocessors, in deck order
+    std::vector<std::shared_ptr<Postprocessor>> post;
 };
 
 Simulation::~Simulation() = default;
@@ -219,8 +229,15 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
         m.newton.rel_tol = v.real("rel_tol");
         m.newton.max_iterations = static_cast<int>(v.integer("max_iterations"));
         m.newton.divergence_window = static_cast<int>(v.integer("divergence_window"));
+        m.newton.reuse_jacobian = v.string("jacobian") == "reuse";
+        m.newton.refresh_ratio = v.real("refresh_ratio");
         v = deck_.validate(section(deck_, root, "static"), sections::statics(), "[static]");
         m.load_steps = static_cast<int>(v.integer("load_steps"));
+    }
+    {
+        ParamValues v = deck_.validate(section(deck_, root, "failure"), sections::failure(), "[failure]");
+        m.cut_step = v.string("policy") == "cut_step";
+        m.max_cuts = static_cast<int>(v.integer("max_cuts"));
     }
     const bool reference_density =
         deck_.validate(section(deck_, root, "model"), sections::model(), "[model]").string("density") == "reference";
@@ -354,6 +371,11 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
         sys.add_contact(std::move(ct));
         m.has_contact = true;
     }
+    // [[postprocess]]: measures observed at every stored level
+    auto post = tables_at(deck_, root, "postprocess");
+    for (size_t i = 0; i < post.size(); ++i)
+        m.post.push_back(make_plugin<Postprocessor>(deck_, reg, *post[i], "[[postprocess]] #" + std::to_string(i + 1)));
+
     if (m.dynamic && m.t_end < m.dt)
         throw Error(deck_.where(*root.get("time")) + ": [time] t_end = " + fmt(m.t_end) + " s is shorter than dt = " +
                     fmt(m.dt) + " s");
@@ -390,7 +412,8 @@ ContactMeasure contact_measure(const System& sys, const ContactTerm& c, const Ve
 
 class Log {
 public:
-    explicit Log(const fs::path& file) : out_(file) {}
+    /// `append`: a restarted run continues the log of the run it continues.
+    Log(const fs::path& file, bool append) : out_(file, append ? std::ios::app : std::ios::trunc) {}
     void line(const std::string& s) {
         std::cerr << s << "\n";
         out_ << s << "\n";
@@ -401,39 +424,138 @@ private:
     std::ofstream out_;
 };
 
+/// Postprocessor results into the summary and the averaged-fields file.
+class RunResults final : public Results {
+public:
+    explicit RunResults(Summary& s) : summary_(s) {}
+    void scalar(const std::string& key, double value) override { summary_.set(key, value); }
+    void cell_field(const std::string& name, const std::vector<double>& values) override {
+        fields_.emplace_back(name, values);
+    }
+    const std::vector<std::pair<std::string, std::vector<double>>>& fields() const { return fields_; }
+
+private:
+    Summary& summary_;
+    std::vector<std::pair<std::string, std::vector<double>>> fields_;
+};
+
 std::string residual_history(const NewtonRecord& r) {
     std::string s;
     for (size_t k = 0; k < r.residuals.size(); ++k) s += (k ? ", " : "") + fmt(r.residuals[k], 4);
     return s;
 }
 
+/// A word for a shell command line, quoted only when it needs to be.
+std::string shell_word(const std::string& w) {
+    const bool plain = !w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                         "0123456789_-+=.,/:@%") == std::string::npos;
+    if (plain) return w;
+    std::string q = "'";
+    for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+std::string read_whole_file(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw Error("cannot read '" + p.string() + "': " + std::strerror(errno));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (!in && !in.eof()) throw Error("cannot read '" + p.string() + "'");
+    return std::move(ss).str();
+}
+
+/// What a restart continues: the checkpoint and the timeseries text up to its level, both
+/// checked before anything in the output folder is touched.
+struct RestartInput {
+    Checkpoint ck;
+    std::string series_prefix;
+};
+
+RestartInput read_restart(const fs::path& out_dir, std::uint64_t deck_hash, std::uint64_t mesh_h) {
+    const fs::path file = out_dir / "checkpoint.bin";
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec))
+        throw Error("cannot restart: there is no checkpoint '" + file.string() +
+                    "' (a run writes one with --checkpoint-every N and when interrupted)");
+    RestartInput in;
+    in.ck = decode_checkpoint(read_whole_file(file), file);
+    const Checkpoint& ck = in.ck;
+    const bool deck_changed = ck.deck_hash != deck_hash, mesh_changed = ck.mesh_hash != mesh_h;
+    if (deck_changed || mesh_changed) {
+        std::string what = deck_changed && mesh_changed ? "the resolved deck and the mesh differ"
+                           : deck_changed ? "the resolved deck differs (a value in the deck or a --set changed)"
+                                          : "the mesh differs (the mesh file changed)";
+        throw Error("cannot restart from '" + file.string() + "': " + what +
+                    " from the run that wrote it; restart with the same deck, mesh and --set options, "
+                    "or start a new run without --restart");
+    }
+    // The rows up to the checkpoint: in timeseries.csv.partial if the run was killed, in
+    // timeseries.csv if it stopped cleanly. The hash tells which one (if either) is right.
+    const fs::path final_file = out_dir / "timeseries.csv";
+    fs::path partial = final_file;
+    partial += ".partial";
+    for (const fs::path& p : {partial, final_file}) {
+        if (!fs::is_regular_file(p, ec) || fs::file_size(p, ec) < ck.series_bytes) continue;
+        std::ifstream f(p, std::ios::binary);
+        std::string prefix(static_cast<std::size_t>(ck.series_bytes), '\0');
+        if (!f.read(prefix.data(), static_cast<std::streamsize>(prefix.size()))) continue;
+        if (text_hash(prefix) != ck.series_hash) continue;
+        in.series_prefix = std::move(prefix);
+        return in;
+    }
+    throw Error("cannot restart from '" + file.string() + "': neither '" + partial.string() + "' nor '" +
+                final_file.string() + "' starts with the " + std::to_string(ck.series_bytes) + " bytes (" +
+                std::to_string(ck.series_rows) + " rows) written up to step " + std::to_string(ck.step) +
+                "; was the output folder changed?");
+}
+
 }  // namespace
 
 int Simulation::run(const fs::path& out_dir, bool progress) {
+    RunOptions opt;
+    opt.progress = progress;
+    return run(out_dir, opt);
+}
+
+int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
     Impl& m = *impl_;
     System& sys = *system_;
     const Mesh& msh = sys.mesh();
+
+    // The identity of the input a checkpoint is valid for. The deck text is the content
+    // without the provenance comments, so the same deck reached by another path still matches.
+    const std::uint64_t deck_hash = text_hash(deck_.resolved_text(false));
+    const std::uint64_t mesh_h = mesh_hash(msh);
+    const fs::path checkpoint_file = out_dir / "checkpoint.bin";
+    std::optional<RestartInput> restart;
+    if (opt.restart) {
+        if (!m.dynamic) throw Error("cannot restart: the deck has no time stepping ([time] t_end = 0)");
+        restart = read_restart(out_dir, deck_hash, mesh_h);  // before anything in out_dir changes
+    }
+    const int checkpoint_every =
+        opt.checkpoint_every > 0 ? opt.checkpoint_every : restart ? static_cast<int>(restart->ck.checkpoint_every) : 0;
+    // A dynamic run stops cleanly on SIGINT/SIGTERM (checked between steps); a static one has
+    // nothing to resume and keeps the default behaviour.
+    std::optional<InterruptGuard> interrupts;
+    if (m.dynamic) interrupts.emplace();
+
     fs::create_directories(out_dir);
-    Log log(out_dir / "run.log");
+    Log log(out_dir / "run.log", restart.has_value());
     deck_.write_resolved(out_dir / "deck.resolved.toml");
     Summary summary;
-    summary.set("status", "running");
-
-    // Areas of the reference configuration, per region and total.
-    double total_ref = 0;
-    for (const Region& r : sys.regions()) {
-        double a = 0;
-        for (int c : r.cells) a += sys.cell_area(c);
-        summary.set(r.name + "_area_ref_m2", a);
-        total_ref += a;
+    if (restart) {
+        // The summary as it stood before the time loop (static results, glottis planes).
+        for (const auto& [key, value] : restart->ck.summary)
+            std::visit([&, &key = key](const auto& x) { summary.set(key, x); }, value);
+    } else {
+        summary.set("status", "running");
     }
-    summary.set("total_area_ref_m2", total_ref);
 
     SparseMatrix J = sys.pattern();
     KluSolver solver;
-    VtuSeries fields(out_dir);
+    VtuSeries fields = restart ? VtuSeries(out_dir, restart->ck.fields) : VtuSeries(out_dir);
     std::vector<Vec2> disp(msh.nodes.size()), vel(msh.nodes.size());
     auto write_fields = [&](int step, double t, const Vector& u, const Vector* v) {
         for (size_t n = 0; n < msh.nodes.size(); ++n) {
@@ -459,31 +581,45 @@ int Simulation::run(const fs::path& out_dir, bool progress) {
     };
     set_traction_phase(false);
 
-    // --- static equilibrium ---
+    // --- static equilibrium (a restart has it in its checkpoint: the summary, Y_mid, Y_c) ---
     Vector u;
-    StaticResult st = solve_static(sys, u, m.load_steps, J, solver, m.newton);
     int static_iterations = 0;
-    for (const auto& r : st.levels) static_iterations += r.iterations;
-    summary.set("static_load_steps", m.load_steps);
-    summary.set("static_newton_iterations", static_iterations);
-    if (!st.converged) {
-        const NewtonRecord& r = st.levels.back();
-        const std::string msg = "static solve failed at load level " + std::to_string(st.failed_level) + " of " +
-                                std::to_string(m.load_steps) + ": " + r.failure +
-                                "; residual history (N/m): " + residual_history(r);
-        log.line("vfsim: " + msg);
-        summary.set("failure", msg);
-        return finish("failed", exit_solver_failure);
+    if (!restart) {
+        // Areas of the reference configuration, per region and total.
+        double total_ref = 0;
+        for (const Region& r : sys.regions()) {
+            double a = 0;
+            for (int c : r.cells) a += sys.cell_area(c);
+            summary.set(r.name + "_area_ref_m2", a);
+            total_ref += a;
+        }
+        summary.set("total_area_ref_m2", total_ref);
+
+        NewtonSettings static_newton = m.newton;
+        static_newton.reuse_jacobian = false;  // few solves, strongly nonlinear: always exact
+        StaticResult st = solve_static(sys, u, m.load_steps, J, solver, static_newton);
+        for (const auto& r : st.levels) static_iterations += r.iterations;
+        summary.set("static_load_steps", m.load_steps);
+        summary.set("static_newton_iterations", static_iterations);
+        if (!st.converged) {
+            const NewtonRecord& r = st.levels.back();
+            const std::string msg = "static solve failed at load level " + std::to_string(st.failed_level) + " of " +
+                                    std::to_string(m.load_steps) + ": " + r.failure +
+                                    "; residual history (N/m): " + residual_history(r);
+            log.line("vfsim: " + msg);
+            summary.set("failure", msg);
+            return finish("failed", exit_solver_failure);
+        }
+        double total_sw = 0;
+        for (const Region& r : sys.regions()) {
+            double a = 0;
+            for (int c : r.cells) a += sys.cell_area(c) * sys.deformation_gradient(c, u).determinant();
+            summary.set(r.name + "_area_swollen_m2", a);
+            total_sw += a;
+        }
+        summary.set("total_area_swollen_m2", total_sw);
+        write_fields(0, 0.0, u, nullptr);
     }
-    double total_sw = 0;
-    for (const Region& r : sys.regions()) {
-        double a = 0;
-        for (int c : r.cells) a += sys.cell_area(c) * sys.deformation_gradient(c, u).determinant();
-        summary.set(r.name + "_area_swollen_m2", a);
-        total_sw += a;
-    }
-    summary.set("total_area_swollen_m2", total_sw);
-    write_fields(0, 0.0, u, nullptr);
 
     // --- glottis: symmetry plane, contact plane, flow set-up ---
     auto glottal_width = [&](const Vector& uu) {
@@ -492,26 +628,31 @@ int Simulation::run(const fs::path& out_dir, bool progress) {
         return w;
     };
     if (m.has_glottis) {
-        double y_max = -std::numeric_limits<double>::infinity();
-        for (size_t n = 0; n < msh.nodes.size(); ++n)
-            y_max = std::max(y_max, msh.nodes[n].y() + (m.y_max_swollen ? u[2 * n + 1] : 0.0));
-        m.y_mid = y_max + m.half_gap;
-        m.y_contact = m.y_mid - m.contact_offset;
-        for (ContactTerm& c : sys.contacts()) c.plane = m.y_contact;
-        summary.set("y_mid_m", m.y_mid);
-        summary.set("y_contact_m", m.y_contact);
-        summary.set("area_lower_bound_m", 2 * m.contact_offset);
-        summary.set("prephonatory_gap_m", glottal_width(u));
-        // The fluid-facing chain in streamwise order, before and after the static solve.
-        std::ostringstream sc;
-        sc.precision(12);
-        sc << "index,X_m,Y_m,x_static_m,y_static_m\n";
-        for (size_t i = 0; i < m.chain.size(); ++i) {
-            const int nd = m.chain[i];
-            sc << i << ',' << msh.nodes[nd].x() << ',' << msh.nodes[nd].y() << ',' << msh.nodes[nd].x() + u[2 * nd]
-               << ',' << msh.nodes[nd].y() + u[2 * nd + 1] << '\n';
+        if (restart) {
+            m.y_mid = restart->ck.y_mid;
+            m.y_contact = restart->ck.y_contact;
+        } else {
+            double y_max = -std::numeric_limits<double>::infinity();
+            for (size_t n = 0; n < msh.nodes.size(); ++n)
+                y_max = std::max(y_max, msh.nodes[n].y() + (m.y_max_swollen ? u[2 * n + 1] : 0.0));
+            m.y_mid = y_max + m.half_gap;
+            m.y_contact = m.y_mid - m.contact_offset;
+            summary.set("y_mid_m", m.y_mid);
+            summary.set("y_contact_m", m.y_contact);
+            summary.set("area_lower_bound_m", 2 * m.contact_offset);
+            summary.set("prephonatory_gap_m", glottal_width(u));
+            // The fluid-facing chain in streamwise order, before and after the static solve.
+            std::ostringstream sc;
+            sc.precision(12);
+            sc << "index,X_m,Y_m,x_static_m,y_static_m\n";
+            for (size_t i = 0; i < m.chain.size(); ++i) {
+                const int nd = m.chain[i];
+                sc << i << ',' << msh.nodes[nd].x() << ',' << msh.nodes[nd].y() << ','
+                   << msh.nodes[nd].x() + u[2 * nd] << ',' << msh.nodes[nd].y() + u[2 * nd + 1] << '\n';
+            }
+            write_file_atomic(out_dir / "static_surface.csv", sc.str());
         }
-        write_file_atomic(out_dir / "static_surface.csv", sc.str());
+        for (ContactTerm& c : sys.contacts()) c.plane = m.y_contact;
         if (m.flow) {
             FlowGeometry g;
             for (int n : m.chain) g.reference.push_back(msh.nodes[n]);
@@ -522,7 +663,27 @@ int Simulation::run(const fs::path& out_dir, bool progress) {
         }
     }
 
+    // --- postprocessors observe the static state and every step through one view ---
+    const int nsteps = m.dynamic ? static_cast<int>(std::llround(m.t_end / m.dt)) : 0;
+    SystemStepView view(sys, m.chain, m.has_contact ? &sys.contacts().front() : nullptr, m.y_mid, nsteps, m.dt);
+    auto finish_post = [&]() {
+        RunResults results(summary);
+        for (auto& p : m.post) p->finish(results);
+        if (results.fields().empty()) return;
+        FieldData fd;
+        for (const auto& [name, values] : results.fields()) fd.cell_scalars.emplace_back(name, &values);
+        write_vtu(out_dir / "averages.vtu", m.t_end, msh, fd);
+    };
+
     if (!m.dynamic) {
+        Vector zero = Vector::Zero(u.size());
+        view.set_level(0, 0.0, u, zero, 0.0);
+        std::vector<double> scratch;
+        for (auto& p : m.post) {
+            scratch.assign(p->columns().size(), 0.0);
+            p->observe(view, scratch.data());
+        }
+        finish_post();
         summary.set("steps", 0);
         log.line("vfsim: static solve converged (" + std::to_string(static_iterations) + " Newton iterations)");
         return finish("completed", exit_ok);
@@ -534,13 +695,53 @@ int Simulation::run(const fs::path& out_dir, bool progress) {
     if (m.flow) cols.insert(cols.end(), {"flow_rate_m2_s"});
     if (m.has_contact) cols.insert(cols.end(), {"contact_force_n_per_m", "contact_length_m"});
     for (const Probe& p : m.probes) cols.insert(cols.end(), {"u_x_" + p.name + "_m", "u_y_" + p.name + "_m"});
-    TimeseriesWriter series(out_dir / "timeseries.csv", cols);
+    const size_t kernel_columns = cols.size();
+    std::vector<size_t> post_columns;  // per postprocessor, asked once
+    for (const auto& p : m.post) {
+        const auto c = p->columns();
+        post_columns.push_back(c.size());
+        cols.insert(cols.end(), c.begin(), c.end());
+    }
+    std::optional<TimeseriesWriter> series;
+    if (restart)
+        series.emplace(out_dir / "timeseries.csv", cols, restart->series_prefix,
+                       static_cast<std::size_t>(restart->ck.series_rows));
+    else
+        series.emplace(out_dir / "timeseries.csv", cols);
     std::vector<double> row(cols.size());
 
+    // What a restart takes over as it was; everything else the loop recomputes.
+    const std::vector<std::pair<std::string, Summary::Value>> loop_summary = summary.entries();
     DynamicState s;
-    s.u = u;
-    s.v.setZero(u.size());
-    s.a.setZero(u.size());
+    NewtonCache newton_cache;
+    double flow_s = 0, post_s = 0;  // wall time of the flow updates and of recording/postprocessing
+    long total_iterations = 0;
+    long cut_steps = 0;
+    double q_level = 0;  // q at the current level (m²/s)
+    std::vector<double>* flow_pressure = m.flow ? &sys.pressures()[m.pressure_term].nodal_pressure : nullptr;
+    if (restart) {
+        Checkpoint& ck = restart->ck;
+        const auto ndof = static_cast<Eigen::Index>(2 * msh.nodes.size());
+        if (ck.u.size() != ndof || ck.v.size() != ndof || ck.a.size() != ndof ||
+            (flow_pressure && ck.nodal_pressure.size() != flow_pressure->size()) ||
+            ck.post_states.size() != m.post.size() || ck.step < 0 || ck.step > nsteps)
+            throw Error("checkpoint '" + checkpoint_file.string() + "' does not fit this model");
+        s.u = ck.u, s.v = ck.v, s.a = ck.a;
+        s.t = ck.t, s.step = static_cast<int>(ck.step);
+        if (flow_pressure) *flow_pressure = ck.nodal_pressure;
+        q_level = ck.q;
+        newton_cache = ck.newton_cache;
+        solver.restore(J, ck.klu);
+        total_iterations = static_cast<long>(ck.newton_iterations_total);
+        cut_steps = static_cast<long>(ck.cut_steps);
+        for (size_t i = 0; i < m.post.size(); ++i) m.post[i]->load_state(ck.post_states[i]);
+        log.line("vfsim: restarted from '" + checkpoint_file.string() + "' at step " + std::to_string(s.step) +
+                 " (t = " + fmt(s.t) + " s)");
+    } else {
+        s.u = u;
+        s.v.setZero(u.size());
+        s.a.setZero(u.size());
+    }
     FlowResult flow_out;
     std::vector<Vec2> x_chain(m.chain.size());
     auto record = [&](const DynamicState& ds, int iterations, double q) {
@@ -558,14 +759,48 @@ int Simulation::run(const fs::path& out_dir, bool progress) {
             row[k++] = ds.u[2 * p.node];
             row[k++] = ds.u[2 * p.node + 1];
         }
-        series.append(row.data());
+        view.set_level(ds.step, ds.t, ds.u, ds.v, q);
+        double* pp_row = row.data() + kernel_columns;
+        for (size_t i = 0; i < m.post.size(); ++i) {
+            m.post[i]->observe(view, pp_row);
+            pp_row += post_columns[i];
+        }
+        series->append(row.data());
     };
-    record(s, 0, 0.0);  // q⁰ = 0, p⁰ = 0: the first step is unloaded by the flow
+    if (!restart) record(s, 0, 0.0);  // q⁰ = 0, p⁰ = 0: the first step is unloaded by the flow
+
+    // The checkpoint of the current level. The timeseries is synced first, so a checkpoint on
+    // disk never refers to rows that are not.
+    int checkpoint_step = -1;
+    auto write_checkpoint = [&]() {
+        series->sync();
+        Checkpoint ck;
+        ck.deck_hash = deck_hash, ck.mesh_hash = mesh_h;
+        ck.checkpoint_every = checkpoint_every;
+        ck.step = s.step, ck.t = s.t;
+        ck.u = s.u, ck.v = s.v, ck.a = s.a;
+        if (flow_pressure) ck.nodal_pressure = *flow_pressure;
+        ck.q = q_level;
+        ck.newton_cache = newton_cache;
+        ck.klu = solver.snapshot();
+        ck.newton_iterations_total = total_iterations;
+        ck.cut_steps = cut_steps;
+        ck.series_bytes = series->bytes(), ck.series_rows = series->rows(), ck.series_hash = series->digest();
+        ck.fields = fields.entries();
+        ck.summary = loop_summary;
+        ck.y_mid = m.y_mid, ck.y_contact = m.y_contact;
+        for (const auto& p : m.post) ck.post_states.push_back(p->save_state());
+        write_file_atomic(checkpoint_file, encode_checkpoint(ck));
+        checkpoint_step = s.step;
+    };
+    // Summary keys of a run that stopped early, in the order a completed run has them.
+    auto stop_counters = [&]() {
+        summary.set("steps", s.step);
+        summary.set("newton_iterations_total", total_iterations);
+    };
 
     set_traction_phase(true);
     Newmark newmark(m.gamma, m.beta);
-    const int nsteps = static_cast<int>(std::llround(m.t_end / m.dt));
-    long total_iterations = 0;
     auto last_report = clock::now();
     AssemblyRequest q;
     q.load = 1.0;  // full eigenstrain and dead loads
@@ -575,23 +810,109 @@ int Simulation::run(const fs::path& out_dir, bool progress) {
         AssemblyStatus as = sys.assemble(q, R, Jp);
         return as.ok() ? std::string() : as.where;
     };
-    for (int n = 0; n < nsteps; ++n) {
-        NewtonRecord r = newmark.step(assemble, s, m.dt, J, solver, m.newton);
+
+    // One Newton solve over h. The integrator's coefficients in the Jacobian depend on h, so a
+    // reused factorisation is refreshed whenever h differs from the last solve's; after a
+    // failure the factorisation is of a rejected iterate and is refreshed too.
+    double solve_h = m.dt;
+    int step_iterations = 0;
+    auto solve = [&](double h) {
+        if (h != solve_h) {
+            newton_cache.refresh = true;
+            solve_h = h;
+        }
+        NewtonRecord r = newmark.step(assemble, s, h, J, solver, m.newton, &newton_cache);
+        step_iterations += r.iterations;
         total_iterations += r.iterations;
-        if (!r.converged) {
+        if (!r.converged) newton_cache.refresh = true;
+        return r;
+    };
+    // The failed solve that ends a step: its record, Δt and start time, and the cut depth.
+    struct Failed {
+        NewtonRecord r;
+        double h = 0, t = 0;
+        int depth = 0;
+    } failed;
+    // Cut policy: advance by h as two halves, recursively down to Δt / 2^max_cuts. The flow
+    // pressure is not touched here, so every sub-step sees the one of level n.
+    int step_depth = 0;
+    auto advance_halves = [&](auto& self, double h, int depth) -> bool {
+        step_depth = std::max(step_depth, depth);
+        for (int half = 0; half < 2; ++half) {
+            const double t_start = s.t;
+            NewtonRecord r = solve(h);
+            if (r.converged) continue;
+            if (depth >= m.max_cuts) {
+                failed = {std::move(r), h, t_start, depth};
+                return false;
+            }
+            if (!self(self, h / 2, depth + 1)) return false;
+        }
+        return true;
+    };
+
+    for (int n = s.step; n < nsteps; ++n) {
+        if (const int sig = InterruptGuard::signal_received()) {
+            if (checkpoint_step != s.step) write_checkpoint();
+            series->commit();
+            stop_counters();
+            summary.set("cut_steps", cut_steps);
+            summary.set("jacobian_factorisations", newton_cache.factorisations);
+            // The command that continues this run: the same deck and overrides (a restart
+            // checks them), the same folder.
+            std::string resume = "vfsim run " + shell_word(deck_.file().string()) + " -o " + shell_word(out_dir.string());
+            for (const std::string& o : deck_.overrides()) resume += " --set " + shell_word(o);
+            resume += " --restart";
+            const std::string msg = "interrupted at step " + std::to_string(s.step) + " (t = " + fmt(s.t) +
+                                    " s); resume with: " + resume;
+            summary.set("interrupted_by", signal_name(sig));
+            summary.set("interruption", msg);
+            log.line("vfsim: " + msg);
+            return finish("interrupted", exit_interrupted);
+        }
+        step_iterations = 0;
+        step_depth = 0;
+        NewtonRecord r = solve(m.dt);
+        bool ok = r.converged;
+        if (!ok) failed = {r, m.dt, s.t, 0};  // copied: r's failure is logged if a cut rescues the step
+        if (!ok && m.cut_step) {
+            const DynamicState level_n = s;
+            ok = advance_halves(advance_halves, m.dt / 2, 1);
+            if (ok) {
+                // The stored level is t_{n+1} of the nominal grid, bit for bit as without a cut.
+                s.t = level_n.t + m.dt;
+                s.step = level_n.step + 1;
+                ++cut_steps;
+                newton_cache.refresh = true, solve_h = m.dt;  // next step: nominal Δt, fresh Jacobian
+                log.line("vfsim: step " + std::to_string(n + 1) + " (t = " + fmt((n + 1) * m.dt) +
+                         " s) was cut to depth " + std::to_string(step_depth) + " (smallest sub-step " +
+                         fmt(m.dt / std::ldexp(1.0, step_depth)) + " s) after: " + r.failure);
+            } else {
+                s = level_n;
+            }
+        }
+        if (!ok) {
+            std::string why = failed.r.failure;
+            if (m.cut_step)
+                why += " (after " + std::to_string(failed.depth) + (failed.depth == 1 ? " step cut" : " step cuts") +
+                       ", in the sub-step of " + fmt(failed.h) + " s from t = " + fmt(failed.t) + " s)";
             const std::string msg = "Newton failed in step " + std::to_string(n + 1) + " (t = " + fmt((n + 1) * m.dt) +
-                                    " s): " + r.failure + "; residual history (N/m): " + residual_history(r) +
+                                    " s): " + why + "; residual history (N/m): " + residual_history(failed.r) +
                                     ". Results up to t = " + fmt(s.t) + " s are written.";
             log.line("vfsim: " + msg);
-            summary.set("steps", s.step);
-            summary.set("newton_iterations_total", total_iterations);
+            stop_counters();
             summary.set("newton_failures", 1);
+            summary.set("cut_steps", cut_steps);
             summary.set("failure", msg);
-            series.commit();
+            // No checkpoint here: the solver state has moved on through the rejected attempts,
+            // so one of level n would not continue as this run did. The last periodic one does
+            // (a restart from it meets the same failure).
+            series->commit();
             write_fields(s.step, s.t, s.u, &s.v);
             return finish("failed", exit_solver_failure);
         }
         double qn = 0;
+        const auto t_flow = clock::now();
         if (m.flow) {
             for (size_t i = 0; i < m.chain.size(); ++i) {
                 const int nd = m.chain[i];
@@ -603,24 +924,30 @@ int Simulation::run(const fs::path& out_dir, bool progress) {
                                         " (t = " + fmt(s.t) + " s): " + to_string(fs_);
                 log.line("vfsim: " + msg);
                 summary.set("failure", msg);
-                series.commit();
+                series->commit();
                 return finish("failed", exit_solver_failure);
             }
-            auto& p = sys.pressures()[m.pressure_term].nodal_pressure;
+            auto& p = *flow_pressure;
             for (size_t i = 0; i < m.chain.size(); ++i) p[m.chain[i]] = flow_out.p[i];
             qn = flow_out.q;
         }
-        record(s, r.iterations, qn);
+        q_level = qn;
+        flow_s += std::chrono::duration<double>(clock::now() - t_flow).count();
+        const auto t_post = clock::now();
+        record(s, step_iterations, qn);
+        post_s += std::chrono::duration<double>(clock::now() - t_post).count();
         if (m.fields_every > 0 && s.step % m.fields_every == 0) write_fields(s.step, s.t, s.u, &s.v);
-        if (progress && std::chrono::duration<double>(clock::now() - last_report).count() > 2.0) {
+        if (checkpoint_every > 0 && s.step % checkpoint_every == 0) write_checkpoint();
+        if (opt.progress && std::chrono::duration<double>(clock::now() - last_report).count() > 2.0) {
             last_report = clock::now();
             const double el = std::chrono::duration<double>(last_report - t0).count();
-            const double eta = el / (n + 1) * (nsteps - n - 1);
+            const int done = n + 1 - (restart ? static_cast<int>(restart->ck.step) : 0);
+            const double eta = el / done * (nsteps - n - 1);
             std::fprintf(stderr, "vfsim: step %d/%d  t = %.5g s  %.0f%%  elapsed %.1f s  ETA %.1f s\n", n + 1, nsteps,
                          s.t, 100.0 * (n + 1) / nsteps, el, eta);
         }
     }
-    series.commit();
+    series->commit();
     if (m.fields_every == 0 || s.step % m.fields_every != 0) write_fields(s.step, s.t, s.u, &s.v);
     summary.set("steps", s.step);
     summary.set("dt_s", m.dt);
@@ -628,8 +955,21 @@ int Simulation::run(const fs::path& out_dir, bool progress) {
     summary.set("newton_iterations_total", total_iterations);
     summary.set("newton_iterations_per_step_mean", nsteps ? static_cast<double>(total_iterations) / nsteps : 0.0);
     summary.set("newton_failures", 0);
+    summary.set("cut_steps", cut_steps);
+    summary.set("jacobian_factorisations", newton_cache.factorisations);
+    finish_post();
+    // Where the time went (bench/run_bench.py reads it); kept out of summary.json because
+    // timings differ between otherwise identical runs.
+    Summary timing;
+    timing.set("wall_time_s", std::chrono::duration<double>(clock::now() - t0).count());
+    timing.set("assembly_s", newton_cache.assembly_s);
+    timing.set("factorisation_s", newton_cache.factor_s);
+    timing.set("solve_s", newton_cache.solve_s);
+    timing.set("flow_s", flow_s);
+    timing.set("output_s", post_s);
+    timing.write(out_dir / "timing.json");
     log.line("vfsim: completed " + std::to_string(s.step) + " steps, " + std::to_string(total_iterations) +
-             " Newton iterations");
+             " Newton iterations" + (cut_steps ? ", " + std::to_string(cut_steps) + " cut steps" : std::string()));
     return finish("completed", exit_ok);
 }
 

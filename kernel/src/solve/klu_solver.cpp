@@ -2,6 +2,9 @@
 
 #include <klu.h>
 
+#include <algorithm>
+#include <string>
+
 #include <vfsim/error.hpp>
 
 namespace vfsim {
@@ -44,13 +47,55 @@ bool KluSolver::factor(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& 
         if (klu_refactor(Ap, Ai, Ax, m.symbolic, m.numeric, &m.common) && klu_rcond(m.symbolic, m.numeric, &m.common) &&
             m.common.rcond > 1e-12) {
             ++refactor_;
+            last_values_.assign(Ax, Ax + nnz);
             return true;
         }
         klu_free_numeric(&m.numeric, &m.common);
     }
     m.numeric = klu_factor(Ap, Ai, Ax, m.symbolic, &m.common);
     ++full_;
+    last_values_.clear();
+    if (m.numeric)
+        pivot_values_.assign(Ax, Ax + nnz);
+    else
+        pivot_values_.clear();  // no numeric factorisation: the next factor() is a full one
     return m.numeric != nullptr && m.common.status == KLU_OK;
+}
+
+KluSnapshot KluSolver::snapshot() const {
+    KluSnapshot s;
+    if (impl_->numeric) {
+        s.pivot_values = pivot_values_;
+        s.last_values = last_values_;
+    }
+    s.full = full_, s.refactor = refactor_;
+    return s;
+}
+
+void KluSolver::restore(Eigen::SparseMatrix<double, Eigen::ColMajor, int>& A, const KluSnapshot& s) {
+    const auto nnz = static_cast<std::size_t>(A.nonZeros());
+    if ((!s.pivot_values.empty() && s.pivot_values.size() != nnz) ||
+        (!s.last_values.empty() && s.last_values.size() != nnz) || (s.pivot_values.empty() && !s.last_values.empty()))
+        throw Error("the saved linear-solver state does not fit the Jacobian pattern (" + std::to_string(nnz) +
+                    " nonzeros)");
+    release();
+    impl_->symbolic = nullptr, impl_->numeric = nullptr;
+    pivot_values_.clear(), last_values_.clear();
+    if (!s.pivot_values.empty()) {
+        // The same calls as the original process made: a full factorisation that sets the
+        // pivots, then (if it had one) the refactorisation with them.
+        std::copy(s.pivot_values.begin(), s.pivot_values.end(), A.valuePtr());
+        if (!factor(A)) throw Error("KLU could not refactorise the saved pivot matrix");
+        if (!s.last_values.empty()) {
+            std::copy(s.last_values.begin(), s.last_values.end(), A.valuePtr());
+            Impl& m = *impl_;
+            if (!klu_refactor(const_cast<int*>(A.outerIndexPtr()), const_cast<int*>(A.innerIndexPtr()),
+                              A.valuePtr(), m.symbolic, m.numeric, &m.common))
+                throw Error("KLU could not refactorise the saved Jacobian");
+            last_values_ = s.last_values;
+        }
+    }
+    full_ = s.full, refactor_ = s.refactor;
 }
 
 void KluSolver::solve(Eigen::VectorXd& b) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <Eigen/SparseCore>
 
 #include "solve/klu_solver.hpp"
@@ -20,6 +21,22 @@ struct NewtonSettings {
     double rel_tol = 1e-10;
     int max_iterations = 50;
     int divergence_window = 4;
+    /// Keep the last factorised Jacobian across iterations and solves (modified Newton) and
+    /// refresh it only when an iteration reduces the residual by less than `refresh_ratio`.
+    /// The convergence test is the same, so the converged answer is too.
+    bool reuse_jacobian = false;
+    double refresh_ratio = 0.1;
+};
+
+/// State kept between solves when the Jacobian is reused: whether the solver holds a valid
+/// factorisation and whether the next iteration must refresh it.
+struct NewtonCache {
+    bool factorised = false;
+    bool refresh = true;
+    long factorisations = 0;  ///< Jacobian assemblies + factorisations so far
+    // Wall-clock seconds spent so far, for the benchmark's breakdown.
+    double assembly_s = 0, factor_s = 0, solve_s = 0;
+    Eigen::VectorXd residual, previous;  ///< workspace, kept to avoid allocating per solve
 };
 
 struct NewtonRecord {
@@ -35,8 +52,9 @@ using NewtonAssemble = std::function<std::string(const Eigen::VectorXd& x, Eigen
                                                  Eigen::SparseMatrix<double, Eigen::ColMajor, int>* J)>;
 
 /// Solve in place from the initial guess x. J must already have the problem's pattern.
+/// With s.reuse_jacobian, `cache` (required then) carries the factorisation state across calls.
 NewtonRecord newton_solve(const NewtonAssemble& assemble, Eigen::VectorXd& x,
                           Eigen::SparseMatrix<double, Eigen::ColMajor, int>& J, KluSolver& solver,
-                          const NewtonSettings& s);
+                          const NewtonSettings& s, NewtonCache* cache = nullptr);
 
 }  // namespace vfsim

@@ -1,0 +1,92 @@
+#pragma once
+/// @file postprocessor.hpp
+/// A measure computed on the fly from the stored time levels of a run.
+///
+/// The kernel calls observe() for the static state (step 0, t = 0) and after every time step
+/// with a read-only StepView; the postprocessor may add columns to timeseries.csv and, in
+/// finish(), scalars to summary.json and per-cell fields to averages.vtu. Stresses and rates
+/// come from the region's own law objects through the view, so no postprocessor re-implements
+/// a constitutive law. Keys and column names carry their SI unit (`f0_hz`, `spl_db`, …).
+#include <array>
+#include <string>
+#include <vector>
+
+#include <vfsim/types.hpp>
+
+namespace vfsim {
+
+/// A facet of the contact surface at one time level.
+struct ContactFacet {
+    int a = -1, b = -1;       ///< node indices (streamwise a → b not guaranteed)
+    int cell = -1;            ///< the triangle the facet bounds
+    double length = 0;        ///< reference length (m)
+    double pressure_a = 0;    ///< contact pressure at node a (Pa), from the contact law
+    double pressure_b = 0;    ///< contact pressure at node b (Pa)
+};
+
+/// Read-only view of one stored time level.
+class StepView {
+public:
+    virtual ~StepView();
+    virtual int step() const = 0;         ///< 0 = the static state at t = 0
+    virtual int total_steps() const = 0;  ///< steps of the whole run: N_t = total_steps() + 1 samples
+    virtual double time() const = 0;      ///< s
+    virtual double dt() const = 0;        ///< s
+
+    virtual int num_nodes() const = 0;
+    virtual int num_cells() const = 0;
+    virtual Vec2 reference_position(int node) const = 0;  ///< m
+    virtual Vec2 displacement(int node) const = 0;        ///< m
+    virtual Vec2 velocity(int node) const = 0;            ///< m/s
+    virtual std::array<int, 3> cell_nodes(int cell) const = 0;
+    virtual double cell_area(int cell) const = 0;               ///< reference area (m², per unit depth)
+    virtual const std::string& cell_region(int cell) const = 0;  ///< name of the cell's region
+
+    virtual Mat3 deformation_gradient(int cell) const = 0;  ///< F (1), plane strain 3×3
+    virtual Mat3 elastic_cauchy_stress(int cell) const = 0; ///< σ_el = J⁻¹ F S Fᵀ (Pa), 3×3 incl. σ_zz
+    virtual Mat3 viscous_stress(int cell) const = 0;        ///< σ_v (Pa); zero without viscosity
+    virtual Mat3 strain_rate(int cell) const = 0;           ///< ε̇ = sym ∇u̇ (1/s)
+    virtual double density(int cell) const = 0;             ///< ρ in the inertia (kg/m³)
+
+    virtual bool has_glottis() const = 0;     ///< a flow or a contact is present
+    virtual double glottal_width() const = 0; ///< unclamped min over the chain of 2(Y_mid − y) (m)
+    virtual double flow_rate() const = 0;     ///< q at this level (m²/s); 0 at step 0
+    virtual int num_contact_facets() const = 0;
+    virtual ContactFacet contact_facet(int i) const = 0;
+};
+
+/// Where a postprocessor puts its results at the end of a run.
+class Results {
+public:
+    virtual ~Results();
+    /// A scalar for summary.json; the key carries the unit (e.g. "f0_hz"). NaN = undefined.
+    virtual void scalar(const std::string& key, double value) = 0;
+    /// A per-cell field (one value per cell) for averages.vtu; the name carries the unit.
+    virtual void cell_field(const std::string& name, const std::vector<double>& values) = 0;
+};
+
+class Postprocessor {
+public:
+    virtual ~Postprocessor();
+    /// Columns added to timeseries.csv (names with units); default none.
+    virtual std::vector<std::string> columns() const { return {}; }
+    /// Called for step 0 and after every step; `row` holds columns().size() values to fill.
+    virtual void observe(const StepView& s, double* row) = 0;
+    /// End of a completed run.
+    virtual void finish(Results& r) = 0;
+
+    /// Checkpoint support (`vfsim run --checkpoint-every N`, `--restart`). A restarted run
+    /// does not replay the steps before the checkpoint, so whatever observe() accumulated
+    /// (sums, extrema, peak lists, running averages …) must travel in the checkpoint:
+    /// save_state() returns it as opaque bytes (any encoding; the kernel stores them with
+    /// their length), and load_state() gets exactly those bytes back in a new process, on a
+    /// freshly created object with the same parameters, before the next observe().
+    ///
+    /// A postprocessor that keeps anything between observe() calls MUST implement both, and
+    /// for a restart to be bitwise identical to an uninterrupted run it must store doubles
+    /// exactly (their bytes, or 17 significant digits). The defaults suit a stateless one.
+    virtual std::string save_state() const { return {}; }
+    virtual void load_state(const std::string& state) { (void)state; }
+};
+
+}  // namespace vfsim

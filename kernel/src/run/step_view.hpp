@@ -1,0 +1,57 @@
+#pragma once
+// The kernel's StepView: one time level of a run, evaluated through the System's own law
+// objects (so stresses in postprocessing are exactly those of the solve).
+#include <vector>
+
+#include <vfsim/postprocessor.hpp>
+
+#include "fem/system.hpp"
+
+namespace vfsim {
+
+class SystemStepView final : public StepView {
+public:
+    /// `chain`: ordered glottal surface nodes (empty without a glottis); `contact`: may be null.
+    SystemStepView(const System& sys, const std::vector<int>& chain, const ContactTerm* contact, double y_mid,
+                   int total_steps, double dt);
+    /// Point the view at a level (the vectors must outlive the observe() calls).
+    void set_level(int step, double t, const Vector& u, const Vector& v, double q);
+
+    int step() const override { return step_; }
+    int total_steps() const override { return total_; }
+    double time() const override { return t_; }
+    double dt() const override { return dt_; }
+    int num_nodes() const override { return static_cast<int>(sys_.mesh().nodes.size()); }
+    int num_cells() const override { return static_cast<int>(sys_.mesh().triangles.size()); }
+    Vec2 reference_position(int n) const override { return sys_.mesh().nodes[n]; }
+    Vec2 displacement(int n) const override { return Vec2((*u_)[2 * n], (*u_)[2 * n + 1]); }
+    Vec2 velocity(int n) const override { return Vec2((*v_)[2 * n], (*v_)[2 * n + 1]); }
+    std::array<int, 3> cell_nodes(int c) const override { return sys_.mesh().triangles[c]; }
+    double cell_area(int c) const override { return sys_.cell_area(c); }
+    const std::string& cell_region(int c) const override;
+    Mat3 deformation_gradient(int c) const override { return sys_.deformation_gradient(c, *u_); }
+    Mat3 elastic_cauchy_stress(int c) const override;
+    Mat3 viscous_stress(int c) const override;
+    Mat3 strain_rate(int c) const override { return sys_.strain_rate(c, *v_); }
+    double density(int c) const override;
+    bool has_glottis() const override { return !chain_.empty(); }
+    double glottal_width() const override;
+    double flow_rate() const override { return q_; }
+    int num_contact_facets() const override;
+    ContactFacet contact_facet(int i) const override;
+
+private:
+    double contact_pressure(int node) const;
+    const System& sys_;
+    const std::vector<int>& chain_;
+    const ContactTerm* contact_;
+    double y_mid_;
+    int total_;
+    double dt_;
+    int step_ = 0;
+    double t_ = 0, q_ = 0;
+    const Vector* u_ = nullptr;
+    const Vector* v_ = nullptr;
+};
+
+}  // namespace vfsim
