@@ -1,0 +1,2 @@
+vfsim_add_plugin(vfsim_glottal_width SOURCES plugin.cpp glottal_width.cpp)
+vfsim_add_test(test_glottal_width SOURCES test_glottal_width.cpp glottal_width.cpp)

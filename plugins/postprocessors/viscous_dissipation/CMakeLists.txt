@@ -1,0 +1,2 @@
+vfsim_add_plugin(vfsim_viscous_dissipation SOURCES plugin.cpp viscous_dissipation.cpp)
+vfsim_add_test(test_viscous_dissipation SOURCES test_viscous_dissipation.cpp viscous_dissipation.cpp)

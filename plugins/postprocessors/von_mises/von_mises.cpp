@@ -1,0 +1,67 @@
+// von Mises stress of the total Cauchy stress, physics-spec §7.5 (written out in von_mises.hpp):
+//   σ = σ_el + σ_v (3×3), σ_vm = sqrt(3/2 σ_dev:σ_dev) (Pa);
+//   vm_<region>_mean_pa = arithmetic mean over W_A of the area-weighted region average;
+//   von_mises_mean_pa   = per-cell arithmetic mean over W_A.
+#include "von_mises.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <vfsim/error.hpp>
+
+namespace vfsim::post {
+
+double von_mises(const Mat3& sigma) {
+    const Mat3 dev = sigma - (sigma.trace() / 3.0) * Mat3::Identity();
+    return std::sqrt(1.5 * (dev.array() * dev.array()).sum());
+}
+
+VonMises::VonMises(std::string region) : region_(std::move(region)) {
+    if (region_.empty()) throw Error("von_mises: 'region' must name a region of the mesh");
+}
+
+void VonMises::observe(const StepView& s, double*) {
+    if (s.step() == 0) {
+        cells_ = find_region(s, region_, "von_mises");
+        vm_.assign(static_cast<size_t>(s.num_cells()), 0.0);
+        cell_sum_.assign(static_cast<size_t>(s.num_cells()), 0.0);
+        region_sum_ = 0;
+        samples_ = 0;
+    }
+    if (!in_window(s)) return;
+    for (int c = 0; c < s.num_cells(); ++c) {
+        vm_[c] = von_mises(s.elastic_cauchy_stress(c) + s.viscous_stress(c));
+        cell_sum_[c] += vm_[c];
+    }
+    region_sum_ += cells_.average(vm_);
+    ++samples_;
+}
+
+void VonMises::finish(Results& r) {
+    const double n = samples_ > 0 ? static_cast<double>(samples_) : std::numeric_limits<double>::quiet_NaN();
+    r.scalar("vm_" + region_ + "_mean_pa", region_sum_ / n);
+    std::vector<double> mean(cell_sum_.size());
+    for (size_t c = 0; c < mean.size(); ++c) mean[c] = cell_sum_[c] / n;
+    r.cell_field("von_mises_mean_pa", mean);
+}
+
+std::string VonMises::save_state() const {
+    StateWriter w("von_mises/1");
+    cells_.save(w);
+    w.vec(cell_sum_);
+    w.pod(region_sum_);
+    w.pod(samples_);
+    return w.bytes();
+}
+
+void VonMises::load_state(const std::string& state) {
+    StateReader r(state, "von_mises/1", "von_mises");
+    cells_.load(r);
+    cell_sum_ = r.vec<double>();
+    region_sum_ = r.pod<double>();
+    samples_ = r.pod<long>();
+    r.done();
+    vm_.assign(cell_sum_.size(), 0.0);
+}
+
+}  // namespace vfsim::post

@@ -1,0 +1,50 @@
+#pragma once
+/// @file von_mises.hpp
+/// von Mises stress of the total Cauchy stress, physics-spec §3.3 and §7.5.
+///
+/// Per cell c and sample n (Pa):
+///
+///     σ      = σ_el + σ_v                      (3×3, includes σ_zz and the viscous stress)
+///     σ_dev  = σ − (tr σ / 3) I₃
+///     σ_vm   = sqrt(3/2 σ_dev : σ_dev)
+///
+/// over the window W_A = {n ≥ ⌊N_t/2⌋} (window.hpp):
+///
+///     vm_<region>_mean_pa  = mean_{n∈W_A} [ Σ_{c∈region} A_c σ_vm(c, t_n) / Σ_{c∈region} A_c ]
+///     von_mises_mean_pa(c) = mean_{n∈W_A} σ_vm(c, t_n)      (cell field, whole mesh)
+///
+/// A_c is the reference cell area; both are arithmetic means over the window's samples (the
+/// scalar equals the area average of the cell field). Memory: one running sum per cell.
+#include <string>
+#include <vector>
+
+#include <vfsim/postprocessor.hpp>
+
+#include "../common/window.hpp"
+
+namespace vfsim::post {
+
+/// sqrt(3/2 σ_dev : σ_dev) of a 3×3 stress σ (Pa).
+double von_mises(const Mat3& sigma);
+
+class VonMises final : public Postprocessor {
+public:
+    /// `region`: the cells of the area-averaged scalar (e.g. "cover").
+    explicit VonMises(std::string region);
+    void observe(const StepView& s, double* row) override;
+    /// Scalar vm_<region>_mean_pa, cell field von_mises_mean_pa.
+    void finish(Results& r) override;
+    /// Checkpoint state: every member observe() accumulates, doubles bit for bit (state.hpp).
+    std::string save_state() const override;
+    void load_state(const std::string& state) override;
+
+private:
+    std::string region_;
+    RegionCells cells_;
+    std::vector<double> vm_;        ///< σ_vm of the current sample, per cell (Pa)
+    std::vector<double> cell_sum_;  ///< Σ_{n∈W_A} σ_vm(c, t_n), per cell (Pa)
+    double region_sum_ = 0;         ///< Σ_{n∈W_A} region average (Pa)
+    long samples_ = 0;              ///< #W_A observed
+};
+
+}  // namespace vfsim::post

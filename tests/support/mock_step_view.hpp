@@ -1,0 +1,145 @@
+#pragma once
+// A StepView that tests fill with synthetic per-step data, a Results that collects what a
+// postprocessor reports, and a driver that plays a whole run (step 0 = the static state, then
+// steps 1 … N) through a postprocessor, as kernel/src/run/simulation.cpp does.
+//
+// Units as in vfsim/postprocessor.hpp: SI (m, s, Pa, kg/m³); 2D quantities per unit depth.
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <vfsim/postprocessor.hpp>
+
+namespace vfsim::testing {
+
+/// One cell of the mock: every quantity a StepView reports per cell, set directly.
+struct MockCell {
+    std::array<int, 3> nodes{0, 0, 0};
+    double area = 0;                    ///< reference area A_c (m²)
+    std::string region = "cover";
+    Mat3 F = Mat3::Identity();          ///< deformation gradient (1)
+    Mat3 sigma_el = Mat3::Zero();       ///< elastic Cauchy stress (Pa)
+    Mat3 sigma_v = Mat3::Zero();        ///< viscous stress (Pa)
+    Mat3 rate = Mat3::Zero();           ///< strain rate ε̇ (1/s)
+    double density = 1000;              ///< ρ (kg/m³)
+};
+
+/// Public data in, StepView out. Tests change the members between observe() calls.
+class MockStepView final : public StepView {
+public:
+    int step_ = 0;
+    int total_ = 0;       ///< total_steps(): N_t = total_ + 1 samples
+    double t_ = 0;        ///< s
+    double dt_ = 1e-3;    ///< s
+    std::vector<Vec2> ref, disp, vel;  ///< per node (m, m, m/s)
+    std::vector<MockCell> cells;
+    bool glottis = true;
+    double width = 0;     ///< glottal width (m)
+    double q = 0;         ///< flow rate (m²/s)
+    std::vector<ContactFacet> facets;
+
+    int step() const override { return step_; }
+    int total_steps() const override { return total_; }
+    double time() const override { return t_; }
+    double dt() const override { return dt_; }
+    int num_nodes() const override { return static_cast<int>(ref.size()); }
+    int num_cells() const override { return static_cast<int>(cells.size()); }
+    Vec2 reference_position(int n) const override { return ref.at(n); }
+    Vec2 displacement(int n) const override { return disp.empty() ? Vec2::Zero().eval() : disp.at(n); }
+    Vec2 velocity(int n) const override { return vel.empty() ? Vec2::Zero().eval() : vel.at(n); }
+    std::array<int, 3> cell_nodes(int c) const override { return cells.at(c).nodes; }
+    double cell_area(int c) const override { return cells.at(c).area; }
+    const std::string& cell_region(int c) const override { return cells.at(c).region; }
+    Mat3 deformation_gradient(int c) const override { return cells.at(c).F; }
+    Mat3 elastic_cauchy_stress(int c) const override { return cells.at(c).sigma_el; }
+    Mat3 viscous_stress(int c) const override { return cells.at(c).sigma_v; }
+    Mat3 strain_rate(int c) const override { return cells.at(c).rate; }
+    double density(int c) const override { return cells.at(c).density; }
+    bool has_glottis() const override { return glottis; }
+    double glottal_width() const override { return glottis ? width : NAN; }
+    double flow_rate() const override { return q; }
+    int num_contact_facets() const override { return static_cast<int>(facets.size()); }
+    ContactFacet contact_facet(int i) const override { return facets.at(i); }
+};
+
+/// Collects scalars and cell fields; a repeated key is a test failure (thrown).
+class MockResults final : public Results {
+public:
+    std::map<std::string, double> scalars;
+    std::map<std::string, std::vector<double>> fields;
+
+    void scalar(const std::string& key, double value) override {
+        if (!scalars.emplace(key, value).second) throw std::logic_error("scalar '" + key + "' reported twice");
+    }
+    void cell_field(const std::string& name, const std::vector<double>& values) override {
+        if (!fields.emplace(name, values).second) throw std::logic_error("field '" + name + "' reported twice");
+    }
+    double at(const std::string& key) const {
+        auto it = scalars.find(key);
+        if (it == scalars.end()) throw std::logic_error("no scalar '" + key + "'");
+        return it->second;
+    }
+};
+
+/// Plays steps n = 0 … total_steps: sets step, time t_n = n·dt, calls fill(view, n) to set
+/// the level's data, then observe(). Ends with finish() into the returned results.
+inline MockResults play(Postprocessor& p, MockStepView& v, int total_steps, double dt,
+                        const std::function<void(MockStepView&, int)>& fill) {
+    v.total_ = total_steps;
+    v.dt_ = dt;
+    std::vector<double> row(p.columns().size());
+    for (int n = 0; n <= total_steps; ++n) {
+        v.step_ = n;
+        v.t_ = n * dt;
+        fill(v, n);
+        p.observe(v, row.data());
+    }
+    MockResults r;
+    p.finish(r);
+    return r;
+}
+
+/// Like play(), across a checkpoint: `first` observes steps 0 … restart_after, then a fresh
+/// object from make() gets first's save_state() through load_state() and observes the rest
+/// (steps restart_after+1 … total_steps), as `vfsim run --restart` does; it finishes.
+template <class Make>
+MockResults play_with_restart(const Make& make, MockStepView& v, int total_steps, double dt,
+                              const std::function<void(MockStepView&, int)>& fill, int restart_after) {
+    v.total_ = total_steps;
+    v.dt_ = dt;
+    auto first = make();
+    auto second = make();
+    std::vector<double> row(first->columns().size());
+    for (int n = 0; n <= total_steps; ++n) {
+        if (n == restart_after + 1) second->load_state(first->save_state());
+        Postprocessor& p = n <= restart_after ? *first : *second;
+        v.step_ = n;
+        v.t_ = n * dt;
+        fill(v, n);
+        p.observe(v, row.data());
+    }
+    MockResults r;
+    (restart_after < total_steps ? *second : *first).finish(r);
+    return r;
+}
+
+/// Bitwise equality of two result sets (NaN equals NaN), for restart tests.
+inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+inline bool identical(const MockResults& a, const MockResults& b) {
+    if (a.scalars.size() != b.scalars.size() || a.fields.size() != b.fields.size()) return false;
+    for (const auto& [k, v] : a.scalars)
+        if (!b.scalars.count(k) || !same_bits(v, b.scalars.at(k))) return false;
+    for (const auto& [k, v] : a.fields) {
+        if (!b.fields.count(k) || b.fields.at(k).size() != v.size()) return false;
+        for (size_t i = 0; i < v.size(); ++i)
+            if (!same_bits(v[i], b.fields.at(k)[i])) return false;
+    }
+    return true;
+}
+
+}  // namespace vfsim::testing
