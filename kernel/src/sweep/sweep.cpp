@@ -1,0 +1,577 @@
+// `vfsim sweep`: check every case, run the rest as child processes, write the study table.
+//
+// The children are `vfsim run` processes of this same executable (/proc/self/exe), so a case
+// runs exactly as `vfsim run` would run it by hand, a crash takes down one case only, and the
+// cores are shared by processes rather than by threads inside one solver.
+//
+// Signals: SIGINT, SIGTERM and SIGCHLD are blocked while cases run and are taken with
+// sigtimedwait() in the one loop that also starts and reaps the children, so no signal can
+// slip in between "is anything left to do" and "wait" (the classic race of a flag set by a
+// handler). Children get the original mask back before exec, and die with the sweep
+// (PR_SET_PDEATHSIG) if it is killed outright.
+#include "sweep/sweep.hpp"
+
+#include <fcntl.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include <vfsim/error.hpp>
+
+#include "input/deck.hpp"
+#include "io/atomic_file.hpp"
+#include "plugins/loader.hpp"
+#include "run/simulation.hpp"
+#include "sweep/study.hpp"
+#include "sweep/table.hpp"
+
+namespace vfsim::sweep {
+
+namespace fs = std::filesystem;
+using clock = std::chrono::steady_clock;
+
+const char* const usage =
+    "usage: vfsim sweep STUDY.toml [-o DIR] [-j N] [--check]\n"
+    "\n"
+    "Run every case of a parameter study, at most N at once (default: the number of cores), each\n"
+    "as `vfsim run` into DIR/cases/<case> (default DIR: results/<study name>), then write the\n"
+    "table of all summaries to DIR/study.csv and DIR/study.json. Every case's deck is checked\n"
+    "before anything runs. Cases already completed with the same overrides are skipped, so an\n"
+    "interrupted sweep (Ctrl-C) is finished by running the same command again.\n"
+    "\n"
+    "  -o DIR     output folder\n"
+    "  -j N       number of cases run at once\n"
+    "  --check    check every case's deck and list the cases with their overrides; run nothing\n"
+    "\n"
+    "Study file: see README.md, \"Parameter studies\". Exit status: 0 all cases completed,\n"
+    "1 bad study file (or, with --check, an invalid case), 2 usage error, 3 a case failed,\n"
+    "128 + signal number when interrupted.\n";
+
+namespace {
+
+struct Options {
+    fs::path study, out;
+    unsigned jobs = 0;
+    bool help = false;
+    bool check = false;  ///< only check every case's deck and list the cases
+};
+
+unsigned core_count() {
+    cpu_set_t set;
+    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return static_cast<unsigned>(CPU_COUNT(&set));
+    const unsigned n = std::thread::hardware_concurrency();
+    return n > 0 ? n : 1;
+}
+
+Options parse_args(int argc, char** argv) {
+    Options o;
+    auto jobs = [](const std::string& s) {
+        std::size_t used = 0;
+        long n = 0;
+        try {
+            n = std::stol(s, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != s.size() || n < 1 || n > 4096)
+            throw std::invalid_argument("-j needs a number of parallel cases (1 or more), not '" + s + "'");
+        return static_cast<unsigned>(n);
+    };
+    for (int i = 0; i < argc; ++i) {
+        const std::string s = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw std::invalid_argument("option " + s + " needs a value");
+            return argv[++i];
+        };
+        if (s == "-h" || s == "--help")
+            o.help = true;
+        else if (s == "--check")
+            o.check = true;
+        else if (s == "-o" || s == "--output")
+            o.out = value();
+        else if (s == "-j" || s == "--jobs")
+            o.jobs = jobs(value());
+        else if (s.rfind("--jobs=", 0) == 0)
+            o.jobs = jobs(s.substr(7));
+        else if (s.rfind("-j", 0) == 0)
+            o.jobs = jobs(s.substr(2));
+        else if (!s.empty() && s[0] == '-')
+            throw std::invalid_argument("unknown option " + s + " for sweep");
+        else if (o.study.empty())
+            o.study = s;
+        else
+            throw std::invalid_argument("unexpected argument " + s + " (sweep takes one study file)");
+    }
+    if (o.help) return o;
+    if (o.study.empty()) throw std::invalid_argument("sweep needs a study file");
+    if (o.out.empty()) o.out = fs::path("results") / o.study.stem();
+    if (o.jobs == 0) o.jobs = core_count();
+    return o;
+}
+
+// ------------------------------------------------------------------------------------------
+// One case's folder: case.toml, summary.json
+
+enum class State { pending, running, completed, failed, interrupted };
+
+const char* state_name(State s) {
+    switch (s) {
+        case State::pending: return "pending";
+        case State::running: return "running";
+        case State::completed: return "completed";
+        case State::failed: return "failed";
+        case State::interrupted: return "interrupted";
+    }
+    return "?";
+}
+
+struct Job {
+    const Case* c = nullptr;
+    fs::path dir;
+    State state = State::pending;
+    std::string failure;  ///< why, when there is no summary.json to say it
+    pid_t pid = -1;
+    clock::time_point start;
+};
+
+std::string toml_quote(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (c == '\n') {
+            out += "\\n";
+            continue;
+        }
+        out += c;
+    }
+    return out + "\"";
+}
+
+std::string case_toml(const fs::path& deck, const Case& c) {
+    std::string s =
+        "# vfsim sweep: the base deck and the overrides of case " + c.name +
+        ".\n# A rerun of the sweep skips the case when these match and summary.json says \"completed\".\n";
+    s += "deck = " + toml_quote(deck.string()) + "\n";
+    s += "variant = " + toml_quote(c.variant) + "\n";
+    s += "set = [\n";
+    for (const std::string& o : c.overrides) s += "  " + toml_quote(o) + ",\n";
+    return s + "]\n";
+}
+
+// Same base deck and same overrides in the same order (comments and layout do not matter).
+bool case_toml_matches(const fs::path& file, const fs::path& deck, const Case& c) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) return false;
+    try {
+        const toml::table t = toml::parse_file(file.string());
+        if (t["deck"].value<std::string>() != deck.string()) return false;
+        const toml::array* set = t["set"].as_array();
+        if (!set || set->size() != c.overrides.size()) return false;
+        for (std::size_t i = 0; i < set->size(); ++i)
+            if (set->get(i)->value<std::string>() != c.overrides[i]) return false;
+        return true;
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
+std::optional<Record> read_summary(const fs::path& dir) {
+    std::ifstream in(dir / "summary.json", std::ios::binary);
+    if (!in) return std::nullopt;
+    std::ostringstream text;
+    text << in.rdbuf();
+    try {
+        return parse_flat_json(text.str());
+    } catch (const Error&) {
+        return std::nullopt;
+    }
+}
+
+std::string summary_status(const std::optional<Record>& s) {
+    if (!s) return "";
+    const Cell* c = find(*s, "status");
+    return c && c->kind == Cell::Kind::string ? c->text : "";
+}
+
+void remove_stale_summary(const fs::path& dir) {
+    std::error_code ec;
+    fs::remove(dir / "summary.json", ec);
+}
+
+// ------------------------------------------------------------------------------------------
+// Checking a case before anything runs: exactly what `vfsim check` does.
+
+std::string check_case(const Study& st, const Case& c) {
+    try {
+        PluginManager pm;  // a fresh one per case: a deck's [plugins] must not leak into the next
+        pm.load_default_folders();
+        Deck deck = Deck::load(st.deck, c.overrides);
+        load_deck_plugins(pm, deck);
+        Simulation sim(pm, std::move(deck));
+        return "";
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+// ------------------------------------------------------------------------------------------
+// Child processes
+
+/// fork + exec `/proc/self/exe args...` with stdout and stderr into `log` and stdin from
+/// /dev/null; returns the pid, or throws vfsim::Error.
+pid_t spawn(const std::string& argv0, const std::vector<std::string>& args, const fs::path& log,
+            const sigset_t& child_mask) {
+    std::vector<std::string> all{argv0};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+
+    const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (log_fd < 0) throw Error("cannot create '" + log.string() + "': " + std::strerror(errno));
+    const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+    const pid_t parent = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        // Child: only async-signal-safe calls until exec.
+        ::sigprocmask(SIG_SETMASK, &child_mask, nullptr);
+        ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+        if (::getppid() != parent) ::_exit(128 + SIGTERM);  // the sweep died before prctl
+        if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
+        ::dup2(log_fd, STDOUT_FILENO);
+        ::dup2(log_fd, STDERR_FILENO);
+        ::execv("/proc/self/exe", argv.data());
+        const char msg[] = "vfsim sweep: cannot execute /proc/self/exe\n";
+        [[maybe_unused]] auto n = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+        ::_exit(127);
+    }
+    const int fork_errno = errno;
+    ::close(log_fd);
+    if (null_fd >= 0) ::close(null_fd);
+    if (pid < 0) throw Error(std::string("cannot start a case process: ") + std::strerror(fork_errno));
+    return pid;
+}
+
+std::string describe_wait_status(int status) {
+    if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
+    if (WIFSIGNALED(status)) {
+        const char* name = sigabbrev_np(WTERMSIG(status));
+        return "killed by signal " + std::to_string(WTERMSIG(status)) + (name ? std::string(" (SIG") + name + ")" : "");
+    }
+    return "ended with wait status " + std::to_string(status);
+}
+
+std::string seconds_text(double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f s", s);
+    return buf;
+}
+
+// ------------------------------------------------------------------------------------------
+// The table
+
+Table build_table(const Study& st, const std::vector<Job>& jobs) {
+    Table t;
+    t.columns = {"case", "variant"};
+    for (const GridKey& g : st.grid) t.columns.push_back(g.key);
+    t.columns.push_back("status");
+    auto add_column = [&](const std::string& k) {
+        for (const std::string& c : t.columns)
+            if (c == k) return;
+        t.columns.push_back(k);
+    };
+    bool any_failure_text = false;
+    for (const Job& j : jobs) {
+        Record r;
+        r.emplace_back("case", Cell::string(j.c->name));
+        r.emplace_back("variant", Cell::string(j.c->variant));
+        for (std::size_t k = 0; k < st.grid.size(); ++k)
+            r.emplace_back(st.grid[k].key, st.grid[k].values[j.c->value_index[k]].cell);
+        r.emplace_back("status", Cell::string(state_name(j.state)));
+        // Only finished cases have a summary of this sweep's overrides.
+        if (j.state == State::completed || j.state == State::failed) {
+            if (auto s = read_summary(j.dir)) {
+                for (auto& [k, v] : *s) {
+                    if (find(r, k)) continue;  // "status" is the sweep's column already
+                    add_column(k);
+                    r.emplace_back(k, v);
+                }
+            }
+        }
+        if (!j.failure.empty() && !find(r, "failure")) {
+            r.emplace_back("failure", Cell::string(j.failure));
+            any_failure_text = true;
+        }
+        t.rows.push_back(std::move(r));
+    }
+    // A failure without a summary.json goes last, after every key that summaries have.
+    if (any_failure_text) add_column("failure");
+    return t;
+}
+
+// `--check`: every case's name and overrides on stdout, the invalid ones on stderr.
+int check_only(const Study& st) {
+    std::size_t invalid = 0;
+    for (const Case& c : st.cases) {
+        const std::string why = check_case(st, c);
+        std::string line = c.name;
+        for (const std::string& o : c.overrides) line += "  " + o;
+        std::cout << line << "\n";
+        if (!why.empty()) {
+            ++invalid;
+            std::cerr << "vfsim sweep: case " << c.name << " is invalid: " << why << "\n";
+        }
+    }
+    std::cerr << "vfsim sweep: " << st.file.string() << ": " << st.cases.size() << " cases, "
+              << (invalid ? std::to_string(invalid) + " invalid" : std::string("all valid")) << "\n";
+    return invalid ? exit_input_error : exit_ok;
+}
+
+// ------------------------------------------------------------------------------------------
+
+class Sweep {
+public:
+    Sweep(const Options& o, Study st) : opt_(o), st_(std::move(st)) {}
+    ~Sweep() {
+        if (lock_fd_ >= 0) ::close(lock_fd_);
+    }
+    Sweep(const Sweep&) = delete;
+    Sweep& operator=(const Sweep&) = delete;
+
+    int run() {
+        fs::create_directories(opt_.out / "cases");
+        lock_output();
+        deck_abs_ = fs::absolute(st_.deck).lexically_normal();
+        jobs_.resize(st_.cases.size());
+        for (std::size_t i = 0; i < st_.cases.size(); ++i) {
+            jobs_[i].c = &st_.cases[i];
+            jobs_[i].dir = opt_.out / "cases" / st_.cases[i].name;
+        }
+
+        // Done cases are skipped; every other case is checked before anything runs.
+        std::vector<Job*> to_run;
+        std::size_t skipped = 0;
+        for (Job& j : jobs_) {
+            if (summary_status(read_summary(j.dir)) == "completed" &&
+                case_toml_matches(j.dir / "case.toml", deck_abs_, *j.c)) {
+                j.state = State::completed;
+                ++skipped;
+                report(j, "skipped (done)");
+                continue;
+            }
+            const std::string why = check_case(st_, *j.c);
+            fs::create_directories(j.dir);
+            remove_stale_summary(j.dir);
+            write_file_atomic(j.dir / "case.toml", case_toml(deck_abs_, *j.c));
+            if (!why.empty()) {
+                j.state = State::failed;
+                j.failure = "the deck of this case is invalid: " + why;
+                write_file_atomic(j.dir / "case.log", "vfsim sweep: case not run: " + j.failure + "\n");
+                report(j, "failed: " + j.failure + " (see " + (j.dir / "case.log").string() + ")");
+                continue;
+            }
+            to_run.push_back(&j);
+        }
+        if (!to_run.empty())
+            std::cerr << "vfsim sweep: " << st_.file.string() << ": running " << to_run.size() << " of "
+                      << jobs_.size() << " cases, " << std::min<std::size_t>(opt_.jobs, to_run.size())
+                      << " at a time, into " << opt_.out.string() << "\n";
+
+        const int signal = run_all(to_run);
+
+        const Table t = build_table(st_, jobs_);
+        write_file_atomic(opt_.out / "study.csv", to_csv(t));
+        write_file_atomic(opt_.out / "study.json", to_json(t));
+
+        std::size_t completed = 0, failed = 0;
+        for (const Job& j : jobs_) {
+            if (j.state == State::completed) ++completed;
+            if (j.state == State::failed) ++failed;
+        }
+        const std::string table = (opt_.out / "study.csv").string();
+        if (signal) {
+            std::cerr << "vfsim sweep: interrupted by SIG" << sigabbrev_np(signal) << ": " << completed << " of "
+                      << jobs_.size() << " cases completed, " << failed << " failed, "
+                      << jobs_.size() - completed - failed << " not finished; table so far in " << table
+                      << "; run the same command again to finish\n";
+            return 128 + signal;
+        }
+        std::cerr << "vfsim sweep: " << jobs_.size() << " cases: " << completed << " completed"
+                  << (skipped ? " (" + std::to_string(skipped) + " of them skipped as done)" : std::string()) << ", "
+                  << failed << " failed; table in " << table << "\n";
+        return failed ? exit_solver_failure : exit_ok;
+    }
+
+private:
+    void report(const Job& j, const std::string& what) {
+        std::cerr << "[" << ++reported_ << "/" << jobs_.size() << "] case " << j.c->name << " " << what << "\n";
+    }
+
+    // One sweep per output folder at a time: two would run the same cases into the same files.
+    void lock_output() {
+        const fs::path lock = opt_.out / ".sweep.lock";
+        lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (lock_fd_ < 0) throw Error("cannot create '" + lock.string() + "': " + std::strerror(errno));
+        if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0)
+            throw Error("another vfsim sweep is writing into '" + opt_.out.string() +
+                        "' (it holds " + lock.string() + "); wait for it or choose another -o");
+    }
+
+    void start(Job& j, const sigset_t& child_mask) {
+        std::vector<std::string> args = {"run", deck_abs_.string(), "-o", fs::absolute(j.dir).string()};
+        for (const std::string& o : j.c->overrides) args.insert(args.end(), {"--set", o});
+        args.push_back("--quiet");
+        j.start = clock::now();
+        try {
+            j.pid = spawn(self_path_, args, j.dir / "case.log", child_mask);
+            j.state = State::running;
+            running_.emplace(j.pid, &j);
+        } catch (const Error& e) {
+            j.state = State::failed;
+            j.failure = e.what();
+            report(j, "failed: " + j.failure);
+        }
+    }
+
+    void finished(Job& j, int status, int signal) {
+        const double secs = std::chrono::duration<double>(clock::now() - j.start).count();
+        const bool clean_exit = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        const fs::path log = j.dir / "case.log";
+        // summary.json is the last file a run writes: a case stopped by our signal after
+        // writing "completed" is complete (and the next sweep would skip it anyway).
+        const bool summary_completed = summary_status(read_summary(j.dir)) == "completed";
+        if (summary_completed && (clean_exit || signal)) {
+            j.state = State::completed;
+            report(j, "completed in " + seconds_text(secs));
+        } else if (signal) {
+            // Stopped by us (or together with us): it runs again next time.
+            j.state = State::interrupted;
+            std::cerr << "case " << j.c->name << " interrupted after " << seconds_text(secs) << "\n";
+        } else {
+            j.state = State::failed;
+            const auto s = read_summary(j.dir);
+            if (!s || !find(*s, "failure"))
+                j.failure = "vfsim run " + describe_wait_status(status) + " (see " + log.string() + ")";
+            report(j, "failed after " + seconds_text(secs) + ", " + describe_wait_status(status) + " (see " +
+                          log.string() + ")");
+        }
+    }
+
+    // Starts and reaps the children; returns the signal that stopped the sweep, or 0.
+    int run_all(const std::vector<Job*>& to_run) {
+        if (to_run.empty()) return 0;
+        std::error_code ec;
+        self_path_ = fs::read_symlink("/proc/self/exe", ec).string();
+        if (ec) self_path_ = "vfsim";
+
+        // A SIGINT ignored by whoever started us (a background job of a script) stays ignored.
+        sigset_t wait_set, old_mask;
+        sigemptyset(&wait_set);
+        sigaddset(&wait_set, SIGCHLD);
+        for (int s : {SIGINT, SIGTERM}) {
+            struct sigaction sa {};
+            if (::sigaction(s, nullptr, &sa) == 0 && sa.sa_handler == SIG_IGN) continue;
+            sigaddset(&wait_set, s);
+        }
+        ::signal(SIGCHLD, SIG_DFL);  // an inherited SIG_IGN would reap the children for us
+        ::sigprocmask(SIG_BLOCK, &wait_set, &old_mask);
+
+        int stop_signal = 0, signals = 0;
+        std::size_t next = 0;
+        for (;;) {
+            while (!stop_signal && running_.size() < opt_.jobs && next < to_run.size()) start(*to_run[next++], old_mask);
+            if (running_.empty()) break;
+            bool reaped = false;
+            for (;;) {
+                int status = 0;
+                const pid_t p = ::waitpid(-1, &status, WNOHANG);
+                if (p <= 0) break;
+                auto it = running_.find(p);
+                if (it == running_.end()) continue;
+                Job& j = *it->second;
+                running_.erase(it);
+                finished(j, status, stop_signal);
+                reaped = true;
+            }
+            if (reaped) continue;
+            siginfo_t info;
+            const timespec timeout{0, 250'000'000};  // also a safety net: reap at least 4 times a second
+            const int s = ::sigtimedwait(&wait_set, &info, &timeout);
+            if (s == SIGINT || s == SIGTERM) {
+                stop_signal = stop_signal ? stop_signal : s;
+                // The first signal asks the cases to stop; a second one insists.
+                const int forward = ++signals == 1 ? s : SIGKILL;
+                if (signals == 1)
+                    std::cerr << "vfsim sweep: SIG" << sigabbrev_np(s) << " received: stopping " << running_.size()
+                              << " running case(s) and writing the table\n";
+                for (const auto& [pid, j] : running_) ::kill(pid, forward);
+            }
+        }
+
+        // Take what arrived after the last wait, so unblocking cannot kill us mid-write.
+        const timespec zero{0, 0};
+        siginfo_t info;
+        while (true) {
+            const int s = ::sigtimedwait(&wait_set, &info, &zero);
+            if (s < 0) break;
+            if ((s == SIGINT || s == SIGTERM) && !stop_signal) stop_signal = s;
+        }
+        ::sigprocmask(SIG_SETMASK, &old_mask, nullptr);
+        return stop_signal;
+    }
+
+    Options opt_;
+    Study st_;
+    fs::path deck_abs_;
+    std::string self_path_;
+    std::vector<Job> jobs_;
+    std::map<pid_t, Job*> running_;
+    std::size_t reported_ = 0;
+    int lock_fd_ = -1;
+};
+
+}  // namespace
+
+int sweep_command(int argc, char** argv) {
+    Options opt;
+    try {
+        opt = parse_args(argc, argv);
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "vfsim: " << e.what() << "\n\n" << usage;
+        return exit_usage;
+    }
+    if (opt.help) {
+        std::cout << usage;
+        return exit_ok;
+    }
+    try {
+        Study st = load_study(opt.study);
+        if (opt.check) return check_only(st);
+        return Sweep(opt, std::move(st)).run();
+    } catch (const std::exception& e) {
+        std::cerr << "vfsim: error: " << e.what() << "\n";
+        return exit_input_error;
+    }
+}
+
+}  // namespace vfsim::sweep

@@ -1,0 +1,356 @@
+#!/usr/bin/python3
+"""End-to-end tests of `vfsim sweep` (parameter studies) on the M5 deck, shortened in time.
+
+    run_sweep_tests.py VFSIM SOURCE_DIR SCRATCH_DIR [-k SUBSTRING]
+
+VFSIM        the built executable
+SOURCE_DIR   the source tree (inputs/decks/m5_swelling.toml, inputs/studies/)
+SCRATCH_DIR  emptied and refilled: study files and one output folder per sweep
+
+Every case runs 400 steps (t_end = 5 ms at dt = 1.25e-5 s), about a second each.
+  study_errors    bad study files (also a misspelt params.x): file:line:col, did-you-mean,
+                  exit 1; usage errors exit 2
+  shipped         the study files of inputs/studies expand to 35, 21 and 15 valid cases
+                  (--check: every deck is validated, nothing runs)
+  complete        2 variants × 2×2 grid with -j 2: every case completed, one row each in
+                  study.csv / study.json with the grid keys and the summary keys
+  rerun           the same command again: every case "skipped (done)", identical tables
+  failures        a variant rejected before running and one whose solver fails: reported
+                  with their logs, the other cases complete, exit status 3; a changed
+                  study-wide override reruns the cases it changes
+  interrupt       SIGINT once a case is done: exit 130, unfinished cases in the table; the
+                  rerun finishes the rest and its table equals an uninterrupted sweep's
+                  (apart from the measured times: wall_time_s, time_*_s)
+Python 3 standard library only.
+"""
+import argparse
+import csv
+import glob
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+import traceback
+
+EXIT_OK, EXIT_INPUT, EXIT_USAGE, EXIT_FAILED = 0, 1, 2, 3
+# The only columns allowed to differ between two sweeps: measured times (wall_time_s and the
+# profile's time_<phase>_s).
+TIMING_KEY = re.compile(r"^(wall_time_s|time_\w+_s)$")
+
+args = None
+failures = []
+
+
+def check(cond, what):
+    print(("  ok    " if cond else "  FAIL  ") + what)
+    if not cond:
+        failures.append(what)
+    return cond
+
+
+def run(cmd_args, timeout=300):
+    p = subprocess.run([args.vfsim] + cmd_args, capture_output=True, text=True, timeout=timeout)
+    return p.returncode, p.stdout, p.stderr
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def without_timing(header, rows):
+    keep = [i for i, h in enumerate(header) if not TIMING_KEY.match(h)]
+    return [header[i] for i in keep], [[r[i] for i in keep] for r in rows]
+
+
+def deck_rel(study_dir):
+    """The M5 deck relative to the study's folder (the study file resolves it from there)."""
+    return os.path.relpath(os.path.join(args.source, "inputs", "decks", "m5_swelling.toml"), study_dir)
+
+
+def small_study(path, extra_variants="", t_end="0.005"):
+    write(path, f"""\
+# 2 variants × 2×2 grid of short runs
+deck = "{deck_rel(os.path.dirname(path))}"
+set = ["time.t_end={t_end}"]
+
+[grid]
+"params.v" = [1.0, 1.2]
+params.m_slope = [0.0, -0.8]          # an unquoted dotted key works as well
+
+[[variant]]
+name = "base"
+
+[[variant]]
+name = "no_mass_change"
+set = ['model.density="reference"']
+{extra_variants}""")
+    return path
+
+
+GRID_NAMES = ["v=1.0__m_slope=0.0", "v=1.0__m_slope=-0.8", "v=1.2__m_slope=0.0", "v=1.2__m_slope=-0.8"]
+CASES = [f"{var}__{g}" for var in ("base", "no_mass_change") for g in GRID_NAMES]
+
+
+# ---------------------------------------------------------------------------------------------
+
+def test_study_errors():
+    d = os.path.join(args.scratch, "errors")
+    deck = deck_rel(d)
+    bad = {
+        "unknown_top": (f'deck = "{deck}"\ngrdi = 1\n',
+                        r"unknown_top\.toml:2:1: unknown key 'grdi' in the study file; did you mean 'grid'\?"),
+        "unknown_variant_key": (f'deck = "{deck}"\n[[variant]]\nname = "a"\nsett = ["x=1"]\n',
+                                r"unknown_variant_key\.toml:4:1: unknown key 'sett' in \[\[variant\]\] #1; "
+                                r"did you mean 'set'\?"),
+        "grid_not_list": (f'deck = "{deck}"\n[grid]\n"params.v" = 1.2\n',
+                          r"grid_not_list\.toml:3:\d+: grid key 'params.v' must be a list of values"),
+        "grid_empty": (f'deck = "{deck}"\n[grid]\n"params.v" = []\n', r":3:\d+: grid key 'params.v' has no values"),
+        "grid_repeated": (f'deck = "{deck}"\n[grid]\n"params.v" = [1.0, 1.0]\n',
+                          r":3:\d+: grid key 'params.v' lists the value 1.0 twice"),
+        "grid_in_set": (f'deck = "{deck}"\nset = ["params.v=1.1"]\n[grid]\n"params.v" = [1.0]\n',
+                        r"sets 'params.v', which is a grid key"),
+        "no_deck": ('[grid]\n"params.v" = [1.0]\n', r"needs deck = "),
+        "missing_deck": ('deck = "nowhere.toml"\n', r"missing_deck\.toml:1:\d+: the base deck 'nowhere.toml'.*does not exist"),
+        "bad_set": (f'deck = "{deck}"\nset = ["time.t_end"]\n', r":2:\d+: malformed override 'time.t_end'"),
+        "variant_name": (f'deck = "{deck}"\n[[variant]]\nname = "a b"\n', r":3:\d+: the name of \[\[variant\]\] #1"),
+        "variant_twice": (f'deck = "{deck}"\n[[variant]]\nname = "a"\n[[variant]]\nname = "a"\n',
+                          r":5:\d+: two variants are named 'a'"),
+        "params_typo": (f'deck = "{deck}"\n[grid]\n"params.vv" = [1.0, 1.1]\n',
+                        r"params_typo\.toml:3:\d+: 'params.vv': the base deck .* has no named value 'vv' in \[params\]; "
+                        r"did you mean 'v'\?"),
+        "grid_twice": (f'deck = "{deck}"\n[grid]\n"params.v" = [1.0]\nparams.v = [1.1]\n',
+                       r":4:\d+: grid key 'params.v' is given twice"),
+        "syntax": (f'deck = "{deck}"\n[grid\n', r"syntax\.toml:2:\d+: TOML syntax error"),
+    }
+    for name, (text, pattern) in bad.items():
+        path = os.path.join(d, name + ".toml")
+        write(path, text)
+        code, _, err = run(["sweep", path, "-o", os.path.join(d, "out_" + name)])
+        check(code == EXIT_INPUT and re.search(pattern, err) is not None,
+              f"study error {name}: exit {code}, stderr {err.strip()!r}")
+    for argv, what in ((["sweep"], "no study file"), (["sweep", "x.toml", "-j", "0"], "-j 0"),
+                       (["sweep", "x.toml", "--frobnicate"], "unknown option")):
+        code, _, err = run(argv)
+        check(code == EXIT_USAGE and "usage" in err, f"usage error ({what}): exit {code}")
+    code, out, _ = run(["sweep", "--help"])
+    check(code == EXIT_OK and "sweep STUDY.toml" in out, "vfsim sweep --help")
+
+
+def test_shipped():
+    """The paper's study files: the right number of cases, each deck valid (--check)."""
+    studies = os.path.join(args.source, "inputs", "studies")
+    expect = {"paper_grid.toml": 35, "paper_isolation.toml": 21, "independence.toml": 15}
+    listed = {}
+    for name, n in expect.items():
+        code, out, err = run(["sweep", os.path.join(studies, name), "--check"], timeout=600)
+        lines = out.splitlines()
+        listed[name] = lines
+        check(code == EXIT_OK and len(lines) == n and f"{n} cases, all valid" in err,
+              f"{name}: {n} cases, every deck valid (exit {code}, {len(lines)} listed)"
+              + ("" if code == EXIT_OK else f"; stderr: {err[-800:]}"))
+    grid = listed["paper_grid.toml"]
+    check(grid[:2] == ["base__v=1.0__m_slope=0.0  params.v=1.0  params.m_slope=0.0",
+                       "base__v=1.0__m_slope=-0.4  params.v=1.0  params.m_slope=-0.4"] and
+          grid[-1].startswith("base__v=1.3__m_slope=-1.6"), f"paper_grid: case order {grid[:2]} … {grid[-1:]}")
+    iso = [l.split()[0] for l in listed["paper_isolation.toml"]]
+    check([c.split("__")[0] for c in iso] == ["no_mass_change"] * 7 + ["no_gap_change"] * 7 + ["geometry_only"] * 7,
+          "paper_isolation: variants in file order, 7 values of v each")
+    geo = [l for l in listed["paper_isolation.toml"] if l.startswith("geometry_only__v=1.3 ")]
+    check(geo == ['geometry_only__v=1.3  params.m_slope=-0.8  model.density="reference"  '
+                  'glottis.y_max_from="swollen"  params.m_slope=0  params.v=1.3'],
+          f"geometry_only: the variant's m_slope=0 after the study-wide -0.8, the grid value last: {geo}")
+    ind = listed["independence.toml"]
+    check(bool(ind) and ind[0] == "base__file=m5_ga3_cl1.00.msh__dt=5e-05  params.v=1.3  params.m_slope=-1.6  "
+          'mesh.file="../m5/m5_ga3_cl1.00.msh"  time.dt=5e-05', f"independence: first case {ind[:1]}")
+
+
+def test_complete():
+    study = small_study(os.path.join(args.scratch, "small.toml"))
+    out = os.path.join(args.scratch, "complete")
+    t0 = time.time()
+    code, _, err = run(["sweep", study, "-o", out, "-j", "2"])
+    print(f"  (8 cases in {time.time() - t0:.1f} s)")
+    check(code == EXIT_OK, f"sweep -j 2 exits 0 (got {code}; stderr tail {err[-600:]!r})")
+    header, rows = read_csv(os.path.join(out, "study.csv"))
+    check(header[:5] == ["case", "variant", "params.v", "params.m_slope", "status"],
+          f"study.csv columns start with case, variant, the grid keys, status: {header[:5]}")
+    for key in ("steps", "prephonatory_gap_m", "cover_area_swollen_m2", "newton_iterations_total", "wall_time_s"):
+        check(key in header, f"study.csv has the summary key {key}")
+    check("status" not in header[5:], "the summary's own 'status' is not repeated")
+    check([r[0] for r in rows] == CASES, f"one row per case, in variant then grid order: {[r[0] for r in rows]}")
+    col = {h: i for i, h in enumerate(header)}
+    check(all(r[col["status"]] == "completed" and r[col["steps"]] == "400" for r in rows),
+          "every case completed its 400 steps")
+    check([r[col["params.v"]] for r in rows[:4]] == ["1.0", "1.0", "1.2", "1.2"] and
+          [r[col["params.m_slope"]] for r in rows[:4]] == ["0.0", "-0.8", "0.0", "-0.8"], "grid values in the table")
+    # The overrides reached the case: the resolved deck and a v-dependent result.
+    with open(os.path.join(out, "cases", "no_mass_change__v=1.2__m_slope=-0.8", "deck.resolved.toml")) as f:
+        resolved = f.read()
+    check(re.search(r"^v = 1\.2\s*$", resolved, re.M) and 'density = "reference"' in resolved,
+          "the case's resolved deck has v = 1.2 and the variant's density")
+    area = [float(r[col["cover_area_swollen_m2"]]) for r in rows]
+    check(area[2] > 1.1 * area[0], "the swollen cover area grows with v")
+    for name in CASES:
+        d = os.path.join(out, "cases", name)
+        check(all(os.path.isfile(os.path.join(d, f)) for f in ("case.toml", "case.log", "summary.json")),
+              f"{name}: case.toml, case.log, summary.json")
+    with open(os.path.join(out, "study.json")) as f:
+        js = json.load(f)
+    check(len(js) == 8 and list(js[0].keys()) == header and js[3]["params.v"] == 1.2 and js[3]["steps"] == 400
+          and js[0]["case"] == CASES[0], "study.json: the same rows and columns, typed values")
+    check(len(re.findall(r"^\[\d/8\] case \S+ completed in \d+\.\d s$", err, re.M)) == 8,
+          "progress: eight '[k/8] case … completed in … s' lines")
+
+
+def test_rerun():
+    study = os.path.join(args.scratch, "small.toml")
+    out = os.path.join(args.scratch, "complete")
+    before = {f: open(os.path.join(out, f)).read() for f in ("study.csv", "study.json")}
+    t0 = time.time()
+    code, _, err = run(["sweep", study, "-o", out, "-j", "2"])
+    check(code == EXIT_OK and len(re.findall(r"^\[\d/8\] case \S+ skipped \(done\)$", err, re.M)) == 8,
+          f"rerun: every case skipped as done ({time.time() - t0:.1f} s; exit {code})")
+    after = {f: open(os.path.join(out, f)).read() for f in ("study.csv", "study.json")}
+    check(after == before, "rerun: study.csv and study.json unchanged")
+
+
+def test_failures():
+    extra = """
+[[variant]]
+name = "bad_dt"
+set = ["time.dt=-1"]                 # rejected by the deck's validation
+
+[[variant]]
+name = "blowup"
+set = ["flow.p_sub=1e5"]             # Newton fails at step 4 (exit 3, summary "failed")
+"""
+    d = os.path.join(args.scratch, "failures")
+    study = os.path.join(d, "study.toml")
+    write(study, f"""\
+deck = "{deck_rel(d)}"
+set = ["time.t_end=0.005"]
+[grid]
+"params.v" = [1.0, 1.2]
+[[variant]]
+name = "ok"
+{extra}""")
+    out = os.path.join(d, "out")
+    code, _, err = run(["sweep", study, "-o", out, "-j", "2"])
+    check(code == EXIT_FAILED, f"a failed case makes the sweep exit 3 (got {code})")
+    header, rows = read_csv(os.path.join(out, "study.csv"))
+    col = {h: i for i, h in enumerate(header)}
+    status = {r[0]: r[col["status"]] for r in rows}
+    check(status == {"ok__v=1.0": "completed", "ok__v=1.2": "completed", "bad_dt__v=1.0": "failed",
+                     "bad_dt__v=1.2": "failed", "blowup__v=1.0": "failed", "blowup__v=1.2": "failed"},
+          f"statuses: {status}")
+    fail_text = {r[0]: r[col["failure"]] for r in rows} if "failure" in col else {}
+    check(re.search(r"invalid.*--set time\.dt=-1.*dt", fail_text.get("bad_dt__v=1.0", "")) is not None,
+          f"the rejected case's message names the override: {fail_text.get('bad_dt__v=1.0', '')[:200]!r}")
+    check("Newton failed" in fail_text.get("blowup__v=1.2", ""), "the solver failure's message is in the table")
+    for name in ("bad_dt__v=1.0", "blowup__v=1.2"):
+        log = os.path.join(out, "cases", name, "case.log")
+        check(re.search(rf"case {re.escape(name)} failed.*\(see {re.escape(log)}\)", err) is not None and
+              os.path.isfile(log), f"{name}: reported with the path of its log")
+    # Every deck is checked before the first case starts.
+    first_run = min((m.start() for m in re.finditer(r"completed in|failed after", err)), default=len(err))
+    check(err.rfind("is invalid") < first_run, "rejected cases are reported before anything runs")
+    # A changed study-wide override reruns the cases; unchanged failing cases are retried.
+    with open(study) as f:
+        text = f.read()
+    write(study, text.replace("time.t_end=0.005", "time.t_end=0.00625"))
+    code, _, err = run(["sweep", study, "-o", out, "-j", "2"])
+    check(code == EXIT_FAILED and "skipped (done)" not in err and len(re.findall(r"completed in", err)) == 2,
+          "a changed override reruns the completed cases instead of skipping them")
+    header, rows = read_csv(os.path.join(out, "study.csv"))
+    check(rows[0][header.index("steps")] == "500", "the rerun's table has the new results (500 steps)")
+
+
+def test_interrupt():
+    study = os.path.join(args.scratch, "small.toml")
+    out = os.path.join(args.scratch, "interrupted")
+    p = subprocess.Popen([args.vfsim, "sweep", study, "-o", out, "-j", "2"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    done = []
+    while time.time() < deadline and p.poll() is None:
+        for s in glob.glob(os.path.join(out, "cases", "*", "summary.json")):
+            try:
+                with open(s) as f:
+                    if json.load(f).get("status") == "completed":
+                        done.append(s)
+            except (OSError, ValueError):
+                pass
+        if done:
+            break
+        time.sleep(0.01)
+    check(bool(done) and p.poll() is None, "a case completed while the sweep still runs")
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=120)
+    check(p.returncode == 128 + signal.SIGINT, f"interrupted sweep exits 130 (got {p.returncode})")
+    check(re.search(r"^vfsim sweep: interrupted by SIGINT: \d+ of 8 cases completed.*run the same command again",
+                    err, re.M) is not None, "one-line message on interruption")
+    header, rows = read_csv(os.path.join(out, "study.csv"))
+    st = [r[header.index("status")] for r in rows]
+    n_done = st.count("completed")
+    check(len(rows) == 8 and 1 <= n_done < 8 and set(st) <= {"completed", "interrupted", "pending"},
+          f"the table after the interruption: {st}")
+    code, _, err = run(["sweep", study, "-o", out, "-j", "2"])
+    check(code == EXIT_OK and len(re.findall(r"skipped \(done\)", err)) == n_done,
+          f"the rerun completes the rest and skips the {n_done} done (exit {code})")
+    a = without_timing(*read_csv(os.path.join(args.scratch, "complete", "study.csv")))
+    b = without_timing(*read_csv(os.path.join(out, "study.csv")))
+    check(a == b, "interrupted + rerun table equals the uninterrupted one (apart from measured times)")
+    if a != b:
+        for ra, rb in zip(a[1], b[1]):
+            if ra != rb:
+                print("    uninterrupted:", ra, "\n    resumed:      ", rb)
+
+
+TESTS = [("study_errors", test_study_errors), ("shipped", test_shipped), ("complete", test_complete),
+         ("rerun", test_rerun), ("failures", test_failures), ("interrupt", test_interrupt)]
+
+
+def main():
+    global args
+    ap = argparse.ArgumentParser()
+    ap.add_argument("vfsim")
+    ap.add_argument("source")
+    ap.add_argument("scratch")
+    ap.add_argument("-k", default="", help="run only tests whose name contains this")
+    args = ap.parse_args()
+    args.vfsim = os.path.abspath(args.vfsim)
+    args.source = os.path.abspath(args.source)
+    args.scratch = os.path.abspath(args.scratch)
+    shutil.rmtree(args.scratch, ignore_errors=True)
+    os.makedirs(args.scratch)
+    t0 = time.time()
+    for name, fn in TESTS:
+        # rerun and interrupt compare with the tables of complete
+        if args.k and args.k not in name and not (name == "complete" and args.k in ("rerun", "interrupt")):
+            continue
+        print(f"[{name}]")
+        try:
+            fn()
+        except Exception:  # a crash in one test is a failure, the others still run
+            traceback.print_exc()
+            failures.append(f"{name} raised")
+    print(f"{len(failures)} failure(s) in {time.time() - t0:.1f} s")
+    for f in failures:
+        print("  FAIL", f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
