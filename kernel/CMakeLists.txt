@@ -24,6 +24,18 @@ target_link_libraries(vfsim PRIVATE vfsim_kernel_internal)
 vfsim_warnings(vfsim)
 set_target_properties(vfsim PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 
-install(TARGETS vfsim_kernel LIBRARY DESTINATION lib)
-install(TARGETS vfsim RUNTIME DESTINATION bin)
+# The installed SDK: headers, libvfsim_kernel (exported as vfsim::kernel) and vfsim
+# (vfsim::vfsim), with the CMake package of cmake/VfsimPackage.cmake.
+target_compile_features(vfsim_kernel PUBLIC cxx_std_20)
+set_target_properties(vfsim_kernel PROPERTIES EXPORT_NAME kernel)
+set_target_properties(vfsim PROPERTIES EXPORT_NAME vfsim)
+add_executable(vfsim::vfsim ALIAS vfsim)
+install(TARGETS vfsim_kernel EXPORT vfsimTargets LIBRARY DESTINATION lib)
+install(TARGETS vfsim EXPORT vfsimTargets RUNTIME DESTINATION bin)
 install(DIRECTORY include/vfsim DESTINATION include)
+include(VfsimPackage)
+
+# `vfsim plot` runs a Python script found relative to the executable: build/share/vfsim/ in the
+# build tree, share/vfsim/ in an installed prefix (configure_file re-copies it when it changes).
+configure_file(share/vfsim/plot_study.py ${CMAKE_BINARY_DIR}/share/vfsim/plot_study.py COPYONLY)
+install(FILES share/vfsim/plot_study.py DESTINATION share/vfsim)

@@ -28,7 +28,8 @@ void register_all(vfsim::Registry& r) {
             p.r_sep = v.real("r_sep");
             p.rho_air = v.real("rho_air");
             return std::make_unique<vfsim::laws::BernoulliSeparation>(p);
-        });
+        },
+        {{"p_sub", 300.0}, {"p_sup", 0.0}, {"r_sep", 1.2}, {"rho_air", 1.2}});  // the M5 deck
 }
 
 }  // namespace

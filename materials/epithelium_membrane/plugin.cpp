@@ -21,7 +21,8 @@ void register_all(vfsim::Registry& r) {
         epithelium_membrane_params(), [](const vfsim::ParamValues& v) {
             return std::make_unique<vfsim::laws::EpitheliumMembrane>(v.real("E"), v.real("nu"),
                                                                       v.real("thickness"));
-        });
+        },
+        {{"E", 50e3}, {"nu", 0.4}, {"thickness", 50e-6}});  // the M5 deck
 }
 
 }  // namespace

@@ -18,7 +18,9 @@ void register_all(vfsim::Registry& r) {
         "linear_elastic", "isotropic linear elasticity, S = λ tr(E) I + 2μE (small strain)",
         linear_elastic_params(), [](const vfsim::ParamValues& v) {
             return std::make_unique<vfsim::laws::LinearElastic>(v.real("E"), v.real("nu"), v.real("rho"));
-        });
+        },
+        // the steel-like beam of inputs/decks/cantilever.toml
+        {{"E", 200e9}, {"nu", 0.3}, {"rho", 7800.0}});
 }
 
 }  // namespace

@@ -38,7 +38,9 @@ void register_all(vfsim::Registry& r) {
             p.m_slope = v.real("m_slope");
             p.stiffness_law = vfsim::laws::parse_stiffness_law(v.string("stiffness_law"));
             return std::make_unique<vfsim::laws::SwellingSVK>(p);
-        });
+        },
+        // the cover of the M5 deck (inputs/decks/m5_swelling.toml)
+        {{"E", 2.5e3}, {"nu", 0.4}, {"rho", 1000.0}, {"rho_v", 1000.0}, {"v", 1.3}, {"m_slope", -0.8}});
 }
 
 }  // namespace

@@ -41,6 +41,11 @@ std::string describe_markdown(const TypeEntry& e) {
     std::ostringstream s;
     s << "## `" << e.name << "` (" << to_string(e.kind) << ")\n\n" << e.summary << "\n\nLibrary: `" << e.library
       << "`\n\n" << params_markdown(e.params);
+    if (!e.example.empty()) {
+        s << "\nExample values (used by `vfsim conform`):";
+        for (const auto& [name, value] : e.example) s << " `" << name << " = " << value_text(value) << "`";
+        s << "\n";
+    }
     return s.str();
 }
 

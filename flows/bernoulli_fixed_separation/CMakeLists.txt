@@ -1,0 +1,3 @@
+vfsim_add_plugin(vfsim_bernoulli_fixed_separation SOURCES plugin.cpp bernoulli_fixed_separation.cpp)
+vfsim_add_test(test_bernoulli_fixed_separation SOURCES test_bernoulli_fixed_separation.cpp
+  bernoulli_fixed_separation.cpp)

@@ -1,0 +1,84 @@
+// Quasi-steady Bernoulli flow separating at a fixed named mesh point; the physics is written
+// out in bernoulli_fixed_separation.hpp:  A_i = max(2(Y_mid − y_i), A_lb),  A_sep = A_{i_sep},
+// q = sign(Δp) sqrt(2|Δp|/ρ) A_sep,  p_i = p_sub − ½ρq²/A_i² (i < i_sep), p_sup (i ≥ i_sep).
+#include "bernoulli_fixed_separation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <sstream>
+
+#include <vfsim/error.hpp>
+
+namespace vfsim::laws {
+
+BernoulliFixedSeparation::BernoulliFixedSeparation(const BernoulliFixedSeparationParameters& p) : par_(p) {
+    std::ostringstream why;
+    if (!std::isfinite(p.p_sub)) why << "p_sub = " << p.p_sub << " Pa must be finite. ";
+    if (!std::isfinite(p.p_sup)) why << "p_sup = " << p.p_sup << " Pa must be finite. ";
+    if (!(p.rho_air > 0) || !std::isfinite(p.rho_air))
+        why << "rho_air = " << p.rho_air << " kg/m^3 must be finite and > 0. ";
+    if (p.separation_point.empty()) why << "separation_point must name a point group of the mesh. ";
+    if (!why.str().empty()) throw Error("bernoulli_fixed_separation: " + why.str());
+}
+
+void BernoulliFixedSeparation::setup(const FlowGeometry& g) {
+    std::ostringstream why;
+    if (g.reference.empty()) why << "the flow surface has no nodes. ";
+    if (!std::isfinite(g.y_mid)) why << "Y_mid = " << g.y_mid << " m must be finite. ";
+    if (!std::isfinite(g.area_floor)) why << "the area floor A_lb = " << g.area_floor << " m must be finite. ";
+    if (!why.str().empty()) throw Error("bernoulli_fixed_separation: " + why.str());
+    int index = -1;
+    std::string names;
+    for (const auto& [name, i] : g.named_points) {
+        names += (names.empty() ? "" : ", ") + name;
+        if (name == par_.separation_point) index = i;
+    }
+    if (index < 0)
+        throw Error("bernoulli_fixed_separation: separation_point '" + par_.separation_point +
+                    "' is not a named mesh point on the flow surface; named points on it: " +
+                    (names.empty() ? "(none)" : names));
+    if (static_cast<std::size_t>(index) >= g.reference.size())
+        throw Error("bernoulli_fixed_separation: separation point index " + std::to_string(index) +
+                    " lies outside the chain of " + std::to_string(g.reference.size()) + " nodes");
+    n_nodes_ = g.reference.size();
+    i_sep_ = static_cast<std::size_t>(index);
+    y_mid_ = g.y_mid;
+    area_floor_ = g.area_floor;
+    ready_ = true;
+}
+
+Status BernoulliFixedSeparation::evaluate(const std::vector<Vec2>& x, FlowResult& out) const noexcept {
+    if (!ready_ || x.size() != n_nodes_) return Status::failed;
+    for (const Vec2& xi : x)
+        if (!xi.allFinite()) return Status::inadmissible;
+    const std::size_t n = x.size();
+    try {
+        out.p.resize(n);
+        out.area.resize(n);
+    } catch (const std::bad_alloc&) {
+        return Status::failed;
+    }
+
+    std::size_t i_min = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        out.area[i] = std::max(2.0 * (y_mid_ - x[i].y()), area_floor_);
+        if (out.area[i] < out.area[i_min]) i_min = i;  // first index on ties (diagnostic only)
+    }
+    const double A_sep = out.area[i_sep_];
+    if (!(A_sep > 0) || !(out.area[i_min] > 0)) return Status::failed;  // only with A_lb ≤ 0
+
+    const double dp = par_.p_sub - par_.p_sup;
+    const double sign = dp > 0 ? 1.0 : (dp < 0 ? -1.0 : 0.0);
+    const double q = sign * std::sqrt(2.0 * std::abs(dp) / par_.rho_air) * A_sep;
+    const double dynamic = 0.5 * par_.rho_air * q * q;  // ½ρq² (Pa·m²)
+    for (std::size_t i = 0; i < n; ++i)
+        out.p[i] = i < i_sep_ ? par_.p_sub - dynamic / (out.area[i] * out.area[i]) : par_.p_sup;
+
+    out.q = q;
+    out.i_min = static_cast<int>(i_min);
+    out.i_sep = static_cast<int>(i_sep_);
+    return Status::ok;
+}
+
+}  // namespace vfsim::laws

@@ -1,0 +1,45 @@
+# The conformance suite (`vfsim conform`, kernel/src/conform/) on every shipped plugin, and on
+# deliberately broken plugins that it must fail, naming the check.
+#   ctest -L conformance --output-on-failure        (a few seconds)
+
+# The machinery itself (instantiation from examples, FD study, exponent fit, reentrancy).
+vfsim_add_test(test_conform SOURCES test_conform.cpp LIBS vfsim_kernel_internal LABELS "conformance;unit")
+
+# Each shipped law library, one test each (the same function an out-of-tree project uses).
+foreach(lib vfsim_linear_elastic vfsim_swelling_svk vfsim_swelling_neohookean vfsim_kelvin_voigt
+            vfsim_epithelium_membrane vfsim_bernoulli_separation vfsim_bernoulli_fixed_separation
+            vfsim_cubic_penalty)
+  vfsim_add_conformance_test(${lib})
+endforeach()
+
+# Every library of the default plugin folder, whatever it is (catches plugins added later).
+add_test(NAME conform_every_shipped_plugin
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
+          --all ${VFSIM_PLUGIN_OUTPUT_DIR})
+set_tests_properties(conform_every_shipped_plugin PROPERTIES LABELS conformance TIMEOUT 300)
+
+# Broken plugins: built outside the default plugin folder, loaded by path only.
+set(VFSIM_BROKEN_DIR ${CMAKE_BINARY_DIR}/tests/conformance/broken)
+# name | check that must FAIL (a prefix of the row's name in the report)
+set(broken_cases
+  "broken_tangent_sign|tangent dP/dF vs central differences"
+  "broken_asymmetric|S symmetric"
+  "broken_reference_stress|S = 0 at F = I"
+  "broken_contact_kink|C2 at 0: p' -> 0"
+  "broken_flow_no_separation|p = p_sup from separation on")
+foreach(case IN LISTS broken_cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 check)
+  vfsim_add_plugin(vfsim_${name} SOURCES broken/${name}.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
+  add_test(NAME conform_fails_${name}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
+            --expect-fail "${check}" $<TARGET_FILE:vfsim_${name}>)
+  set_tests_properties(conform_fails_${name} PROPERTIES LABELS conformance TIMEOUT 120)
+endforeach()
+
+# A plugin built with the frozen ABI 1.0 headers (TypeEntry before `example`) still loads and
+# passes: the 1.1 kernel keeps the 1.0 registration path (Registry::insert reads the 1.0 layout).
+vfsim_add_plugin(vfsim_abi_v1_0_svk SOURCES abi_v1_0/old_abi_plugin.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
+target_include_directories(vfsim_abi_v1_0_svk BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi_v1_0)
+vfsim_add_conformance_test(vfsim_abi_v1_0_svk NAME conform_abi_v1_0_plugin)
