@@ -13,6 +13,8 @@ packages=(
   libtomlplusplus-dev                  # TOML input decks
   catch2                               # unit tests
   python3                              # test drivers (standard library only)
+  python3-jsonschema                   # tests/schema: the shipped decks against `vfsim schema`
+  python3-matplotlib                   # `vfsim plot`: the figures (Debian's matplotlib, numpy)
   binutils                             # nm/ldd checks of the plugin ABI
 )
 missing=()

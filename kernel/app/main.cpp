@@ -7,36 +7,70 @@
 
 #include <vfsim/error.hpp>
 
+#include "conform/conform.hpp"
 #include "input/deck.hpp"
 #include "plugins/loader.hpp"
 #include "run/describe.hpp"
 #include "run/kernel_sections.hpp"
+#include "run/plot.hpp"
+#include "run/schema.hpp"
 #include "run/simulation.hpp"
+#include "sweep/sweep.hpp"
 
 namespace {
 
 const char* usage = R"(usage: vfsim <command> [options]
 
 commands:
-  run DECK [-o DIR] [--set key=value]... [--quiet]
+  run DECK [-o DIR] [--set key=value]... [--quiet] [--checkpoint-every N] [--restart]
                       solve the deck; results go to DIR (default: results/<deck name>)
+                      --checkpoint-every N  write DIR/checkpoint.bin every N time steps
+                      --restart             continue from DIR/checkpoint.bin (same deck, mesh
+                                            and --set options; refused otherwise); the result
+                                            is bitwise that of an uninterrupted run
   check DECK [--set key=value]...
                       load the plugins and validate the whole deck, then stop
   plugins             list the loaded plugin libraries and their types
   describe TYPE       print the parameters of a plugin type (or a kernel section such as
-                      "[mesh]") as Markdown
+                      "[mesh]") as Markdown; without TYPE, every plugin type
+  conform LIB.so [--type NAME]
+                      run the conformance checks on the types of a plugin library (exit 5
+                      when a check fails)
+  schema [-o FILE]    write a JSON Schema of the deck (kernel sections, every plugin type)
+  plot DIR [DIR...] [-o OUT]
+                      the paper's figures (PNG) and trends.md from sweep folders
+  sweep STUDY.toml [-o DIR] [-j N]
+                      run a parameter study: every case in parallel, then DIR/study.csv
   help                this text
 
 Plugins are searched next to the executable (../lib/vfsim/plugins), then in the folders of
 VFSIM_PLUGIN_PATH, then in the deck's [plugins] paths; [plugins] load adds libraries by path.
-Exit status: 0 success, 1 input error, 2 usage error, 3 solver failure.
+SIGINT or SIGTERM during the time steps stops after the current step with the results so far,
+a checkpoint and the command that resumes the run (a second signal ends it at once).
+Exit status: 0 success, 1 input error (also a refused restart), 2 usage error, 3 solver
+failure (results up to the last good step are written), 4 interrupted by SIGINT/SIGTERM.
 )";
 
 struct Args {
     std::string command, target, out;
     std::vector<std::string> overrides;
     bool quiet = false;
+    int checkpoint_every = 0;
+    bool restart = false;
 };
+
+int positive_int(const std::string& option, const std::string& text) {
+    std::size_t used = 0;
+    long v = 0;
+    try {
+        v = std::stol(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || v < 1 || v > 1000000000)
+        throw std::invalid_argument("option " + option + " needs a whole number >= 1, got '" + text + "'");
+    return static_cast<int>(v);
+}
 
 Args parse(int argc, char** argv) {
     Args a;
@@ -56,6 +90,12 @@ Args parse(int argc, char** argv) {
             a.overrides.push_back(s.substr(6));
         else if (s == "--quiet" || s == "-q")
             a.quiet = true;
+        else if (s == "--checkpoint-every")
+            a.checkpoint_every = positive_int(s, value());
+        else if (s.rfind("--checkpoint-every=", 0) == 0)
+            a.checkpoint_every = positive_int("--checkpoint-every", s.substr(19));
+        else if (s == "--restart")
+            a.restart = true;
         else if (!s.empty() && s[0] == '-')
             throw std::invalid_argument("unknown option " + s);
         else if (a.target.empty())
@@ -83,7 +123,8 @@ int cmd_describe(vfsim::PluginManager& pm, const std::string& name) {
         {"[mesh]", sec::mesh},         {"[time]", sec::time},         {"[newmark]", sec::newmark},
         {"[newton]", sec::newton},     {"[static]", sec::statics},    {"[[dirichlet]]", sec::dirichlet},
         {"[[region]]", sec::region},   {"[[surface]]", sec::surface}, {"[[traction]]", sec::traction},
-        {"[glottis]", sec::glottis},   {"[model]", sec::model},       {"[output]", sec::output}};
+        {"[glottis]", sec::glottis},   {"[model]", sec::model},       {"[output]", sec::output},
+        {"[failure]", sec::failure}};
     bool found = false;
     for (const auto& [n, fn] : kernel)
         if (n == name || n == "[" + name + "]" || n == "[[" + name + "]]") {
@@ -106,6 +147,10 @@ int cmd_describe(vfsim::PluginManager& pm, const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc >= 2 && std::strcmp(argv[1], "conform") == 0) return vfsim::conform::conform_command(argc - 2, argv + 2);
+    if (argc >= 2 && std::strcmp(argv[1], "schema") == 0) return vfsim::schema_command(argc - 2, argv + 2);
+    if (argc >= 2 && std::strcmp(argv[1], "plot") == 0) return vfsim::plot_command(argc - 2, argv + 2);
+    if (argc >= 2 && std::strcmp(argv[1], "sweep") == 0) return vfsim::sweep::sweep_command(argc - 2, argv + 2);
     Args args;
     try {
         args = parse(argc, argv);
@@ -126,6 +171,8 @@ int main(int argc, char** argv) {
             if (args.target.empty()) throw std::invalid_argument(args.command + " needs a deck file");
             vfsim::Deck deck = vfsim::Deck::load(args.target, args.overrides);
             vfsim::load_deck_plugins(pm, deck);
+            if (args.command == "check" && (args.checkpoint_every > 0 || args.restart))
+                throw std::invalid_argument("--checkpoint-every and --restart belong to 'run'");
             vfsim::Simulation sim(pm, std::move(deck));
             if (args.command == "check") {
                 std::cout << "vfsim: " << args.target << " is valid\n";
@@ -134,7 +181,11 @@ int main(int argc, char** argv) {
             std::filesystem::path out =
                 args.out.empty() ? std::filesystem::path("results") / std::filesystem::path(args.target).stem()
                                  : std::filesystem::path(args.out);
-            return sim.run(out, !args.quiet);
+            vfsim::RunOptions opt;
+            opt.progress = !args.quiet;
+            opt.checkpoint_every = args.checkpoint_every;
+            opt.restart = args.restart;
+            return sim.run(out, opt);
         }
         throw std::invalid_argument("unknown command '" + args.command + "'");
     } catch (const std::invalid_argument& e) {

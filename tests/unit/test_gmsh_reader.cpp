@@ -36,7 +36,8 @@ std::string cut_after(const std::string& text, const std::string& last) {
     return text.substr(0, at + last.size());
 }
 
-// Node ids 1, 2, 7, 9 (non-contiguous); triangle 5 is clockwise; an unknown $NodeData
+// Node ids 1, 2, 7, 9 (non-contiguous); both triangles are clockwise (a mesh drawn the other
+// way round, which the reader reorients); an unknown $NodeData
 // section follows the elements. Line numbers matter to the error tests below.
 const std::string square_22 = R"($MeshFormat
 2.2 0 8
@@ -60,7 +61,7 @@ $Elements
 1 15 2 4 3 7
 2 1 2 2 1 1 2
 3 1 2 3 3 7 9
-4 2 2 1 1 1 2 7
+4 2 2 1 1 1 7 2
 5 2 2 1 1 1 9 7
 $EndElements
 $NodeData
@@ -80,7 +81,7 @@ $EndNodeData
 )";
 
 // Same square in 4.1: node 2 sits in a parametric curve block (x y z u), curve 4 has no
-// physical group (its element is skipped), triangle 6 is clockwise.
+// physical group (its element is skipped), both triangles are clockwise.
 const std::string square_41 = R"($MeshFormat
 4.1 0 8
 $EndMeshFormat
@@ -132,7 +133,7 @@ $Elements
 1 4 1 1
 4 9 1
 2 1 2 2
-5 1 2 7
+5 1 7 2
 6 1 9 7
 $EndElements
 )";
@@ -198,7 +199,7 @@ void check_square(const Mesh& m, double scale) {
     CHECK(m.nodes_of("corner", 0) == std::vector<int>{2});
     CHECK(m.nodes_of("body", 2) == std::vector<int>{0, 1, 2, 3});
 
-    // The first triangle was already counter-clockwise; the second was (0, 3, 2) and is flipped.
+    // Both were clockwise, (0, 2, 1) and (0, 3, 2), and are flipped.
     CHECK(m.triangles[0] == std::array<int, 3>{0, 1, 2});
     CHECK(m.triangles[1] == std::array<int, 3>{0, 2, 3});
     for (int t = 0; t < 2; ++t) CHECK(m.triangle_area(t) == Approx(0.5 * scale * scale));
@@ -291,7 +292,7 @@ TEST_CASE("gmsh reader refusals", "[gmsh]") {
         REQUIRE_THROWS_WITH(parse(replaced(square_22, "$Nodes\n4\n", "$Nodes\n3\n")),
                             Contains("mem.msh:16") && Contains("expected $EndNodes"));
         // The file stops in the middle of $Elements / before $EndElements.
-        REQUIRE_THROWS_WITH(parse(cut_after(square_22, "4 2 2 1 1 1 2 7\n")),
+        REQUIRE_THROWS_WITH(parse(cut_after(square_22, "4 2 2 1 1 1 7 2\n")),
                             Contains("$Elements section is truncated") && Contains("end of file"));
         REQUIRE_THROWS_WITH(parse(cut_after(square_22, "5 2 2 1 1 1 9 7\n")),
                             Contains("mem.msh:24") && Contains("expected $EndElements") && Contains("end of file"));
@@ -317,7 +318,7 @@ TEST_CASE("gmsh reader refusals", "[gmsh]") {
         REQUIRE_THROWS_WITH(parse(replaced(square_22, "3 1 2 3 3 7 9", "3 1 2 3 3 7 99")),
                             Contains("mem.msh:22") && Contains("element 3") && Contains("node id 99") &&
                                 Contains("unknown node"));
-        REQUIRE_THROWS_WITH(parse(replaced(square_41, "5 1 2 7", "5 1 2 8")),
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "5 1 7 2", "5 1 8 2")),
                             Contains("element 5") && Contains("unknown node"));
     }
     SECTION("duplicate node id") {
@@ -357,8 +358,29 @@ TEST_CASE("gmsh reader refusals", "[gmsh]") {
         REQUIRE_THROWS_WITH(parse(square_22, -1.0), Contains("scale must be a positive number"));
     }
     SECTION("zero-area triangle") {
-        REQUIRE_THROWS_WITH(parse(replaced(square_22, "4 2 2 1 1 1 2 7", "4 2 2 1 1 1 2 2")),
-                            Contains("zero area"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "4 2 2 1 1 1 7 2", "4 2 2 1 1 1 2 2")),
+                            Contains("triangle 4 (nodes 1, 2, 2) has zero area"));
+    }
+    SECTION("mixed orientations") {
+        // Element 4 turned counter-clockwise while 5 stays clockwise: a fold, not a mesh drawn
+        // the other way round. The message names the file's element and node ids.
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "4 2 2 1 1 1 7 2", "4 2 2 1 1 1 2 7")),
+                            Contains("mem.msh: triangle 5 (nodes 1, 9, 7) is inverted: it is clockwise while "
+                                     "triangle 4 (nodes 1, 2, 7) is counter-clockwise (inverted: 1 of 2 triangles)"));
+        // With more counter-clockwise triangles, the clockwise minority is the inverted one.
+        std::string three = replaced(replaced(square_22, "$Elements\n5\n", "$Elements\n6\n"), "$EndElements",
+                                     "6 2 2 1 1 2 7 9\n$EndElements");
+        REQUIRE_THROWS_WITH(parse(replaced(three, "4 2 2 1 1 1 7 2", "4 2 2 1 1 1 2 7")),
+                            Contains("triangle 5 (nodes 1, 9, 7) is inverted") &&
+                                Contains("while triangle 4 (nodes 1, 2, 7) and 1 other are counter-clockwise"));
+    }
+    SECTION("counts the file cannot hold") {
+        // Refused from the header, before anything is sized by the count.
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "$Nodes\n4\n", "$Nodes\n4000000000000\n")),
+                            Contains("mem.msh:12") && Contains("announces 4000000000000 nodes") &&
+                                Contains("count is corrupt"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "5 6 1 6", "5 600000000 1 6")),
+                            Contains("announces 600000000 elements"));
     }
 }
 

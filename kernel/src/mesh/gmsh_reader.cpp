@@ -32,7 +32,20 @@ std::string fmt(double v) {
 
 class Lexer {
 public:
-    Lexer(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
+    Lexer(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {
+        // The size of a seekable stream (a file, a string) bounds every count a section
+        // header announces; a pipe leaves it unknown.
+        const std::streampos start = in_.tellg();
+        if (start != std::streampos(-1)) {
+            if (in_.seekg(0, std::ios::end)) {
+                const std::streampos end = in_.tellg();
+                if (end != std::streampos(-1) && end >= start) size_ = static_cast<std::uint64_t>(end - start);
+            }
+            in_.clear();
+            in_.seekg(start);
+        }
+        in_.clear();
+    }
 
     /// Next token, crossing line ends; nullopt at end of input.
     std::optional<std::string_view> next() {
@@ -55,6 +68,12 @@ public:
     }
 
     int line() const { return line_no_; }
+    /// Bytes from the start of the current line to the end of the input (an upper bound on
+    /// what the remaining entries can occupy); the maximum when the size is unknown.
+    std::uint64_t bytes_left() const {
+        if (!size_) return std::numeric_limits<std::uint64_t>::max();
+        return *size_ > line_start_ ? *size_ - line_start_ : 0;
+    }
     const std::string& source() const { return source_; }
     std::string where(int line) const { return source_ + ":" + std::to_string(line); }
 
@@ -63,6 +82,7 @@ public:
 
 private:
     bool next_line() {
+        line_start_ += line_.size() + (line_no_ > 0 ? 1 : 0);  // the previous line and its '\n'
         if (!std::getline(in_, line_)) return false;
         ++line_no_;
         toks_.clear();
@@ -84,6 +104,8 @@ private:
     std::vector<std::pair<std::size_t, std::size_t>> toks_;  // (offset, length) in line_
     std::size_t pos_ = 0;
     int line_no_ = 0;
+    std::optional<std::uint64_t> size_;  // bytes from the stream's start position, if seekable
+    std::uint64_t line_start_ = 0;       // offset of the current line from that position
 };
 
 int nodes_per_element(int type) {
@@ -196,6 +218,19 @@ private:
         entry_ = 0;
     }
 
+    // A header count that the rest of the file cannot hold is corrupt: refuse it before
+    // anything is sized by it. Each entry has at least `tokens` tokens of at least one
+    // character and one separator each (the very last one may lack its separator).
+    void check_count(long long n, long long tokens, const char* what) {
+        const std::uint64_t left = lx_.bytes_left();
+        if (left == std::numeric_limits<std::uint64_t>::max()) return;
+        const auto per_entry = static_cast<std::uint64_t>(2 * tokens);
+        if (static_cast<std::uint64_t>(n) > (left + 1) / per_entry)
+            lx_.fail("the $" + section_ + " header announces " + std::to_string(n) + " " + what + ", but only " +
+                     std::to_string(left) + " bytes are left in the file and each needs at least " +
+                     std::to_string(per_entry) + ": the count is corrupt or the file is truncated");
+    }
+
     void expect_end() {
         entries_ = 0;
         std::string end = "$End" + section_;
@@ -233,6 +268,7 @@ private:
     void read_physical_names() {
         begin("PhysicalNames");
         long long n = integer("the number of physical names", 0);
+        check_count(n, 3, "physical names");
         begin("PhysicalNames", n);
         for (; entry_ < n; ++entry_) {
             int dim = small_int("the dimension of a physical name", 0);
@@ -258,6 +294,7 @@ private:
         count[1] = integer("the number of curve entities", 0);
         count[2] = integer("the number of surface entities", 0);
         count[3] = integer("the number of volume entities", 0);
+        for (int dim = 0; dim < 4; ++dim) check_count(count[dim], dim == 0 ? 5 : 9, "entities of one dimension");
         for (int dim = 0; dim < 4; ++dim) {
             begin("Entities", count[dim]);
             for (; entry_ < count[dim]; ++entry_) {
@@ -287,6 +324,7 @@ private:
             lx_.fail("duplicate node id " + std::to_string(id) + " in $Nodes (first defined at line " +
                      std::to_string(node_line_[it->second]) + ")");
         node_line_.push_back(lx_.line());
+        mesh_.node_id.push_back(id);
     }
 
     void add_coordinates(long long id, double x, double y, double z) {
@@ -297,7 +335,20 @@ private:
         }
         lo_ = lo_.cwiseMin(Vec3(x, y, z));
         hi_ = hi_.cwiseMax(Vec3(x, y, z));
-        mesh_.nodes.emplace_back(x * scale_, y * scale_);
+        const Vec2 p(x * scale_, y * scale_);
+        if (!p.allFinite())
+            lx_.fail("node " + std::to_string(id) + " at (" + fmt(x) + ", " + fmt(y) + ") times the scale " +
+                     fmt(scale_) + " is not a finite number of metres");
+        mesh_.nodes.push_back(p);
+    }
+
+    // Counts are checked against the file size first; the cap covers input of unknown size
+    // (a pipe), where a corrupt count must not allocate gigabytes up front.
+    void reserve_nodes(long long n) {
+        const auto k = static_cast<std::size_t>(std::min(n, 1LL << 20));
+        mesh_.nodes.reserve(k);
+        mesh_.node_id.reserve(k);
+        node_line_.reserve(k);
     }
 
     void read_nodes() {
@@ -307,8 +358,9 @@ private:
         hi_ = -lo_;
         if (version_ == 2) {
             long long n = integer("the number of nodes", 0);
+            check_count(n, 4, "nodes");
             begin("Nodes", n);
-            mesh_.nodes.reserve(static_cast<std::size_t>(std::min(n, 1LL << 20)));
+            reserve_nodes(n);
             for (; entry_ < n; ++entry_) {
                 long long id = integer("a node id", 1);
                 add_node_id(id);
@@ -322,7 +374,9 @@ private:
             long long total = integer("the number of nodes", 0);
             integer("the minimum node tag");
             integer("the maximum node tag");
-            mesh_.nodes.reserve(static_cast<std::size_t>(std::min(total, 1LL << 20)));
+            check_count(blocks, 4, "node blocks");
+            check_count(total, 4, "nodes");
+            reserve_nodes(total);
             std::vector<long long> ids;
             for (long long b = 0; b < blocks; ++b) {
                 begin("Nodes");
@@ -330,6 +384,7 @@ private:
                 small_int("the entity tag of a node block");
                 int parametric = small_int("the parametric flag of a node block", 0);
                 long long n = integer("the number of nodes in a block", 0);
+                check_count(n, 4, "nodes in a block");
                 if (dim > 3 || parametric > 1)
                     lx_.fail("bad node block header (entity dimension " + std::to_string(dim) + ", parametric " +
                              std::to_string(parametric) + ")");
@@ -386,6 +441,7 @@ private:
         if (type == 2) {
             mesh_.triangles.push_back(v);
             mesh_.triangle_tag.push_back(phys);
+            mesh_.triangle_id.push_back(id);
         } else if (type == 1) {
             mesh_.lines.push_back({v[0], v[1]});
             mesh_.line_tag.push_back(phys);
@@ -401,6 +457,7 @@ private:
         begin("Elements");
         if (version_ == 2) {
             long long n = integer("the number of elements", 0);
+            check_count(n, 4, "elements");
             begin("Elements", n);
             for (; entry_ < n; ++entry_) {
                 long long id = integer("an element id");
@@ -421,6 +478,8 @@ private:
             long long total = integer("the number of elements", 0);
             integer("the minimum element tag");
             integer("the maximum element tag");
+            check_count(blocks, 4, "element blocks");
+            check_count(total, 2, "elements");
             long long seen = 0;
             for (long long b = 0; b < blocks; ++b) {
                 begin("Elements");
@@ -428,6 +487,7 @@ private:
                 int tag = small_int("the entity tag of an element block");
                 long long type = integer("the element type of a block");
                 long long n = integer("the number of elements in a block", 0);
+                check_count(n, 2, "elements in a block");
                 check_type(type, [&] {
                     return "the element block of entity (dimension " + std::to_string(dim) + ", tag " +
                            std::to_string(tag) + ")";

@@ -26,6 +26,11 @@ struct Mesh {
     std::vector<int> points;                    ///< marked nodes
     std::vector<int> point_tag;                 ///< physical tag per marked node
     std::vector<PhysicalGroup> groups;
+    /// Ids the file gives to each node and triangle (Gmsh node and element tags), for
+    /// messages that the user can look up in the file. Empty for a mesh built in memory;
+    /// node_label() and triangle_label() then fall back to index + 1.
+    std::vector<long long> node_id;
+    std::vector<long long> triangle_id;
 
     /// The group with this name and dimension; throws vfsim::Error listing the groups the
     /// file has when it is missing.
@@ -36,10 +41,15 @@ struct Mesh {
     std::vector<int> points_of(const std::string& name) const;
     /// Sorted unique node indices touched by a group of any dimension.
     std::vector<int> nodes_of(const std::string& name, int dim) const;
-    /// Signed-area check and counter-clockwise reorientation of every triangle; throws on a
-    /// zero-area triangle.
+    /// Orientation policy. Throws vfsim::Error on a zero-area triangle. If every triangle is
+    /// clockwise (a mesh drawn the other way round) all are reoriented counter-clockwise; if
+    /// the orientations are mixed (folded or overlapping elements: reorienting would hide a
+    /// broken mesh) throws, naming an inverted triangle and its nodes.
     void orient_triangles();
     double triangle_area(int t) const;  ///< reference area (m²), positive after orient
+    /// "node 7" / "triangle 12": the file's id when known, else index + 1.
+    std::string node_label(int i) const;
+    std::string triangle_label(int t) const;
 };
 
 }  // namespace vfsim

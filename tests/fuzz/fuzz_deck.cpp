@@ -1,0 +1,10 @@
+// libFuzzer entry point of the deck harness (built only with VFSIM_FUZZ=ON and clang).
+#include <cstddef>
+#include <cstdint>
+
+#include "harness.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    vfsim::fuzz::deck_input(data, size);
+    return 0;
+}
