@@ -1,6 +1,8 @@
-// Quasi-steady Bernoulli flow separating at a fixed named mesh point; the physics is written
-// out in bernoulli_fixed_separation.hpp:  A_i = max(2(Y_mid − y_i), A_lb),  A_sep = A_{i_sep},
-// q = sign(Δp) sqrt(2|Δp|/ρ) A_sep,  p_i = p_sub − ½ρq²/A_i² (i < i_sep), p_sup (i ≥ i_sep).
+// Quasi-steady Bernoulli flow separating at a fixed named mesh point, or at the narrowest
+// section upstream of it when the channel diverges before the point; the physics is written
+// out in bernoulli_fixed_separation.hpp:  A_i = max(2(Y_mid − y_i), A_lb),
+// i_eff = first argmin_{i ≤ i_sep} A_i if A_{i_eff} < A_{i_sep}, else i_sep,
+// q = sign(Δp) sqrt(2|Δp|/ρ) A_{i_eff},  p_i = p_sub − ½ρq²/A_i² (i < i_eff), p_sup (i ≥ i_eff).
 #include "bernoulli_fixed_separation.hpp"
 
 #include <algorithm>
@@ -65,7 +67,14 @@ Status BernoulliFixedSeparation::evaluate(const std::vector<Vec2>& x, FlowResult
         out.area[i] = std::max(2.0 * (y_mid_ - x[i].y()), area_floor_);
         if (out.area[i] < out.area[i_min]) i_min = i;  // first index on ties (diagnostic only)
     }
-    const double A_sep = out.area[i_sep_];
+    // Effective separation: the jet cannot re-expand after the narrowest section of a channel
+    // that diverges before the named point, so it separates at the first minimum over i ≤ i_sep
+    // when that is strictly narrower than the point, else at the point.
+    std::size_t i_up = 0;  // first index of the minimum of A over i ≤ i_sep
+    for (std::size_t i = 1; i <= i_sep_; ++i)
+        if (out.area[i] < out.area[i_up]) i_up = i;
+    const std::size_t i_eff = out.area[i_up] < out.area[i_sep_] ? i_up : i_sep_;
+    const double A_sep = out.area[i_eff];
     if (!(A_sep > 0) || !(out.area[i_min] > 0)) return Status::failed;  // only with A_lb ≤ 0
 
     const double dp = par_.p_sub - par_.p_sup;
@@ -73,11 +82,11 @@ Status BernoulliFixedSeparation::evaluate(const std::vector<Vec2>& x, FlowResult
     const double q = sign * std::sqrt(2.0 * std::abs(dp) / par_.rho_air) * A_sep;
     const double dynamic = 0.5 * par_.rho_air * q * q;  // ½ρq² (Pa·m²)
     for (std::size_t i = 0; i < n; ++i)
-        out.p[i] = i < i_sep_ ? par_.p_sub - dynamic / (out.area[i] * out.area[i]) : par_.p_sup;
+        out.p[i] = i < i_eff ? par_.p_sub - dynamic / (out.area[i] * out.area[i]) : par_.p_sup;
 
     out.q = q;
     out.i_min = static_cast<int>(i_min);
-    out.i_sep = static_cast<int>(i_sep_);
+    out.i_sep = static_cast<int>(i_eff);
     return Status::ok;
 }
 

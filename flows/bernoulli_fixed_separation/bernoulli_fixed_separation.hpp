@@ -1,27 +1,38 @@
 #pragma once
 /// @file bernoulli_fixed_separation.hpp
-/// Quasi-steady Bernoulli flow that separates at a fixed, named mesh point.
+/// Quasi-steady Bernoulli flow that separates at a fixed, named mesh point, or earlier, at the
+/// narrowest section upstream of it when the channel diverges before the point.
 ///
 /// Physics. The glottal channel between the fold and its symmetry plane y = Y_mid is sampled at
 /// the N surface nodes, in streamwise order i = 0 … N−1, at their current heights y_i (m). The
-/// "area" of the 2D channel is its full width (both folds, m). The flow separates at the node
-/// i_sep of the named mesh point `separation_point` (e.g. the physical point "separation-sup"
-/// of the M5 geometry, the superior edge of the medial surface), wherever the minimum is:
+/// "area" of the 2D channel is its full width (both folds, m). i_sep is the node of the named
+/// mesh point `separation_point` (e.g. the physical point "separation-inf" or "separation-sup"
+/// of the M5 geometry). The flow separates at i_eff:
 ///
 ///     A_i   = max(2 (Y_mid − y_i), A_lb)         clamped width (m), A_lb = area floor
-///     A_sep = A_{i_sep}                          width at the separation point (m)
-///     q     = sign(Δp) sqrt(2|Δp|/ρ) A_sep,      Δp = p_sub − p_sup    (m²/s, per unit depth)
-///     p_i   = p_sub − ½ ρ q² / A_i²              for i < i_sep          (Pa)
-///     p_i   = p_sup                              for i ≥ i_sep (the separation node included)
+///     i_up  = first index of min_{i ≤ i_sep} A_i
+///     i_eff = i_up   if A_{i_up} < A_{i_sep}     (channel divergent before the point)
+///     i_eff = i_sep  otherwise                   (convergent or uniform up to the point)
+///     q     = sign(Δp) sqrt(2|Δp|/ρ) A_{i_eff},  Δp = p_sub − p_sup    (m²/s, per unit depth)
+///     p_i   = p_sub − ½ ρ q² / A_i²              for i < i_eff          (Pa)
+///     p_i   = p_sup                              for i ≥ i_eff (the separation node included)
 ///
 /// Symbols: p_sub subglottal and p_sup supraglottal pressure (Pa), ρ = ρ_air (kg/m³). The
-/// subglottal area is infinite and the jet leaves the separation point at p_sup, so for Δp ≥ 0
-/// Bernoulli p_i + ½ρ(q/A_i)² = p_sub holds upstream and p_i = p_sub − Δp A_sep²/A_i². Where
-/// the channel upstream of the separation point is narrower than A_sep, the pressure there is
-/// below p_sup (suction), as in any fixed-separation model. The flow has no state.
+/// subglottal area is infinite and the jet leaves the separation node at p_sup, so for Δp ≥ 0
+/// Bernoulli p_i + ½ρ(q/A_i)² = p_sub holds upstream and p_i = p_sub − Δp A_{i_eff}²/A_i².
 ///
-/// Difference to bernoulli_separation: that model moves the separation point with the
-/// geometry (A ≈ r_sep·A_min downstream of the minimum); this one keeps it at one mesh node.
+/// Why i_eff and not always i_sep. A jet cannot re-expand (and recover pressure) after the
+/// narrowest section of a diverging channel without separating. Taking q from A_{i_sep} when a
+/// narrower section lies upstream would put p_sub − Δp (A_{i_sep}/A_min)² < p_sup at that
+/// section, an unphysical suction that grows like (A_{i_sep}/A_min)² and, on the M5 deck, pulls
+/// the fold shut until the run fails (≈ 0.067 s of 0.5 s). With i_eff, A_{i_eff} ≤ A_i for every
+/// i < i_eff, so upstream p_sup ≤ p_i ≤ p_sub (for Δp ≥ 0): no suction anywhere. This is the
+/// standard fixed-separation model: separation at the named point, or at the minimum upstream
+/// of it, whichever comes first. The flow has no state.
+///
+/// Difference to bernoulli_separation: that model moves the separation point downstream of
+/// the minimum with the geometry (A ≈ r_sep·A_min); this one never separates downstream of
+/// the named node, whatever lies after it.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -34,7 +45,7 @@ struct BernoulliFixedSeparationParameters {
     double p_sub = 0;      ///< subglottal pressure p_sub (Pa)
     double p_sup = 0;      ///< supraglottal (= separation) pressure p_sup (Pa)
     double rho_air = 1.2;  ///< air density ρ (kg/m³)
-    std::string separation_point = "separation-sup";  ///< named mesh point where the flow separates
+    std::string separation_point = "separation-sup";  ///< named mesh point; the flow separates there or at the minimum upstream of it
 };
 
 class BernoulliFixedSeparation final : public Flow {
@@ -48,10 +59,11 @@ public:
     void setup(const FlowGeometry& g) override;
 
     /// Status::inadmissible for non-finite coordinates, Status::failed before setup(), for a
-    /// coordinate count that does not match it or when A_sep ≤ 0 (only possible with A_lb ≤ 0).
+    /// coordinate count that does not match it or when A_{i_eff} ≤ 0 (only possible with A_lb ≤ 0).
     Status evaluate(const std::vector<Vec2>& x, FlowResult& out) const noexcept override;
 
-    /// Index of the separation node in the chain (valid after setup()).
+    /// Index of the named separation node i_sep in the chain (valid after setup()); the node
+    /// where the flow actually separates, i_eff ≤ i_sep, is FlowResult::i_sep of evaluate().
     int separation_index() const { return static_cast<int>(i_sep_); }
 
 private:

@@ -12,7 +12,7 @@ vfsim::ParamList bernoulli_fixed_separation_params() {
     p.real("p_sup", "Pa", "supraglottal pressure p_sup, also the pressure at and after separation")
         .fallback(0.0);
     p.real("rho_air", "kg/m^3", "air density ρ").fallback(1.2).positive();
-    p.string("separation_point", "named mesh point (physical point group) on the flow surface where the flow separates")
+    p.string("separation_point", "named mesh point (physical point group) on the flow surface where the flow separates, or at the narrowest section upstream of it if narrower")
         .fallback(std::string("separation-sup"));
     return p;
 }
@@ -20,7 +20,7 @@ vfsim::ParamList bernoulli_fixed_separation_params() {
 void register_all(vfsim::Registry& r) {
     r.add<vfsim::Flow>(
         "bernoulli_fixed_separation",
-        "quasi-steady Bernoulli flow separating at a fixed named mesh point, q = sqrt(2Δp/ρ)·A_sep",
+        "quasi-steady Bernoulli flow separating at a fixed named mesh point or at the minimum upstream of it, q = sqrt(2Δp/ρ)·A_eff",
         bernoulli_fixed_separation_params(),
         [](const vfsim::ParamValues& v) {
             vfsim::laws::BernoulliFixedSeparationParameters p;

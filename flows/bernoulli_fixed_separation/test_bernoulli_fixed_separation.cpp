@@ -61,49 +61,83 @@ FlowResult run(const BernoulliFixedSeparationParameters& p, const std::vector<Ve
     return r;
 }
 
-/// Converging–diverging widths (m): minimum 1.0e-4 at node 6, the separation point is node 9.
+/// Converging–diverging widths (m): minimum 1.0e-4 at node 6, upstream of the named
+/// separation point, node 9 (1.19e-4): the channel diverges before the point.
 const std::vector<double> glottis = {10e-4, 8e-4, 6e-4, 4e-4, 1.2e-4, 1.5e-4, 1.0e-4, 1.05e-4,
                                      1.1e-4, 1.19e-4, 1.3e-4, 1.5e-4, 2e-4, 3e-4, 5e-4, 8e-4};
 
 }  // namespace
 
-TEST_CASE("bernoulli_fixed_separation: flow rate from the width at the separation point",
-          "[bernoulli_fixed_separation]") {
-    const FlowResult r = run(study(), channel(glottis));
-    CHECK(r.i_sep == 9);
-    CHECK(r.i_min == 6);
-    CHECK(r.q == Approx(std::sqrt(2 * p_sub / rho) * r.area[9]).epsilon(1e-14));
-    CHECK(r.area[9] == Approx(1.19e-4).epsilon(1e-12));
-}
+/// Convergent up to the separation point (node 9) and divergent after it: minimum at node 9.
+const std::vector<double> convergent = {10e-4, 8e-4, 6e-4, 4e-4, 3e-4, 2.5e-4, 2e-4, 1.6e-4,
+                                        1.3e-4, 1.19e-4, 1.3e-4, 1.5e-4, 2e-4, 3e-4, 5e-4, 8e-4};
 
-TEST_CASE("bernoulli_fixed_separation: Bernoulli upstream, p_sup from the separation point on",
+TEST_CASE("bernoulli_fixed_separation: convergent channel, separation at the named point",
           "[bernoulli_fixed_separation]") {
     for (const double psup : {0.0, 50.0}) {
-        const FlowResult r = run(study(p_sub, psup), channel(glottis));
-        for (std::size_t i = 0; i < glottis.size(); ++i) {
-            CAPTURE(psup, i);
+        const FlowResult r = run(study(p_sub, psup), channel(convergent));
+        CAPTURE(psup);
+        CHECK(r.i_sep == 9);
+        CHECK(r.i_min == 9);
+        CHECK(r.area[9] == Approx(1.19e-4).epsilon(1e-12));
+        CHECK(r.q == Approx(std::sqrt(2 * (p_sub - psup) / rho) * r.area[9]).epsilon(1e-14));
+        for (std::size_t i = 0; i < convergent.size(); ++i) {
+            CAPTURE(i);
             if (i < 9) {
                 const double u = r.q / r.area[i];
                 CHECK(std::abs(r.p[i] + 0.5 * rho * u * u - p_sub) <= 1e-12 * p_sub);
-                // p_i = p_sub − Δp A_sep²/A_i²
-                const double ratio = r.area[9] / r.area[i];
+                const double ratio = r.area[9] / r.area[i];  // p_i = p_sub − Δp A_sep²/A_i²
                 CHECK(r.p[i] == Approx(p_sub - (p_sub - psup) * ratio * ratio).margin(1e-12 * p_sub));
+                CHECK(r.p[i] > psup);
+                CHECK(r.p[i] < p_sub);
             } else {
                 CHECK(r.p[i] == psup);
             }
         }
-        // the narrowest section upstream of separation is below p_sup (suction)
-        CHECK(r.p[6] < psup);
     }
+}
+
+TEST_CASE("bernoulli_fixed_separation: minimum upstream of the point, separation at the minimum",
+          "[bernoulli_fixed_separation]") {
+    // glottis: divergent between the minimum (node 6, 1.0e-4) and the named point (node 9)
+    for (const double psup : {0.0, 50.0}) {
+        const FlowResult r = run(study(p_sub, psup), channel(glottis));
+        CAPTURE(psup);
+        CHECK(r.i_min == 6);
+        CHECK(r.i_sep == 6);
+        CHECK(r.area[6] == Approx(1.0e-4).epsilon(1e-12));
+        CHECK(r.q == Approx(std::sqrt(2 * (p_sub - psup) / rho) * r.area[6]).epsilon(1e-14));
+        for (std::size_t i = 0; i < glottis.size(); ++i) {
+            CAPTURE(i);
+            if (i < 6) {
+                const double u = r.q / r.area[i];
+                CHECK(std::abs(r.p[i] + 0.5 * rho * u * u - p_sub) <= 1e-12 * p_sub);
+                const double ratio = r.area[6] / r.area[i];  // p_i = p_sub − Δp A_min²/A_i²
+                CHECK(r.p[i] == Approx(p_sub - (p_sub - psup) * ratio * ratio).margin(1e-12 * p_sub));
+                CHECK(r.p[i] >= psup);  // no suction upstream of the minimum
+            } else {
+                CHECK(r.p[i] == psup);  // at and after the minimum, including up to the named point
+            }
+        }
+    }
+    // ties: a plateau at the minimum separates at its first node
+    std::vector<double> A = glottis;
+    A[7] = A[6];
+    CHECK(run(study(), channel(A)).i_sep == 6);
+    // a minimum equal to the width at the point keeps the named point
+    A = glottis;
+    A[6] = A[9];
+    A[4] = A[5] = A[7] = A[8] = 1.3e-4;
+    CHECK(run(study(), channel(A)).i_sep == 9);
 }
 
 TEST_CASE("bernoulli_fixed_separation: the separation point does not move with the geometry",
           "[bernoulli_fixed_separation]") {
-    std::vector<double> A = glottis;
+    std::vector<double> A = convergent;
     A[12] = 0.9e-4;  // a new, downstream minimum: bernoulli_separation would separate after it
     const FlowResult r = run(study(), channel(A));
     CHECK(r.i_min == 12);
-    CHECK(r.i_sep == 9);
+    CHECK(r.i_sep == 9);  // only the channel up to the named point decides
     for (std::size_t i = 9; i < A.size(); ++i) CHECK(r.p[i] == 0.0);
 }
 

@@ -27,16 +27,10 @@ import tomllib
 
 NH = ["region.0.material.type=swelling_neohookean", "region.1.material.type=swelling_neohookean"]
 # Separation at P10 ("separation-inf", the end of the medial surface, next to the glottal
-# minimum). At the default "separation-sup" (P9, the superior edge, ~4x wider than the minimum)
-# Bernoulli upstream of it gives a suction of ~18 p_sub at the minimum and the fold collapses
-# within a few steps (see flows/bernoulli_fixed_separation/README.md).
+# minimum), or at the narrowest section upstream of it when the glottis diverges before P10
+# (see flows/bernoulli_fixed_separation/README.md).
 FIXED = ['flow={type="bernoulli_fixed_separation", facets="pressure", p_sub=300.0, p_sup=0.0, rho_air=1.2, '
-         'separation_point="separation-inf"}',
-         # With the separation point fixed, the flow rate follows A_sep, not A_min: when the glottis
-         # turns divergent upstream of P10 the suction there grows like (A_sep/A_min)² and the fold
-         # is pulled shut hard. Newton then needs a few non-monotone iterations in those steps;
-         # the default window (4) calls that divergence.
-         "newton.divergence_window=12"]
+         'separation_point="separation-inf"}']
 CASES = {"svk": [], "neohookean": NH, "fixed": FIXED, "both": NH + FIXED}
 
 
