@@ -40,7 +40,7 @@ from typing import Dict, List, Optional, Sequence
 EXIT_OK, EXIT_INPUT, EXIT_SOLVER, EXIT_INTERRUPTED = 0, 1, 3, 4
 DEFAULT_DECK = "inputs/decks/m5_swelling.toml"
 UNSWOLLEN_DECK = "inputs/decks/m5_unswollen.toml"
-SHORT = ["time.t_end=0.05"]  # 4000 steps of 1.25e-5 s, about 2.5 s on one core
+SHORT = ["time.t_end=0.15"]  # 12000 steps of 1.25e-5 s: long enough that the signal arrives mid-run on an idle machine
 CHECKPOINT_EVERY = 500
 # Steps that only need to be smaller: Δt is 32 × nominal and Newton may take 2 iterations
 # (exact Jacobian) or 4 (the reused one converges linearly).
