@@ -15,7 +15,8 @@ target_link_libraries(vfsim_fuzz_corpus PRIVATE vfsim_fuzz_harness)
 set_target_properties(vfsim_fuzz_corpus PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 vfsim_warnings(vfsim_fuzz_corpus)
 add_test(NAME fuzz_corpus COMMAND vfsim_fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
-set_tests_properties(fuzz_corpus PROPERTIES LABELS "fuzz-corpus" TIMEOUT 300)
+# "bad-input" selects it into the sanitized pass (scripts/test-sanitize.sh, CMakePresets.json).
+set_tests_properties(fuzz_corpus PROPERTIES LABELS "fuzz-corpus;bad-input" TIMEOUT 300)
 
 if(VFSIM_FUZZ)
   # The libFuzzer targets compile the readers and what they use themselves rather than link

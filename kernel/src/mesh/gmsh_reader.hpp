@@ -27,11 +27,15 @@ namespace vfsim {
 /// What is refused (vfsim::Error naming file:line and what was expected): binary files,
 /// versions other than 2.2 and 4.1, partitioned 4.1 meshes, any other element type
 /// (quadrangles, second-order or 3D elements), nodes off the z = 0 plane (|z| above 1e-12 of
-/// the mesh extent: "not a 2D mesh"), truncated sections, malformed numbers, duplicate node
-/// ids and elements that reference unknown node ids.
+/// the mesh extent: "not a 2D mesh"), truncated sections, malformed numbers, coordinates that
+/// are not finite once scaled, duplicate node ids, elements that reference unknown node ids,
+/// and header counts larger than the rest of the file can hold (refused at the header,
+/// before anything is sized by them).
 ///
-/// The triangles are reoriented counter-clockwise (Mesh::orient_triangles, which also refuses
-/// zero-area triangles). Mesh::source is set to the file path.
+/// Orientation (Mesh::orient_triangles): a mesh whose triangles are all clockwise is
+/// reoriented counter-clockwise; mixed orientations (a fold or an overlap) and zero-area
+/// triangles are refused, naming the triangle and its nodes by their ids in the file
+/// (Mesh::node_id, Mesh::triangle_id). Mesh::source is set to the file path.
 Mesh read_gmsh(const std::filesystem::path& file, double scale = 1.0);
 
 /// As read_gmsh, from a stream; `source_name` is used in messages and as Mesh::source.

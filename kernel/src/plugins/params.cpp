@@ -20,6 +20,8 @@ const char* to_string(ParamType t) {
 
 static std::string number_text(double x) {
     if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+    // Whole numbers in full: an int bound reads 2147483647, not 2.14748e+09.
+    if (x == std::floor(x) && std::abs(x) < 1e15) return std::to_string(static_cast<long long>(x));
     std::ostringstream s;
     s << x;
     return s.str();

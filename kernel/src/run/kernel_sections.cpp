@@ -1,6 +1,14 @@
 #include "run/kernel_sections.hpp"
 
+#include <limits>
+
 namespace vfsim::sections {
+
+namespace {
+// The kernel keeps counts as int: a larger deck value would wrap (load_steps = 2^32 became 0
+// load levels and a "converged" static state that was never solved), so it is out of range.
+constexpr double int_max = std::numeric_limits<int>::max();
+}  // namespace
 
 ParamList mesh() {
     ParamList p;
@@ -27,8 +35,10 @@ ParamList newton() {
     ParamList p;
     p.real("abs_tol", "N/m", "converged when ‖R‖ ≤ abs_tol (residual per unit depth)").fallback(1e-11).positive();
     p.real("rel_tol", "1", "converged when ‖R‖ ≤ rel_tol ‖R₀‖").fallback(1e-10).positive();
-    p.integer("max_iterations", "1", "iteration limit per solve").fallback(std::int64_t{50}).at_least(1);
-    p.integer("divergence_window", "1", "fail when ‖R_k‖ > ‖R_{k−window}‖").fallback(std::int64_t{4}).at_least(1);
+    p.integer("max_iterations", "1", "iteration limit per solve").fallback(std::int64_t{50}).range(1, int_max);
+    p.integer("divergence_window", "1", "fail when ‖R_k‖ > ‖R_{k−window}‖")
+        .fallback(std::int64_t{4})
+        .range(1, int_max);
     p.string("jacobian", "time steps: a fresh exact Jacobian every iteration, or reuse the last factorisation")
         .fallback(std::string("exact"))
         .one_of({"exact", "reuse"});
@@ -42,7 +52,7 @@ ParamList statics() {
     ParamList p;
     p.integer("load_steps", "1", "load levels of the static solve (ramp of dead loads and swelling)")
         .fallback(std::int64_t{1})
-        .at_least(1);
+        .range(1, int_max);
     return p;
 }
 
@@ -98,7 +108,7 @@ ParamList output() {
     ParamList p;
     p.integer("fields_every", "1", "write ParaView fields every N steps (0: static state and last step only)")
         .fallback(std::int64_t{0})
-        .non_negative();
+        .range(0, int_max);
     p.string("probes", "comma-separated point groups whose displacement goes to timeseries.csv")
         .fallback(std::string());
     return p;
@@ -113,7 +123,7 @@ ParamList failure() {
         .one_of({"stop", "cut_step"});
     p.integer("max_cuts", "1", "with policy = \"cut_step\": how many times a step may be halved (Δt / 2^max_cuts)")
         .fallback(std::int64_t{4})
-        .at_least(1);
+        .range(1, int_max);
     return p;
 }
 
