@@ -16,11 +16,11 @@ SCRATCH_DIR  emptied and refilled with one output folder per case
                 grid; a failure stop writes no checkpoint of its own;
                 a cut-step run restarted from its checkpoint ends bitwise as the uninterrupted
                 one (jacobian = "exact" and "reuse").
---part restart  the default deck over 0.05 s (4000 steps), --checkpoint-every 500:
+--part restart  the default deck over 0.15 s (12000 steps), --checkpoint-every 500:
                 SIGTERM (exact Jacobian) and SIGINT (reused Jacobian) after the first
                 checkpoint → exit 4, the resume message, committed partial results; the
                 printed resume command, killed again with SIGKILL and restarted once more,
-                ends with summary.json (all but wall_time_s) and timeseries.csv bitwise equal
+                ends with summary.json and timeseries.csv bitwise equal
                 to an uninterrupted run's. Restarts with a changed deck, a changed mesh or no
                 checkpoint are refused (exit 1) and leave the folder as it was.
 """
@@ -41,6 +41,7 @@ EXIT_OK, EXIT_INPUT, EXIT_SOLVER, EXIT_INTERRUPTED = 0, 1, 3, 4
 DEFAULT_DECK = "inputs/decks/m5_swelling.toml"
 UNSWOLLEN_DECK = "inputs/decks/m5_unswollen.toml"
 SHORT = ["time.t_end=0.15"]  # 12000 steps of 1.25e-5 s: long enough that the signal arrives mid-run on an idle machine
+SHORT_STEPS = 12000
 CHECKPOINT_EVERY = 500
 # Steps that only need to be smaller: Δt is 32 × nominal and Newton may take 2 iterations
 # (exact Jacobian) or 4 (the reused one converges linearly).
@@ -132,21 +133,14 @@ def checkpoint_step(out_dir: str) -> Optional[int]:
     return struct.unpack_from("=q", raw, CHECKPOINT_STEP_OFFSET)[0]
 
 
-def summary_text_without_wall_time(out_dir: str) -> str:
-    text = read(os.path.join(out_dir, "summary.json")).decode()
-    return "".join(line for line in text.splitlines(True) if '"wall_time_s"' not in line)
-
-
 def same_results(ref_dir: str, got_dir: str, what: str) -> None:
-    """summary.json (all keys but wall_time_s, in order, as text) and timeseries.csv bytes."""
+    """summary.json and timeseries.csv bytes (measured times are in timing.json)."""
     a, b = summary(ref_dir), summary(got_dir)
-    a.pop("wall_time_s", None)
-    b.pop("wall_time_s", None)
     diff = {k: (a.get(k), b.get(k)) for k in set(a) | set(b) if a.get(k) != b.get(k)}
     check(not diff, f"{what}: summary.json has the same keys and values as the uninterrupted run"
           + (f" (differences: {diff})" if diff else ""))
-    check(summary_text_without_wall_time(ref_dir) == summary_text_without_wall_time(got_dir),
-          f"{what}: summary.json is the same text apart from wall_time_s")
+    check(read(os.path.join(ref_dir, "summary.json")) == read(os.path.join(got_dir, "summary.json")),
+          f"{what}: summary.json is byte for byte the uninterrupted run's")
     ts_a, ts_b = read(os.path.join(ref_dir, "timeseries.csv")), read(os.path.join(got_dir, "timeseries.csv"))
     first = next((i for i, (x, y) in enumerate(zip(ts_a, ts_b)) if x != y), min(len(ts_a), len(ts_b)))
     check(ts_a == ts_b, f"{what}: timeseries.csv is bitwise the uninterrupted run's ({len(ts_b)} bytes"
@@ -334,14 +328,15 @@ def interrupted_cleanly(rc: int, err: str, out_dir: str, name: str) -> Optional[
 
 
 def part_restart() -> None:
-    sets_of = {"exact": SHORT, "reuse": SHORT + ["newton.jacobian=reuse"]}
+    # The default deck reuses the Jacobian, so the exact mode has to ask for it.
+    sets_of = {"exact": SHORT + ["newton.jacobian=exact"], "reuse": SHORT + ["newton.jacobian=reuse"]}
     refs = {}
     for mode, sets in sets_of.items():
-        print(f"== reference: the default deck over 0.05 s, jacobian = {mode}, uninterrupted, no checkpoints")
+        print(f"== reference: the default deck over 0.15 s, jacobian = {mode}, uninterrupted, no checkpoints")
         refs[mode] = out(f"ref_{mode}")
         proc = run(command(deck(DEFAULT_DECK), refs[mode], sets))
-        check(proc.returncode == EXIT_OK and summary(refs[mode]).get("steps") == 4000,
-              f"reference ({mode}) completes 4000 steps")
+        check(proc.returncode == EXIT_OK and summary(refs[mode]).get("steps") == SHORT_STEPS,
+              f"reference ({mode}) completes {SHORT_STEPS} steps")
 
     for mode, sig in (("exact", signal.SIGTERM), ("reuse", signal.SIGINT)):
         name = signal.Signals(sig).name
