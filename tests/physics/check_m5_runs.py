@@ -127,7 +127,7 @@ def part_full_run(args, check: Checks) -> None:
          ("contact fraction (last half, force > 0)", contact_fraction),
          ("prephonatory gap (m)", summary["prephonatory_gap_m"]),
          ("Newton iterations per step", summary["newton_iterations_total"] / summary["steps"]),
-         ("wall time (s)", f"{wall:.1f} (solver {summary['wall_time_s']:.1f})")],
+         ("wall time (s)", f"{wall:.1f} (solver {post.read_json(os.path.join(out, 'timing.json'))['wall_time_s']:.1f})")],
         f"\nm5_swelling.toml (v = 1.3, m' = -0.8), last half = last {len(gw)} of {n_t} samples")
     lo, hi = F0_RANGE_HZ
     check(lo <= f0["f0"] <= hi, f"f0 = {f0['f0']:.2f} Hz in [{lo:g}, {hi:g}] Hz")

@@ -248,6 +248,15 @@ def build_cases():
     add(Case("t_end < 0", edit(m5_deck, "t_end = 1.0e-4", "t_end = -1.0e-4"), EXIT_INPUT,
              [r"{at:-1.0e-4}: " + out_of_range("t_end", r"\[time\]", "-1e-04", "[0, inf)")]))
 
+    add(Case("t_end / dt beyond an int of steps", edit(edit(m5_deck, "t_end = 1.0e-4", "t_end = 1.0"),
+                                                        "dt = 1.25e-5", "dt = 1.0e-12"), EXIT_INPUT,
+             [r"{line:[time]}: \[time\] t_end / dt = 1e\+12 steps is more than the 2147483647 a run can take"]))
+
+    # --- counts the kernel keeps as int: 2^32 load levels used to wrap to 0 (no static solve) -
+    add(Case("load_steps = 2^32", edit(strip_deck, "[[dirichlet]]", "[static]\nload_steps = 4294967296\n\n[[dirichlet]]"),
+             EXIT_INPUT, [r"{at:4294967296}: " + out_of_range("load_steps", r"\[static\]", "4294967296",
+                                                               "[1, 2147483647]")], mesh=strip))
+
     # --- v ≤ 0: a swelling ratio is a volume ratio V/V0 ------------------------------------
     add(Case("v = 0 (through ${v})", edit(m5_deck, "v = 1.3", "v = 0.0"), EXIT_INPUT,
              [r'{at:"${v} \(\$\{v\} from {at:v = |0.0}\): ' + out_of_range("v", REGION1, "0", "(0, inf)")]))

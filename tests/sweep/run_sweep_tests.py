@@ -19,8 +19,8 @@ Every case runs 400 steps (t_end = 5 ms at dt = 1.25e-5 s), about a second each.
                   with their logs, the other cases complete, exit status 3; a changed
                   study-wide override reruns the cases it changes
   interrupt       SIGINT once a case is done: exit 130, unfinished cases in the table; the
-                  rerun finishes the rest and its table equals an uninterrupted sweep's
-                  (apart from the measured times: wall_time_s, time_*_s)
+                  rerun finishes the rest and its table is byte for byte an uninterrupted
+                  sweep's (measured times live in each case's timing.json, not in the table)
 Python 3 standard library only.
 """
 import argparse
@@ -37,9 +37,8 @@ import time
 import traceback
 
 EXIT_OK, EXIT_INPUT, EXIT_USAGE, EXIT_FAILED = 0, 1, 2, 3
-# The only columns allowed to differ between two sweeps: measured times (wall_time_s and the
-# profile's time_<phase>_s).
-TIMING_KEY = re.compile(r"^(wall_time_s|time_\w+_s)$")
+# Measured times (wall_time_s, assembly_s, ...) are in timing.json, never in a summary or table.
+TIMING_KEY = re.compile(r"^(wall_time_s|assembly_s|factorisation_s|solve_s|flow_s|output_s)$")
 
 args = None
 failures = []
@@ -67,11 +66,6 @@ def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     return rows[0], rows[1:]
-
-
-def without_timing(header, rows):
-    keep = [i for i, h in enumerate(header) if not TIMING_KEY.match(h)]
-    return [header[i] for i in keep], [[r[i] for i in keep] for r in rows]
 
 
 def deck_rel(study_dir):
@@ -186,8 +180,9 @@ def test_complete():
     header, rows = read_csv(os.path.join(out, "study.csv"))
     check(header[:5] == ["case", "variant", "params.v", "params.m_slope", "status"],
           f"study.csv columns start with case, variant, the grid keys, status: {header[:5]}")
-    for key in ("steps", "prephonatory_gap_m", "cover_area_swollen_m2", "newton_iterations_total", "wall_time_s"):
+    for key in ("steps", "prephonatory_gap_m", "cover_area_swollen_m2", "newton_iterations_total"):
         check(key in header, f"study.csv has the summary key {key}")
+    check(not [h for h in header if TIMING_KEY.match(h)], "study.csv holds no measured time (they are in timing.json)")
     check("status" not in header[5:], "the summary's own 'status' is not repeated")
     check([r[0] for r in rows] == CASES, f"one row per case, in variant then grid order: {[r[0] for r in rows]}")
     col = {h: i for i, h in enumerate(header)}
@@ -309,9 +304,11 @@ def test_interrupt():
     code, _, err = run(["sweep", study, "-o", out, "-j", "2"])
     check(code == EXIT_OK and len(re.findall(r"skipped \(done\)", err)) == n_done,
           f"the rerun completes the rest and skips the {n_done} done (exit {code})")
-    a = without_timing(*read_csv(os.path.join(args.scratch, "complete", "study.csv")))
-    b = without_timing(*read_csv(os.path.join(out, "study.csv")))
-    check(a == b, "interrupted + rerun table equals the uninterrupted one (apart from measured times)")
+    a = read_csv(os.path.join(args.scratch, "complete", "study.csv"))
+    b = read_csv(os.path.join(out, "study.csv"))
+    same = all(open(os.path.join(args.scratch, "complete", f), "rb").read() == open(os.path.join(out, f), "rb").read()
+               for f in ("study.csv", "study.json"))
+    check(same, "interrupted + rerun: study.csv and study.json are byte for byte the uninterrupted sweep's")
     if a != b:
         for ra, rb in zip(a[1], b[1]):
             if ra != rb:

@@ -344,7 +344,10 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
         return std::make_pair(*n->value<std::string>(), n);
     };
     if (flow_t) {
-        auto [group, node] = facets_key(*flow_t, "[flow]");
+        // Named copies, not a structured binding: C++20 lambdas may not capture bindings in clang 14.
+        const auto facets_of_flow = facets_key(*flow_t, "[flow]");
+        const std::string group = facets_of_flow.first;
+        toml::node* const node = facets_of_flow.second;
         m.flow = make_plugin<Flow>(deck_, reg, *flow_t, "[flow]", {"facets"});
         std::vector<int> facets = in_deck(*node, [&] { return sys.facet_group(group); });
         m.chain = in_deck(*node, [&] { return order_surface_chain(msh, sys.facets(), facets, group); });
@@ -361,7 +364,9 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
         sys.add_pressure(std::move(pt));
     }
     if (contact_t) {
-        auto [group, node] = facets_key(*contact_t, "[contact]");
+        const auto facets_of_contact = facets_key(*contact_t, "[contact]");
+        const std::string group = facets_of_contact.first;
+        toml::node* const node = facets_of_contact.second;
         ContactTerm ct;
         ct.name = group;
         ct.law = make_plugin<Contact>(deck_, reg, *contact_t, "[contact]", {"facets"});
@@ -379,6 +384,11 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
     if (m.dynamic && m.t_end < m.dt)
         throw Error(deck_.where(*root.get("time")) + ": [time] t_end = " + fmt(m.t_end) + " s is shorter than dt = " +
                     fmt(m.dt) + " s");
+    // The step counter is an int: refuse a grid it cannot count rather than wrap to 0 steps.
+    if (m.dynamic && std::round(m.t_end / m.dt) > static_cast<double>(std::numeric_limits<int>::max()))
+        throw Error(deck_.where(*root.get("time")) + ": [time] t_end / dt = " + fmt(m.t_end / m.dt) +
+                    " steps is more than the " + std::to_string(std::numeric_limits<int>::max()) +
+                    " a run can take; raise dt or shorten t_end");
     sys.finalize();
 }
 
@@ -566,11 +576,15 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
         fd.point_vectors = {{"displacement_m", &disp}, {"velocity_m_s", &vel}};
         fields.write(step, t, msh, fd);
     };
+    // Measured times go to timing.json, never to summary.json: the summary of a deck is then the
+    // same bytes on every run (restarts, sweeps over MPI ranks), so results compare by diff.
+    Summary timing;
     auto finish = [&](const std::string& status, int code) {
         summary.set("status", status);
-        summary.set("wall_time_s", std::chrono::duration<double>(clock::now() - t0).count());
+        timing.set("wall_time_s", std::chrono::duration<double>(clock::now() - t0).count());
         fields.finish();
-        summary.write(out_dir / "summary.json");
+        timing.write(out_dir / "timing.json");
+        summary.write(out_dir / "summary.json");  // last: a sweep takes it as the sign of a finished run
         return code;
     };
 
@@ -960,14 +974,11 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
     finish_post();
     // Where the time went (bench/run_bench.py reads it); kept out of summary.json because
     // timings differ between otherwise identical runs.
-    Summary timing;
-    timing.set("wall_time_s", std::chrono::duration<double>(clock::now() - t0).count());
     timing.set("assembly_s", newton_cache.assembly_s);
     timing.set("factorisation_s", newton_cache.factor_s);
     timing.set("solve_s", newton_cache.solve_s);
     timing.set("flow_s", flow_s);
     timing.set("output_s", post_s);
-    timing.write(out_dir / "timing.json");
     log.line("vfsim: completed " + std::to_string(s.step) + " steps, " + std::to_string(total_iterations) +
              " Newton iterations" + (cut_steps ? ", " + std::to_string(cut_steps) + " cut steps" : std::string()));
     return finish("completed", exit_ok);
