@@ -11,7 +11,6 @@
 // to the largest bin), 1e-9 dB on levels.
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <complex>
 #include <memory>
@@ -113,21 +112,24 @@ TEST_CASE("spl: rfft against the direct DFT, both methods", "[spl]") {
     }
 }
 
-TEST_CASE("spl: the record lengths of the study transform fast", "[spl]") {
+TEST_CASE("spl: the record lengths of the study transform correctly", "[spl]") {
     // M = N_t of the reference (10 001 = 73·137) and of the paper (40 001 = 13·17·181), and a
-    // prime length (40 009) that kissfft alone would do in O(M²).
+    // prime length (40 009) that takes the Bluestein path. Checked against the direct sum at a
+    // few bins (O(M) each); how fast they go is bench/'s business, not a unit test's.
     for (const int M : {10001, 40001, 40009}) {
         std::vector<double> x(M);
         for (int n = 0; n < M; ++n) x[n] = std::sin(0.01 * n) * std::exp(-1e-4 * n);
-        const auto t0 = std::chrono::steady_clock::now();
         const auto X = vfsim::post::rfft(x);
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        CAPTURE(M, ms);
-        CHECK(X.size() == static_cast<size_t>(M / 2 + 1));
-        WARN("rfft of M = " << M << ": " << ms << " ms");
-        // ≈ 30 ms (M = 40 001) on the 2-core build machine in a release build; the bound only catches an
-        // O(M²) transform (seconds for the prime length), not a busy machine
-        CHECK(ms < 1000.0);
+        REQUIRE(X.size() == static_cast<size_t>(M / 2 + 1));
+        double scale = 0;
+        for (double v : x) scale += std::abs(v);
+        for (const int k : {0, 1, 16, M / 3, M / 2}) {
+            std::complex<double> direct = 0;
+            for (int n = 0; n < M; ++n)
+                direct += x[n] * std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>((static_cast<long long>(k) * n) % M) / M);
+            CAPTURE(M, k);
+            CHECK(std::abs(X[k] - direct) <= 1e-11 * scale);
+        }
     }
 }
 
