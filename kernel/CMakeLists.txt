@@ -19,6 +19,21 @@ target_include_directories(vfsim_kernel_internal INTERFACE ${CMAKE_CURRENT_SOURC
 target_link_libraries(vfsim_kernel_internal INTERFACE vfsim_kernel tomlplusplus::tomlplusplus
   SuiteSparse::KLU Boost::filesystem)
 
+# libvfsim_mpi: the ranks of `mpirun -np N vfsim sweep`, loaded by the sweep only when an MPI
+# launcher started it (sweep/ranks.cpp), so nothing else depends on MPI. Optional: without
+# Open MPI's -dev package the sweep runs on one machine only.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API from C++; not the deprecated C++ bindings
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  add_library(vfsim_mpi MODULE mpi/mpi_ranks.cpp)
+  target_link_libraries(vfsim_mpi PRIVATE MPI::MPI_CXX vfsim_kernel_internal)
+  set_target_properties(vfsim_mpi PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+  vfsim_warnings(vfsim_mpi)
+  install(TARGETS vfsim_mpi LIBRARY DESTINATION lib)
+else()
+  message(STATUS "vfsim: MPI not found (apt install libopenmpi-dev): `mpirun ... vfsim sweep` disabled")
+endif()
+
 add_executable(vfsim app/main.cpp)
 target_link_libraries(vfsim PRIVATE vfsim_kernel_internal)
 vfsim_warnings(vfsim)

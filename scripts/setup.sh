@@ -12,6 +12,7 @@ packages=(
   libboost-dev libboost-filesystem-dev # Boost.DLL plugin loading (needs Boost.Filesystem)
   libtomlplusplus-dev                  # TOML input decks
   catch2                               # unit tests
+  libopenmpi-dev openmpi-bin           # `mpirun -np N vfsim sweep` (libvfsim_mpi, tests/sweep)
   python3                              # test drivers (standard library only)
   python3-jsonschema                   # tests/schema: the shipped decks against `vfsim schema`
   python3-matplotlib                   # `vfsim plot`: the figures (Debian's matplotlib, numpy)

@@ -27,6 +27,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -42,6 +43,7 @@
 #include "io/atomic_file.hpp"
 #include "plugins/loader.hpp"
 #include "run/simulation.hpp"
+#include "sweep/ranks.hpp"
 #include "sweep/study.hpp"
 #include "sweep/table.hpp"
 
@@ -51,16 +53,23 @@ namespace fs = std::filesystem;
 using clock = std::chrono::steady_clock;
 
 const char* const usage =
-    "usage: vfsim sweep STUDY.toml [-o DIR] [-j N] [--check]\n"
+    "usage: vfsim sweep STUDY.toml [-o DIR] [-j N] [--shard K/N] [--check]\n"
+    "       mpirun -np R vfsim sweep STUDY.toml [-o DIR] [-j N]\n"
     "\n"
     "Run every case of a parameter study, at most N at once (default: the number of cores), each\n"
     "as `vfsim run` into DIR/cases/<case> (default DIR: results/<study name>), then write the\n"
     "table of all summaries to DIR/study.csv and DIR/study.json. Every case's deck is checked\n"
     "before anything runs. Cases already completed with the same overrides are skipped, so an\n"
-    "interrupted sweep (Ctrl-C) is finished by running the same command again.\n"
+    "interrupted sweep (Ctrl-C) is finished by running the same command again. Started by\n"
+    "mpirun, the cases are dealt round-robin over the ranks (case i to rank i mod R), and rank 0\n"
+    "gathers the table, the same bytes as a one-machine sweep's.\n"
     "\n"
     "  -o DIR     output folder\n"
-    "  -j N       number of cases run at once\n"
+    "  -j N       number of cases run at once (per MPI rank or shard; default: the cores this\n"
+    "             process may use)\n"
+    "  --shard K/N  run only the cases i with i mod N = K (0 <= K < N), e.g. one task of a Slurm\n"
+    "             job array; writes no table: a last `vfsim sweep` without --shard writes it\n"
+    "             (skipping the completed cases)\n"
     "  --check    check every case's deck and list the cases with their overrides; run nothing\n"
     "\n"
     "Study file: see README.md, \"Parameter studies\". Exit status: 0 all cases completed,\n"
@@ -74,6 +83,7 @@ struct Options {
     unsigned jobs = 0;
     bool help = false;
     bool check = false;  ///< only check every case's deck and list the cases
+    int shard = 0, shards = 1;  ///< --shard K/N: this process runs the cases i with i % N == K
 };
 
 unsigned core_count() {
@@ -97,6 +107,14 @@ Options parse_args(int argc, char** argv) {
             throw std::invalid_argument("-j needs a number of parallel cases (1 or more), not '" + s + "'");
         return static_cast<unsigned>(n);
     };
+    auto shard = [](const std::string& s, Options& opt) {
+        int k = -1, n = 0, used = 0;
+        if (std::sscanf(s.c_str(), "%d/%d%n", &k, &n, &used) != 2 || used != static_cast<int>(s.size()) || n < 1 ||
+            n > 100000 || k < 0 || k >= n)
+            throw std::invalid_argument("--shard needs K/N with 0 <= K < N (e.g. --shard 0/4), not '" + s + "'");
+        opt.shard = k;
+        opt.shards = n;
+    };
     for (int i = 0; i < argc; ++i) {
         const std::string s = argv[i];
         auto value = [&]() -> std::string {
@@ -111,6 +129,10 @@ Options parse_args(int argc, char** argv) {
             o.out = value();
         else if (s == "-j" || s == "--jobs")
             o.jobs = jobs(value());
+        else if (s == "--shard")
+            shard(value(), o);
+        else if (s.rfind("--shard=", 0) == 0)
+            shard(s.substr(8), o);
         else if (s.rfind("--jobs=", 0) == 0)
             o.jobs = jobs(s.substr(7));
         else if (s.rfind("-j", 0) == 0)
@@ -150,6 +172,7 @@ struct Job {
     fs::path dir;
     State state = State::pending;
     std::string failure;  ///< why, when there is no summary.json to say it
+    std::string summary;  ///< the text of the case's summary.json once it finished (or was done)
     pid_t pid = -1;
     clock::time_point start;
 };
@@ -195,17 +218,23 @@ bool case_toml_matches(const fs::path& file, const fs::path& deck, const Case& c
     }
 }
 
-std::optional<Record> read_summary(const fs::path& dir) {
+std::string read_summary_text(const fs::path& dir) {
     std::ifstream in(dir / "summary.json", std::ios::binary);
-    if (!in) return std::nullopt;
+    if (!in) return "";
     std::ostringstream text;
     text << in.rdbuf();
+    return text.str();
+}
+
+std::optional<Record> parse_summary(const std::string& text) {
+    if (text.empty()) return std::nullopt;
     try {
-        return parse_flat_json(text.str());
+        return parse_flat_json(text);
     } catch (const Error&) {
         return std::nullopt;
     }
 }
+
 
 std::string summary_status(const std::optional<Record>& s) {
     if (!s) return "";
@@ -310,7 +339,7 @@ Table build_table(const Study& st, const std::vector<Job>& jobs) {
         r.emplace_back("status", Cell::string(state_name(j.state)));
         // Only finished cases have a summary of this sweep's overrides.
         if (j.state == State::completed || j.state == State::failed) {
-            if (auto s = read_summary(j.dir)) {
+            if (auto s = parse_summary(j.summary)) {
                 for (auto& [k, v] : *s) {
                     if (find(r, k)) continue;  // "status" is the sweep's column already
                     add_column(k);
@@ -349,11 +378,31 @@ int check_only(const Study& st) {
 
 // ------------------------------------------------------------------------------------------
 
+/// The signals the sweep takes in its wait loop: SIGCHLD, and SIGINT/SIGTERM unless whoever
+/// started us ignores them (a background job of a script keeps ignoring them).
+sigset_t sweep_signals() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGCHLD);
+    for (int s : {SIGINT, SIGTERM}) {
+        struct sigaction sa {};
+        if (::sigaction(s, nullptr, &sa) == 0 && sa.sa_handler == SIG_IGN) continue;
+        sigaddset(&set, s);
+    }
+    return set;
+}
+
 class Sweep {
 public:
-    Sweep(const Options& o, Study st) : opt_(o), st_(std::move(st)) {}
+    /// `ranks`: the MPI ranks this sweep is spread over, or null for one process (maybe one
+    /// --shard). `child_mask`: the signal mask the cases start with (the one we were given).
+    Sweep(const Options& o, Study st, Ranks* ranks, const sigset_t& child_mask)
+        : opt_(o), st_(std::move(st)), ranks_(ranks), child_mask_(child_mask) {
+        part_ = ranks ? ranks->rank() : o.shard;
+        parts_ = ranks ? ranks->size() : o.shards;
+    }
     ~Sweep() {
-        if (lock_fd_ >= 0) ::close(lock_fd_);
+        for (int fd : lock_fds_) ::close(fd);
     }
     Sweep(const Sweep&) = delete;
     Sweep& operator=(const Sweep&) = delete;
@@ -368,14 +417,19 @@ public:
             jobs_[i].dir = opt_.out / "cases" / st_.cases[i].name;
         }
 
-        // Done cases are skipped; every other case is checked before anything runs.
+        // This process's cases (all of them unless ranks or shards split the study): done
+        // ones are skipped, every other one is checked before anything runs.
+        for (std::size_t i = 0; i < jobs_.size(); ++i) mine_ += is_mine(i);
         std::vector<Job*> to_run;
-        std::size_t skipped = 0;
-        for (Job& j : jobs_) {
-            if (summary_status(read_summary(j.dir)) == "completed" &&
+        for (std::size_t i = 0; i < jobs_.size(); ++i) {
+            if (!is_mine(i)) continue;
+            Job& j = jobs_[i];
+            std::string text = read_summary_text(j.dir);
+            if (summary_status(parse_summary(text)) == "completed" &&
                 case_toml_matches(j.dir / "case.toml", deck_abs_, *j.c)) {
                 j.state = State::completed;
-                ++skipped;
+                j.summary = std::move(text);
+                ++skipped_;
                 report(j, "skipped (done)");
                 continue;
             }
@@ -393,12 +447,35 @@ public:
             to_run.push_back(&j);
         }
         if (!to_run.empty())
-            std::cerr << "vfsim sweep: " << st_.file.string() << ": running " << to_run.size() << " of "
-                      << jobs_.size() << " cases, " << std::min<std::size_t>(opt_.jobs, to_run.size())
-                      << " at a time, into " << opt_.out.string() << "\n";
+            std::cerr << prefix() << "vfsim sweep: " << st_.file.string() << ": running " << to_run.size() << " of "
+                      << (parts_ > 1 ? std::to_string(mine_) + " (of " + std::to_string(jobs_.size()) + ")"
+                                     : std::to_string(jobs_.size()))
+                      << " cases, " << std::min<std::size_t>(opt_.jobs, to_run.size()) << " at a time, into "
+                      << opt_.out.string() << "\n";
 
         const int signal = run_all(to_run);
+        if (ranks_) return gather_and_write(signal);
+        if (parts_ > 1) return shard_done(signal);
+        return write_table(signal);
+    }
 
+private:
+    // Case i belongs to rank (or shard) i mod parts_: round robin, so neighbouring cases of
+    // similar cost spread evenly.
+    bool is_mine(std::size_t i) const { return static_cast<int>(i % static_cast<std::size_t>(parts_)) == part_; }
+
+    // "rank 1/4: " or "shard 0/8: " in front of a line when the study is split, else nothing.
+    std::string prefix() const {
+        if (parts_ == 1) return "";
+        return (ranks_ ? "rank " : "shard ") + std::to_string(part_) + "/" + std::to_string(parts_) + ": ";
+    }
+
+    void report(const Job& j, const std::string& what) {
+        std::cerr << prefix() << "[" << ++reported_ << "/" << mine_ << "] case " << j.c->name << " " << what << "\n";
+    }
+
+    // The table of every case, from jobs_; exit status of the whole sweep.
+    int write_table(int signal) {
         const Table t = build_table(st_, jobs_);
         write_file_atomic(opt_.out / "study.csv", to_csv(t));
         write_file_atomic(opt_.out / "study.json", to_json(t));
@@ -417,24 +494,89 @@ public:
             return 128 + signal;
         }
         std::cerr << "vfsim sweep: " << jobs_.size() << " cases: " << completed << " completed"
-                  << (skipped ? " (" + std::to_string(skipped) + " of them skipped as done)" : std::string()) << ", "
-                  << failed << " failed; table in " << table << "\n";
+                  << (skipped_ ? " (" + std::to_string(skipped_) + " of them skipped as done)" : std::string()) << ", "
+                  << failed << " failed" << (parts_ > 1 ? " on " + std::to_string(parts_) + " ranks" : std::string())
+                  << "; table in " << table << "\n";
         return failed ? exit_solver_failure : exit_ok;
     }
 
-private:
-    void report(const Job& j, const std::string& what) {
-        std::cerr << "[" << ++reported_ << "/" << jobs_.size() << "] case " << j.c->name << " " << what << "\n";
+    // MPI: every rank sends what became of its cases to rank 0, which writes the one table;
+    // every rank returns rank 0's exit status.
+    //   payload: "<signal> <skipped>\n" then per case "<index> <state> <len failure> <len summary>\n"
+    //   followed by the two texts.
+    int gather_and_write(int signal) {
+        std::string mine = std::to_string(signal) + " " + std::to_string(skipped_) + "\n";
+        for (std::size_t i = 0; i < jobs_.size(); ++i) {
+            if (!is_mine(i)) continue;
+            const Job& j = jobs_[i];
+            mine += std::to_string(i) + " " + std::to_string(static_cast<int>(j.state)) + " " +
+                    std::to_string(j.failure.size()) + " " + std::to_string(j.summary.size()) + "\n" + j.failure +
+                    j.summary;
+        }
+        ranks_->wait_for_all();  // rank 0 may be done long before the others: wait without spinning
+        const std::vector<std::string> all = ranks_->gather(mine);
+        int code = 0;
+        if (ranks_->rank() == 0) {
+            int first_signal = 0;
+            skipped_ = 0;
+            for (const std::string& text : all) {
+                std::istringstream in(text);
+                int sig = 0;
+                std::size_t skipped = 0;
+                in >> sig >> skipped;
+                if (!first_signal) first_signal = sig;
+                skipped_ += skipped;
+                std::size_t index = 0, flen = 0, slen = 0;
+                int state = 0;
+                while (in >> index >> state >> flen >> slen) {
+                    in.get();  // the newline
+                    if (index >= jobs_.size()) throw Error("MPI: a rank sent an unknown case index");
+                    Job& j = jobs_[index];
+                    j.state = static_cast<State>(state);
+                    j.failure.assign(flen, '\0');
+                    in.read(j.failure.data(), static_cast<std::streamsize>(flen));
+                    j.summary.assign(slen, '\0');
+                    in.read(j.summary.data(), static_cast<std::streamsize>(slen));
+                }
+            }
+            code = write_table(first_signal);
+        }
+        return ranks_->broadcast(code);
     }
 
-    // One sweep per output folder at a time: two would run the same cases into the same files.
+    // --shard K/N: this process's cases only; the table is for a last sweep without --shard.
+    int shard_done(int signal) {
+        std::size_t completed = 0, failed = 0;
+        for (const Job& j : jobs_) {
+            if (j.state == State::completed) ++completed;
+            if (j.state == State::failed) ++failed;
+        }
+        std::cerr << prefix() << "vfsim sweep: " << completed << " of this shard's " << mine_ << " cases completed, "
+                  << failed << " failed" << (signal ? std::string(", interrupted by SIG") + sigabbrev_np(signal) : "")
+                  << "; once every shard has finished, `vfsim sweep " << st_.file.string() << " -o "
+                  << opt_.out.string() << "` writes study.csv (it skips the completed cases)\n";
+        if (signal) return 128 + signal;
+        return failed ? exit_solver_failure : exit_ok;
+    }
+
+    // One sweep per output folder at a time, or several that split it (ranks, shards) but
+    // never the same part twice: two would run the same cases into the same files.
     void lock_output() {
-        const fs::path lock = opt_.out / ".sweep.lock";
-        lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-        if (lock_fd_ < 0) throw Error("cannot create '" + lock.string() + "': " + std::strerror(errno));
-        if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0)
-            throw Error("another vfsim sweep is writing into '" + opt_.out.string() +
-                        "' (it holds " + lock.string() + "); wait for it or choose another -o");
+        auto lock = [&](const fs::path& file, int how, const std::string& busy) {
+            const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+            if (fd < 0) throw Error("cannot create '" + file.string() + "': " + std::strerror(errno));
+            lock_fds_.push_back(fd);
+            if (::flock(fd, how | LOCK_NB) != 0) throw Error(busy + " (it holds " + file.string() + ")");
+        };
+        const std::string other = "another vfsim sweep is writing into '" + opt_.out.string() + "'";
+        if (parts_ == 1) {
+            lock(opt_.out / ".sweep.lock", LOCK_EX, other + "; wait for it or choose another -o");
+            return;
+        }
+        lock(opt_.out / ".sweep.lock", LOCK_SH, other + " with all of its cases; wait for it or choose another -o");
+        const std::string part = std::to_string(part_) + "-of-" + std::to_string(parts_);
+        lock(opt_.out / (".sweep." + part + ".lock"), LOCK_EX,
+             other + " as part " + part + " already; wait for it or choose another -o");
     }
 
     void start(Job& j, const sigset_t& child_mask) {
@@ -459,7 +601,8 @@ private:
         const fs::path log = j.dir / "case.log";
         // summary.json is the last file a run writes: a case stopped by our signal after
         // writing "completed" is complete (and the next sweep would skip it anyway).
-        const bool summary_completed = summary_status(read_summary(j.dir)) == "completed";
+        j.summary = read_summary_text(j.dir);
+        const bool summary_completed = summary_status(parse_summary(j.summary)) == "completed";
         if (summary_completed && (clean_exit || signal)) {
             j.state = State::completed;
             report(j, "completed in " + seconds_text(secs));
@@ -469,7 +612,7 @@ private:
             std::cerr << "case " << j.c->name << " interrupted after " << seconds_text(secs) << "\n";
         } else {
             j.state = State::failed;
-            const auto s = read_summary(j.dir);
+            const auto s = parse_summary(j.summary);
             if (!s || !find(*s, "failure"))
                 j.failure = "vfsim run " + describe_wait_status(status) + " (see " + log.string() + ")";
             report(j, "failed after " + seconds_text(secs) + ", " + describe_wait_status(status) + " (see " +
@@ -484,17 +627,10 @@ private:
         self_path_ = fs::read_symlink("/proc/self/exe", ec).string();
         if (ec) self_path_ = "vfsim";
 
-        // A SIGINT ignored by whoever started us (a background job of a script) stays ignored.
-        sigset_t wait_set, old_mask;
-        sigemptyset(&wait_set);
-        sigaddset(&wait_set, SIGCHLD);
-        for (int s : {SIGINT, SIGTERM}) {
-            struct sigaction sa {};
-            if (::sigaction(s, nullptr, &sa) == 0 && sa.sa_handler == SIG_IGN) continue;
-            sigaddset(&wait_set, s);
-        }
+        const sigset_t wait_set = sweep_signals();
         ::signal(SIGCHLD, SIG_DFL);  // an inherited SIG_IGN would reap the children for us
-        ::sigprocmask(SIG_BLOCK, &wait_set, &old_mask);
+        ::sigprocmask(SIG_BLOCK, &wait_set, nullptr);
+        const sigset_t& old_mask = child_mask_;
 
         int stop_signal = 0, signals = 0;
         std::size_t next = 0;
@@ -542,12 +678,15 @@ private:
 
     Options opt_;
     Study st_;
+    Ranks* ranks_ = nullptr;
+    sigset_t child_mask_;
+    int part_ = 0, parts_ = 1;  ///< this process runs the cases i with i % parts_ == part_
     fs::path deck_abs_;
     std::string self_path_;
     std::vector<Job> jobs_;
     std::map<pid_t, Job*> running_;
-    std::size_t reported_ = 0;
-    int lock_fd_ = -1;
+    std::size_t mine_ = 0, skipped_ = 0, reported_ = 0;
+    std::vector<int> lock_fds_;
 };
 
 }  // namespace
@@ -564,12 +703,25 @@ int sweep_command(int argc, char** argv) {
         std::cout << usage;
         return exit_ok;
     }
+    // The mask the cases start with; the wait loop's signals are blocked from here on when MPI
+    // is coming, because its threads (started by MPI_Init) inherit the mask they see.
+    sigset_t child_mask;
+    ::sigprocmask(SIG_SETMASK, nullptr, &child_mask);
+    std::unique_ptr<Ranks> ranks;
     try {
+        if (launched_by_mpi() && !opt.check) {
+            if (opt.shards > 1) throw Error("--shard and mpirun split the study two ways; use one of them");
+            const sigset_t set = sweep_signals();
+            ::sigprocmask(SIG_BLOCK, &set, nullptr);
+            ranks = mpi_ranks();
+        }
         Study st = load_study(opt.study);
         if (opt.check) return check_only(st);
-        return Sweep(opt, std::move(st)).run();
+        return Sweep(opt, std::move(st), ranks.get(), child_mask).run();
     } catch (const std::exception& e) {
         std::cerr << "vfsim: error: " << e.what() << "\n";
+        // The other ranks would wait for this one in a collective for ever.
+        if (ranks && ranks->size() > 1) ranks->abort(exit_input_error);
         return exit_input_error;
     }
 }

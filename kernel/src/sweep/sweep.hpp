@@ -9,6 +9,10 @@
 //   DIR/study.csv, study.json  one row per case: case, variant, the grid keys, status, then
 //                              every key of the cases' summary.json (union, first appearance)
 //
+// Spread over processes: `mpirun -np R vfsim sweep …` deals case i to rank i mod R and rank 0
+// gathers the rows (sweep/ranks.hpp); `--shard K/N` runs the cases i mod N = K and leaves the
+// table to a last plain sweep. Either way the table is the one-process sweep's, byte for byte.
+//
 // Resumable: a case whose summary.json says "completed" and whose case.toml holds the same
 // deck and overrides is not run again. SIGINT/SIGTERM are passed on to the running cases; the
 // sweep waits for them, writes the table of what is finished and exits with 128 + the signal
