@@ -10,6 +10,9 @@ set_tests_properties(sweep_studies PROPERTIES LABELS "sweep" TIMEOUT 300)
 # The same study over two MPI ranks (mpirun -np 2) and as two --shard processes (a Slurm job
 # array): the tables equal the one-machine sweep's byte for byte. About 10 s.
 #   ctest -L mpi --output-on-failure
+if(NOT TARGET vfsim_mpi)
+  message(WARNING "vfsim: no MPI module, so the test sweep_mpi_and_shards fails (apt install libopenmpi-dev)")
+endif()
 add_test(NAME sweep_mpi_and_shards
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_tests.py
           $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch_mpi)

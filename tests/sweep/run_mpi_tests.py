@@ -10,7 +10,8 @@
            and its row in rank 0's table; --shard under mpirun is refused.
   shards   --shard 0/2 and 1/2 at once: each runs its four cases and writes no table; a last
            plain sweep skips all eight and writes the same bytes; the locks refuse a second copy
-           of a shard and a whole sweep over running shards; a bad --shard is a usage error.
+           of a shard, a split sharing a running case, and a whole sweep over running shards;
+           a bad --shard is a usage error.
 """
 import argparse
 import csv
@@ -150,6 +151,11 @@ def test_shards(study, local):
         p = sweep([study, "-o", out, "--shard", "0/2"])
         check(p.returncode == EXIT_INPUT and "as part 0-of-2 already" in p.stderr,
               f"a second --shard 0/2 on the same folder is refused (exit {p.returncode})")
+    with open(os.path.join(out, "cases", CASES[0], ".case.lock"), "a") as f:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        p = sweep([study, "-o", out, "--shard", "0/4"])
+        check(p.returncode == EXIT_INPUT and f"is running case {CASES[0]}" in p.stderr,
+              f"a split that shares a running case (--shard 0/4 beside 0/2) is refused (exit {p.returncode})")
     with open(os.path.join(out, ".sweep.lock"), "a") as f:
         fcntl.flock(f, fcntl.LOCK_SH | fcntl.LOCK_NB)
         p = sweep([study, "-o", out])

@@ -14,12 +14,11 @@ namespace vfsim::sweep {
 
 namespace {
 
-/// The module's ranks plus the library that holds their code: the object goes first.
+/// The module's ranks. The library is never unloaded: after MPI_Finalize, Open MPI's threads
+/// and exit handlers may still run code of libmpi, which a dlclose would unmap.
 class LoadedRanks final : public Ranks {
 public:
-    LoadedRanks(boost::dll::shared_library lib, std::unique_ptr<Ranks> impl)
-        : lib_(std::move(lib)), impl_(std::move(impl)) {}
-    ~LoadedRanks() override { impl_.reset(); }
+    explicit LoadedRanks(std::unique_ptr<Ranks> impl) : impl_(std::move(impl)) {}
     int rank() const override { return impl_->rank(); }
     int size() const override { return impl_->size(); }
     void wait_for_all() override { impl_->wait_for_all(); }
@@ -31,15 +30,18 @@ public:
     }
 
 private:
-    boost::dll::shared_library lib_;
     std::unique_ptr<Ranks> impl_;
 };
 
 }  // namespace
 
 bool launched_by_mpi() {
-    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
-        if (std::getenv(v)) return true;
+    // A size above 1, not just the variable: every srun step (even `srun --pty bash`) sets
+    // PMI/PMIx variables, and one process needs no MPI.
+    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS"})
+        if (const char* e = std::getenv(v); e && std::atoi(e) > 1) return true;
+    if (std::getenv("PMIX_RANK"))
+        if (const char* e = std::getenv("SLURM_STEP_NUM_TASKS"); e && std::atoi(e) > 1) return true;
     return false;
 }
 
@@ -59,7 +61,8 @@ std::unique_ptr<Ranks> mpi_ranks() {
     }
     auto create = lib.get<Ranks*()>("vfsim_mpi_ranks_v1");
     std::unique_ptr<Ranks> impl(create());
-    return std::make_unique<LoadedRanks>(std::move(lib), std::move(impl));
+    new boost::dll::shared_library(std::move(lib));  // kept loaded for the life of the process
+    return std::make_unique<LoadedRanks>(std::move(impl));
 }
 
 }  // namespace vfsim::sweep

@@ -19,9 +19,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -93,6 +95,20 @@ unsigned core_count() {
     return n > 0 ? n : 1;
 }
 
+/// The default -j: the cores this process may use, shared with the other ranks on this node
+/// (Open MPI binds a rank to a core for np <= 2 but to a whole socket above that).
+unsigned default_jobs(bool mpi) {
+    unsigned n = core_count();
+    if (!mpi) return n;
+    for (const char* v : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS", "SLURM_NTASKS_PER_NODE"})
+        if (const char* e = std::getenv(v); e && std::atoi(e) > 0) {
+            const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+            n = std::min(n, std::max(1u, hw / static_cast<unsigned>(std::atoi(e))));
+            break;
+        }
+    return n;
+}
+
 Options parse_args(int argc, char** argv) {
     Options o;
     auto jobs = [](const std::string& s) {
@@ -147,7 +163,6 @@ Options parse_args(int argc, char** argv) {
     if (o.help) return o;
     if (o.study.empty()) throw std::invalid_argument("sweep needs a study file");
     if (o.out.empty()) o.out = fs::path("results") / o.study.stem();
-    if (o.jobs == 0) o.jobs = core_count();
     return o;
 }
 
@@ -409,13 +424,13 @@ public:
 
     int run() {
         fs::create_directories(opt_.out / "cases");
-        lock_output();
         deck_abs_ = fs::absolute(st_.deck).lexically_normal();
         jobs_.resize(st_.cases.size());
         for (std::size_t i = 0; i < st_.cases.size(); ++i) {
             jobs_[i].c = &st_.cases[i];
             jobs_[i].dir = opt_.out / "cases" / st_.cases[i].name;
         }
+        lock_output();
 
         // This process's cases (all of them unless ranks or shards split the study): done
         // ones are skipped, every other one is checked before anything runs.
@@ -532,16 +547,27 @@ private:
                     in.get();  // the newline
                     if (index >= jobs_.size()) throw Error("MPI: a rank sent an unknown case index");
                     Job& j = jobs_[index];
+                    if (state < 0 || state > static_cast<int>(State::interrupted))
+                        throw Error("MPI: a rank sent an unknown case state");
                     j.state = static_cast<State>(state);
                     j.failure.assign(flen, '\0');
                     in.read(j.failure.data(), static_cast<std::streamsize>(flen));
                     j.summary.assign(slen, '\0');
                     in.read(j.summary.data(), static_cast<std::streamsize>(slen));
+                    if (!in) throw Error("MPI: a rank's report of its cases is truncated");
                 }
             }
             code = write_table(first_signal);
         }
-        return ranks_->broadcast(code);
+        code = ranks_->broadcast(code);
+        // A signal that came during the collectives is taken here, then the mask goes back.
+        const sigset_t set = sweep_signals();
+        const timespec zero{0, 0};
+        siginfo_t info;
+        while (::sigtimedwait(&set, &info, &zero) > 0) {
+        }
+        ::sigprocmask(SIG_SETMASK, &child_mask_, nullptr);
+        return code;
     }
 
     // --shard K/N: this process's cases only; the table is for a last sweep without --shard.
@@ -566,7 +592,11 @@ private:
             const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
             if (fd < 0) throw Error("cannot create '" + file.string() + "': " + std::strerror(errno));
             lock_fds_.push_back(fd);
-            if (::flock(fd, how | LOCK_NB) != 0) throw Error(busy + " (it holds " + file.string() + ")");
+            if (::flock(fd, how | LOCK_NB) == 0) return;
+            if (errno == EWOULDBLOCK) throw Error(busy + " (it holds " + file.string() + ")");
+            throw Error("cannot lock '" + file.string() + "': " + std::strerror(errno) +
+                        " (the sweep needs flock(2) on its output folder; on a cluster file system, mount it "
+                        "with flock support or use a folder on one that has it)");
         };
         const std::string other = "another vfsim sweep is writing into '" + opt_.out.string() + "'";
         if (parts_ == 1) {
@@ -577,6 +607,14 @@ private:
         const std::string part = std::to_string(part_) + "-of-" + std::to_string(parts_);
         lock(opt_.out / (".sweep." + part + ".lock"), LOCK_EX,
              other + " as part " + part + " already; wait for it or choose another -o");
+        // Parts of different splits (--shard 0/2 beside 0/4) share cases: lock each case too.
+        for (std::size_t i = 0; i < jobs_.size(); ++i)
+            if (is_mine(i)) {
+                fs::create_directories(jobs_[i].dir);
+                lock(jobs_[i].dir / ".case.lock", LOCK_EX,
+                     "another vfsim sweep (a part of another split of the study) is running case " +
+                         jobs_[i].c->name + " in '" + opt_.out.string() + "'");
+            }
     }
 
     void start(Job& j, const sigset_t& child_mask) {
@@ -672,7 +710,9 @@ private:
             if (s < 0) break;
             if ((s == SIGINT || s == SIGTERM) && !stop_signal) stop_signal = s;
         }
-        ::sigprocmask(SIG_SETMASK, &old_mask, nullptr);
+        // Under MPI the signals stay blocked through the collectives that follow: a rank that
+        // is done must not die of a SIGTERM while the others still report to rank 0.
+        if (!ranks_) ::sigprocmask(SIG_SETMASK, &old_mask, nullptr);
         return stop_signal;
     }
 
@@ -709,12 +749,14 @@ int sweep_command(int argc, char** argv) {
     ::sigprocmask(SIG_SETMASK, nullptr, &child_mask);
     std::unique_ptr<Ranks> ranks;
     try {
-        if (launched_by_mpi() && !opt.check) {
+        const bool mpi = launched_by_mpi() && !opt.check;
+        if (mpi) {
             if (opt.shards > 1) throw Error("--shard and mpirun split the study two ways; use one of them");
             const sigset_t set = sweep_signals();
             ::sigprocmask(SIG_BLOCK, &set, nullptr);
             ranks = mpi_ranks();
         }
+        if (opt.jobs == 0) opt.jobs = default_jobs(mpi);
         Study st = load_study(opt.study);
         if (opt.check) return check_only(st);
         return Sweep(opt, std::move(st), ranks.get(), child_mask).run();
