@@ -43,7 +43,7 @@ ParamList newton() {
         .fallback(std::string("exact"))
         .one_of({"exact", "reuse"});
     p.real("refresh_ratio", "1", "with jacobian = \"reuse\": refresh when an iteration reduces ‖R‖ by less")
-        .fallback(0.1)
+        .fallback(0.03)
         .range(0.0, 1.0, /*hi_open=*/true, /*lo_open=*/true);
     return p;
 }

@@ -450,6 +450,7 @@ private:
 };
 
 std::string residual_history(const NewtonRecord& r) {
+    if (r.residuals.empty()) return "none (the first evaluation failed)";
     std::string s;
     for (size_t k = 0; k < r.residuals.size(); ++k) s += (k ? ", " : "") + fmt(r.residuals[k], 4);
     return s;

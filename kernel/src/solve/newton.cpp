@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace vfsim {
 
@@ -73,6 +74,14 @@ NewtonRecord newton_solve(const NewtonAssemble& assemble, Eigen::VectorXd& x,
         x -= R;
         last_step_stale = !fresh;
         rec.iterations += 1;
+        // Stagnation: an update at the round-off of x cannot lower ‖R‖ any further. With the
+        // Newmark predictor ‖R₀‖ can be tiny, so rel_tol·‖R₀‖ (or a user's abs_tol) may lie
+        // below the floating-point floor of the residual; without this the solve would end
+        // in "no convergence" at a solution that is as exact as doubles allow.
+        if (R.lpNorm<Eigen::Infinity>() <= 8 * std::numeric_limits<double>::epsilon() * x.lpNorm<Eigen::Infinity>()) {
+            rec.converged = true;
+            return rec;
+        }
     }
 }
 

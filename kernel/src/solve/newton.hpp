@@ -1,6 +1,7 @@
 #pragma once
 // Newton's method with the exact Jacobian for R(x) = 0.
-//   converged: ‖R_k‖ ≤ abs_tol  or  ‖R_k‖ ≤ rel_tol ‖R_0‖
+//   converged: ‖R_k‖ ≤ abs_tol  or  ‖R_k‖ ≤ rel_tol ‖R_0‖, or stagnated: the last update
+//              ‖Δx‖∞ ≤ 8 ε ‖x‖∞ (round-off: no further iteration can lower ‖R‖)
 //   failed:    non-finite residual, a law reporting an inadmissible state, a singular
 //              Jacobian, more than max_iterations, or divergence (k ≥ window and
 //              ‖R_{k−window}‖ < ‖R_k‖)
@@ -25,7 +26,7 @@ struct NewtonSettings {
     /// refresh it only when an iteration reduces the residual by less than `refresh_ratio`.
     /// The convergence test is the same, so the converged answer is too.
     bool reuse_jacobian = false;
-    double refresh_ratio = 0.1;
+    double refresh_ratio = 0.03;  ///< measured on the default deck: 0.02–0.05 within 8 % of the best
 };
 
 /// State kept between solves when the Jacobian is reused: whether the solver holds a valid
