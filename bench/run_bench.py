@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Time per step of the default deck on the three M5 meshes, with the breakdown by phase.
 
-usage: bench/run_bench.py [--vfsim build/bin/vfsim] [--t-end 0.05] [--jacobian exact|reuse] [--repeat 3]
+usage: bench/run_bench.py [--vfsim build/bin/vfsim] [--vs OTHER_VFSIM] [--t-end 0.05]
+                          [--jacobian exact|reuse] [--repeat 3]
 
 For each mesh (clscale 1.0, 0.5, 0.25) it runs inputs/decks/m5_swelling.toml for t_end
 seconds of phonation (Δt = 1.25e-5 s, so 0.05 s = 4000 steps), `repeat` times, and prints the
@@ -58,28 +59,43 @@ def run_once(vfsim, mesh, t_end, jacobian, out):
     }
 
 
+def print_row(label, mesh, med):
+    print(f"| {label}{mesh} | {unknowns(mesh)} | {med['ms_per_step']:.3f} | "
+          f"{REFERENCE_MS_PER_STEP / med['ms_per_step']:.0f}x faster | {med['iterations']:.2f} | "
+          f"{med['factorisations']:.0f} | {100 * med['assembly']:.0f} % | {100 * med['factor']:.0f} % | "
+          f"{100 * med['solve']:.0f} % | {100 * med['flow']:.1f} % | {100 * med['output']:.0f} % | "
+          f"{med['rss_mb']:.1f} |")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--vfsim", default=os.path.join(ROOT, "build", "bin", "vfsim"))
+    ap.add_argument("--vs", metavar="OTHER_VFSIM", help="a second build (e.g. of an older commit), run in turn "
+                    "with --vfsim, run for run, and compared by the ratio of the medians")
     ap.add_argument("--t-end", type=float, default=0.05)
     ap.add_argument("--jacobian", default="reuse", choices=["exact", "reuse"])
     ap.add_argument("--repeat", type=int, default=3)
     a = ap.parse_args()
+    builds = [("", a.vfsim)] + ([("vs: ", a.vs)] if a.vs else [])
     print(f"default deck, dt = 1.25e-5 s, t_end = {a.t_end} s, newton.jacobian = {a.jacobian}, "
-          f"median of {a.repeat} runs")
+          f"median of {a.repeat} runs" + (f"; rows 'vs:' are {a.vs}, rows without are {a.vfsim}" if a.vs else ""))
     print("| mesh | unknowns | ms/step | vs reference 22.3 ms | Newton it/step | factorisations | "
           "assembly | factor | solve | flow | output | peak RSS MB |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    ratios = []
     with tempfile.TemporaryDirectory() as tmp:
         for mesh in MESHES:
-            runs = [run_once(a.vfsim, mesh, a.t_end, a.jacobian, os.path.join(tmp, f"{mesh}-{k}"))
-                    for k in range(a.repeat)]
-            med = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
-            print(f"| {mesh} | {unknowns(mesh)} | {med['ms_per_step']:.3f} | "
-                  f"{REFERENCE_MS_PER_STEP / med['ms_per_step']:.0f}x faster | {med['iterations']:.2f} | "
-                  f"{med['factorisations']:.0f} | {100 * med['assembly']:.0f} % | {100 * med['factor']:.0f} % | "
-                  f"{100 * med['solve']:.0f} % | {100 * med['flow']:.1f} % | {100 * med['output']:.0f} % | "
-                  f"{med['rss_mb']:.1f} |")
+            runs = {label: [] for label, _ in builds}
+            for k in range(a.repeat):  # alternate the builds so a drift of the machine hits both
+                for label, exe in builds:
+                    runs[label].append(run_once(exe, mesh, a.t_end, a.jacobian, os.path.join(tmp, f"{mesh}-{k}")))
+            med = {label: {key: statistics.median(r[key] for r in rs) for key in rs[0]} for label, rs in runs.items()}
+            for label, _ in builds:
+                print_row(label, mesh, med[label])
+            if a.vs:
+                ratios.append((mesh, med["vs: "]["ms_per_step"] / med[""]["ms_per_step"]))
+    for mesh, r in ratios:
+        print(f"{mesh}: the --vs build takes {r:.2f}x the time per step of --vfsim")
 
 
 if __name__ == "__main__":
