@@ -201,7 +201,10 @@ AssemblyStatus System::assemble(const AssemblyRequest& q, Vector& R, SparseMatri
 
     // Inertia: the consistent mass matrix is constant.
     if (q.a) {
-        R.noalias() += mass_ * (*q.a);
+        // M is symmetric (bitwise: M_ij and M_ji sum the same element terms in the same order),
+        // so Mᵀa is Ma; as a product with the transpose it is one dot product per row instead of
+        // a scatter into R, which store-forwarding made the hottest loop of the assembly.
+        R.noalias() += mass_.transpose() * (*q.a);
         if (K && q.c_a != 0) {
             const double* m = mass_.valuePtr();
             for (int k = 0; k < mass_.nonZeros(); ++k) K[k] += q.c_a * m[k];
