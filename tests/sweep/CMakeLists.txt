@@ -2,9 +2,10 @@
 # on the M5 deck, a rerun, failing cases, an interruption by SIGINT and its resumption, and
 # the shipped study files (checked, not run). About 20 s on 2 cores.
 #   ctest -L sweep --output-on-failure
+set(VFSIM_SWEEP_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/run_sweep_tests.py)
 add_test(NAME sweep_studies
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_sweep_tests.py
-          $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+  COMMAND /usr/bin/python3 ${VFSIM_SWEEP_TESTS} $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/scratch -k study_errors,shipped,complete,rerun,failures,interrupt)
 set_tests_properties(sweep_studies PROPERTIES LABELS "sweep" TIMEOUT 300)
 
 # The same study over two MPI ranks (mpirun -np 2) and as two --shard processes (a Slurm job
@@ -14,6 +15,6 @@ if(NOT TARGET vfsim_mpi)
   message(WARNING "vfsim: no MPI module, so the test sweep_mpi_and_shards fails (apt install libopenmpi-dev)")
 endif()
 add_test(NAME sweep_mpi_and_shards
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_tests.py
-          $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch_mpi)
+  COMMAND /usr/bin/python3 ${VFSIM_SWEEP_TESTS} $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/scratch_mpi -k mpi,shards)
 set_tests_properties(sweep_mpi_and_shards PROPERTIES LABELS "sweep;mpi" TIMEOUT 600)

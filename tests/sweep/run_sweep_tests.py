@@ -21,11 +21,21 @@ Every case runs 400 steps (t_end = 5 ms at dt = 1.25e-5 s), about a second each.
   interrupt       SIGINT once a case is done: exit 130, unfinished cases in the table; the
                   rerun finishes the rest and its table is byte for byte an uninterrupted
                   sweep's (measured times live in each case's timing.json, not in the table)
+  mpi             mpirun -np 2 on the study of complete: exit 0, four cases per rank dealt
+                  round robin, study.csv / study.json byte for byte complete's (-j 2); a
+                  rerun skips all eight; a failing case gives exit 3 and the same table as
+                  -j 2; --shard under mpirun is refused
+  shards          --shard 0/2 and 1/2 at once: each runs its four cases and writes no table;
+                  a last plain sweep skips all eight and writes complete's bytes; the locks
+                  refuse a second copy of a shard, a split sharing a running case and a whole
+                  sweep over running shards; a bad --shard is a usage error
 Python 3 standard library only.
 """
 import argparse
 import csv
+import fcntl
 import glob
+import io
 import json
 import os
 import re
@@ -315,8 +325,108 @@ def test_interrupt():
                 print("    uninterrupted:", ra, "\n    resumed:      ", rb)
 
 
+# ---------------------------------------------------------------------------------------------
+# Spread over processes: MPI ranks and --shard (Slurm job arrays)
+
+TABLES = ("study.csv", "study.json")
+
+
+def tables(out):
+    return {f: open(os.path.join(out, f), "rb").read() if os.path.exists(os.path.join(out, f)) else None
+            for f in TABLES}
+
+
+def mpirun(n, cmd_args, timeout=300):
+    env = dict(os.environ)
+    # CI runs as root; Open MPI refuses that unless both variables say it is meant.
+    env["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
+    env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
+    p = subprocess.run(["mpirun", "--oversubscribe", "-np", str(n), args.vfsim] + cmd_args, capture_output=True,
+                       text=True, timeout=timeout, env=env)
+    return p.returncode, p.stdout, p.stderr
+
+
+def ran(err, prefix):
+    """The cases a rank or shard reports as completed ('<prefix>[k/n] case NAME completed in …')."""
+    return sorted(ln.split()[4] for ln in err.splitlines() if ln.startswith(prefix + "[") and "completed in" in ln)
+
+
+def test_mpi():
+    if not check(shutil.which("mpirun") is not None, "mpirun is installed (openmpi-bin, scripts/setup.sh)"):
+        return
+    study = os.path.join(args.scratch, "small.toml")
+    local = os.path.join(args.scratch, "complete")
+    out = os.path.join(args.scratch, "mpi")
+    code, _, err = mpirun(2, ["sweep", study, "-o", out])
+    check(code == EXIT_OK, f"mpirun -np 2 vfsim sweep exits 0 (got {code}; stderr tail {err[-600:]!r})")
+    for rank in (0, 1):
+        mine = sorted(c for i, c in enumerate(CASES) if i % 2 == rank)
+        check(ran(err, f"rank {rank}/2: ") == mine, f"rank {rank} ran the cases i with i mod 2 = {rank}")
+    check(tables(out) == tables(local), "study.csv and study.json are byte for byte the -j 2 sweep's")
+    check("8 cases: 8 completed, 0 failed on 2 ranks" in err, "rank 0 reports the whole study")
+    code, _, err = mpirun(2, ["sweep", study, "-o", out])
+    check(code == EXIT_OK and err.count("skipped (done)") == 8, "a rerun under mpirun skips all eight cases")
+    check(tables(out) == tables(local), "... and writes the same tables again")
+
+    failing = small_study(os.path.join(args.scratch, "mpi_failing", "study.toml"), extra_variants="""
+[[variant]]
+name = "blowup"
+set = ["flow.p_sub=1e5"]             # Newton fails at step 4 (exit 3, summary "failed")
+""")
+    out = os.path.join(args.scratch, "mpi_failing", "mpi")
+    code, _, _ = mpirun(2, ["sweep", failing, "-o", out])
+    check(code == EXIT_FAILED, f"a failing case: mpirun exits 3 (got {code})")
+    rows = list(csv.DictReader(io.StringIO((tables(out)["study.csv"] or b"").decode())))
+    status = [(r["variant"], r["status"]) for r in rows]
+    check(len(rows) == 12 and status.count(("blowup", "failed")) == 4 and
+          sum(st == "completed" for _, st in status) == 8,
+          f"rank 0's table has all 12 rows, the 4 blowup cases failed: {status}")
+    local_failing = os.path.join(args.scratch, "mpi_failing", "local")
+    code, _, _ = run(["sweep", failing, "-o", local_failing, "-j", "2"])
+    check(code == EXIT_FAILED and tables(out) == tables(local_failing),
+          "... the same bytes as the -j 2 sweep's table of the failing study")
+
+    code, _, err = mpirun(2, ["sweep", study, "-o", os.path.join(args.scratch, "mpi_shard"), "--shard", "0/2"])
+    check(code != EXIT_OK and "--shard and mpirun" in err, f"--shard under mpirun is refused with a message ({code})")
+
+
+def test_shards():
+    study = os.path.join(args.scratch, "small.toml")
+    local = os.path.join(args.scratch, "complete")
+    out = os.path.join(args.scratch, "shards")
+    procs = [subprocess.Popen([args.vfsim, "sweep", study, "-o", out, "-j", "1", "--shard", f"{k}/2"],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for k in (0, 1)]
+    results = [p.communicate(timeout=300) for p in procs]
+    for k, (p, (_, err)) in enumerate(zip(procs, results)):
+        mine = sorted(c for i, c in enumerate(CASES) if i % 2 == k)
+        check(p.returncode == EXIT_OK and ran(err, f"shard {k}/2: ") == mine,
+              f"--shard {k}/2 exits 0 and ran the cases i with i mod 2 = {k} (exit {p.returncode})")
+        check("writes study.csv" in err, f"--shard {k}/2 says how the table gets written")
+    check(tables(out) == {f: None for f in TABLES}, "the shards write no table")
+    code, _, err = run(["sweep", study, "-o", out, "-j", "2"])
+    check(code == EXIT_OK and err.count("skipped (done)") == 8, "the last plain sweep skips all eight cases")
+    check(tables(out) == tables(local), "... and writes study.csv and study.json byte for byte as the -j 2 sweep's")
+
+    # The locks, held from here as a running sweep would hold them.
+    held = [(".sweep.0-of-2.lock", fcntl.LOCK_EX, ["--shard", "0/2"], "as part 0-of-2 already",
+             "a second --shard 0/2 on the same folder"),
+            (os.path.join("cases", CASES[0], ".case.lock"), fcntl.LOCK_EX, ["--shard", "0/4"],
+             f"is running case {CASES[0]}", "a split that shares a running case (--shard 0/4 beside 0/2)"),
+            (".sweep.lock", fcntl.LOCK_SH, [], "another vfsim sweep is writing", "a whole sweep while shards run")]
+    for lock, how, extra, message, what in held:
+        with open(os.path.join(out, lock), "a") as f:
+            fcntl.flock(f, how | fcntl.LOCK_NB)
+            code, _, err = run(["sweep", study, "-o", out] + extra)
+            check(code == EXIT_INPUT and message in err, f"{what} is refused (exit {code})")
+    for bad in ("2/2", "-1/2", "1", "a/b", "0/0", "1/2x"):
+        code, _, err = run(["sweep", study, "-o", out, "--shard", bad])
+        check(code == EXIT_USAGE and "--shard needs K/N" in err, f"--shard {bad}: usage error (exit {code})")
+
+
 TESTS = [("study_errors", test_study_errors), ("shipped", test_shipped), ("complete", test_complete),
-         ("rerun", test_rerun), ("failures", test_failures), ("interrupt", test_interrupt)]
+         ("rerun", test_rerun), ("failures", test_failures), ("interrupt", test_interrupt),
+         ("mpi", test_mpi), ("shards", test_shards)]
+NEEDS_COMPLETE = ("rerun", "interrupt", "mpi", "shards")  # they compare with the tables of complete
 
 
 def main():
@@ -325,7 +435,7 @@ def main():
     ap.add_argument("vfsim")
     ap.add_argument("source")
     ap.add_argument("scratch")
-    ap.add_argument("-k", default="", help="run only tests whose name contains this")
+    ap.add_argument("-k", default="", help="run only these tests (comma-separated names)")
     args = ap.parse_args()
     args.vfsim = os.path.abspath(args.vfsim)
     args.source = os.path.abspath(args.source)
@@ -334,8 +444,8 @@ def main():
     os.makedirs(args.scratch)
     t0 = time.time()
     for name, fn in TESTS:
-        # rerun and interrupt compare with the tables of complete
-        if args.k and args.k not in name and not (name == "complete" and args.k in ("rerun", "interrupt")):
+        wanted = args.k.split(",") if args.k else []
+        if wanted and name not in wanted and not (name == "complete" and set(wanted) & set(NEEDS_COMPLETE)):
             continue
         print(f"[{name}]")
         try:
