@@ -22,7 +22,9 @@ SCRATCH_DIR  emptied and refilled with one output folder per case
                 printed resume command, killed again with SIGKILL and restarted once more,
                 ends with summary.json and timeseries.csv bitwise equal
                 to an uninterrupted run's. Restarts with a changed deck, a changed mesh or no
-                checkpoint are refused (exit 1) and leave the folder as it was.
+                checkpoint are refused (exit 1) and leave the folder as it was. A new run
+                into a folder with an earlier run's results, killed early, leaves none of them
+                (no stale "completed" summary beside the new deck).
 """
 import argparse
 import json
@@ -361,6 +363,19 @@ def part_restart() -> None:
         log = read(os.path.join(work, "run.log")).decode()
         check(log.count("restarted from") == 2 and "interrupted at step" in log,
               "run.log keeps the whole history: the interrupt and both restarts")
+
+    print("== a new run into a folder with an earlier run's results, killed early")
+    work = out("stale_results")
+    proc = run(command(deck(DEFAULT_DECK), work, ["time.t_end=0.01", "output.fields_every=100"]))
+    check(proc.returncode == EXIT_OK and os.path.exists(os.path.join(work, "fields", "step_000100.vtu")),
+          "test set-up: a completed short run with fields every 100 steps")
+    rc, _ = interrupt(command(deck(DEFAULT_DECK), work, SHORT, ["--checkpoint-every", "40"]), work, signal.SIGKILL,
+                      after_step=0, min_seconds=0.0)
+    left = sorted(os.listdir(work))
+    check(rc == -signal.SIGKILL and "summary.json" not in left and "timeseries.csv" not in left and
+          "timing.json" not in left, f"no summary.json, timeseries.csv or timing.json of the earlier run is left: {left}")
+    check(not os.path.exists(os.path.join(work, "fields", "step_000100.vtu")),
+          "the earlier run's field files are gone (fields/step_000100.vtu)")
 
     print("== refused restarts")
     work = os.path.join(args.scratch_dir, "interrupt_exact")

@@ -449,6 +449,25 @@ private:
     std::vector<std::pair<std::string, std::vector<double>>> fields_;
 };
 
+/// A new run into a folder that holds an earlier one's results removes them first, summary.json
+/// (the sign of a finished run) before anything else: a run killed early must not leave the
+/// old "completed" summary and time series beside its own deck. Only the files a run writes
+/// are touched; anything else in the folder stays.
+void remove_previous_results(const fs::path& out_dir) {
+    std::error_code ec;
+    for (const char* f : {"summary.json", "timing.json", "timeseries.csv", "timeseries.csv.partial",
+                          "static_surface.csv", "averages.vtu", "fields.pvd", "checkpoint.bin", "checkpoint.bin.partial"})
+        fs::remove(out_dir / f, ec);
+    const fs::path fields = out_dir / "fields";
+    if (!fs::is_directory(fields, ec)) return;
+    std::vector<fs::path> old;
+    for (const auto& e : fs::directory_iterator(fields, ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("step_", 0) == 0 && e.path().extension() == ".vtu") old.push_back(e.path());
+    }
+    for (const fs::path& f : old) fs::remove(f, ec);
+}
+
 std::string residual_history(const NewtonRecord& r) {
     if (r.residuals.empty()) return "none (the first evaluation failed)";
     std::string s;
@@ -553,6 +572,7 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
     if (m.dynamic) interrupts.emplace();
 
     fs::create_directories(out_dir);
+    if (!restart) remove_previous_results(out_dir);
     Log log(out_dir / "run.log", restart.has_value());
     deck_.write_resolved(out_dir / "deck.resolved.toml");
     Summary summary;
