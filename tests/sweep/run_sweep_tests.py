@@ -26,7 +26,8 @@ Every case runs 400 steps (t_end = 5 ms at dt = 1.25e-5 s), about a second each.
                   rerun skips all eight; a failing case gives exit 3 and the same table as
                   -j 2; --shard under mpirun is refused
   shards          --shard 0/2 and 1/2 at once: each runs its four cases and writes no table;
-                  a last plain sweep skips all eight and writes complete's bytes; the locks
+                  --table writes complete's bytes (and marks a case without summary
+                  "pending", exit 3); a last plain sweep runs only what is missing; the locks
                   refuse a second copy of a shard, a split sharing a running case and a whole
                   sweep over running shards; a bad --shard is a usage error
 Python 3 standard library only.
@@ -403,8 +404,18 @@ def test_shards():
               f"--shard {k}/2 exits 0 and ran the cases i with i mod 2 = {k} (exit {p.returncode})")
         check("writes study.csv" in err, f"--shard {k}/2 says how the table gets written")
     check(tables(out) == {f: None for f in TABLES}, "the shards write no table")
+    code, _, err = run(["sweep", study, "-o", out, "--table"])
+    check(code == EXIT_OK and tables(out) == tables(local) and "completed in" not in err,
+          f"--table runs nothing and writes the -j 2 sweep's bytes (exit {code})")
+    os.remove(os.path.join(out, "cases", CASES[5], "summary.json"))
+    code, _, err = run(["sweep", study, "-o", out, "--table"])
+    rows = list(csv.DictReader(io.StringIO((tables(out)["study.csv"] or b"").decode())))
+    check(code == EXIT_FAILED and [r["status"] for r in rows].count("pending") == 1 and
+          rows[5]["status"] == "pending" and "1 of 8 cases are not finished" in err,
+          f"--table with an unfinished case: exit 3, that row 'pending' (exit {code})")
     code, _, err = run(["sweep", study, "-o", out, "-j", "2"])
-    check(code == EXIT_OK and err.count("skipped (done)") == 8, "the last plain sweep skips all eight cases")
+    check(code == EXIT_OK and err.count("skipped (done)") == 7 and err.count("completed in") == 1,
+          "the last plain sweep skips the seven done cases and runs the unfinished one")
     check(tables(out) == tables(local), "... and writes study.csv and study.json byte for byte as the -j 2 sweep's")
 
     # The locks, held from here as a running sweep would hold them.
@@ -418,6 +429,8 @@ def test_shards():
             fcntl.flock(f, how | fcntl.LOCK_NB)
             code, _, err = run(["sweep", study, "-o", out] + extra)
             check(code == EXIT_INPUT and message in err, f"{what} is refused (exit {code})")
+    code, _, err = run(["sweep", study, "-o", out, "--table", "--shard", "0/2"])
+    check(code == EXIT_USAGE and "--table writes the whole table" in err, f"--table with --shard: usage error ({code})")
     for bad in ("2/2", "-1/2", "1", "a/b", "0/0", "1/2x"):
         code, _, err = run(["sweep", study, "-o", out, "--shard", bad])
         check(code == EXIT_USAGE and "--shard needs K/N" in err, f"--shard {bad}: usage error (exit {code})")

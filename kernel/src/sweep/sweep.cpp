@@ -55,7 +55,7 @@ namespace fs = std::filesystem;
 using clock = std::chrono::steady_clock;
 
 const char* const usage =
-    "usage: vfsim sweep STUDY.toml [-o DIR] [-j N] [--shard K/N] [--check]\n"
+    "usage: vfsim sweep STUDY.toml [-o DIR] [-j N] [--shard K/N] [--check | --table]\n"
     "       mpirun -np R vfsim sweep STUDY.toml [-o DIR] [-j N]\n"
     "\n"
     "Run every case of a parameter study, at most N at once (default: the number of cores), each\n"
@@ -73,6 +73,8 @@ const char* const usage =
     "             job array; writes no table: a last `vfsim sweep` without --shard writes it\n"
     "             (skipping the completed cases)\n"
     "  --check    check every case's deck and list the cases with their overrides; run nothing\n"
+    "  --table    only write study.csv and study.json from the case folders as they are (after\n"
+    "             the shards of a job array); cases not finished are \"pending\"\n"
     "\n"
     "Study file: see README.md, \"Parameter studies\". Exit status: 0 all cases completed,\n"
     "1 bad study file (or, with --check, an invalid case), 2 usage error, 3 a case failed,\n"
@@ -80,11 +82,36 @@ const char* const usage =
 
 namespace {
 
+/// One line of progress to stderr in a single write(2): std::cerr writes every << on its own,
+/// and under mpirun the ranks' fragments would interleave inside a line.
+class Line {
+public:
+    Line() = default;
+    Line(const Line&) = delete;
+    Line& operator=(const Line&) = delete;
+    ~Line() {
+        text_ << '\n';
+        const std::string t = text_.str();
+        std::cerr.flush();
+        std::fwrite(t.data(), 1, t.size(), stderr);
+        std::fflush(stderr);
+    }
+    template <class T>
+    Line& operator<<(const T& v) {
+        text_ << v;
+        return *this;
+    }
+
+private:
+    std::ostringstream text_;
+};
+
 struct Options {
     fs::path study, out;
     unsigned jobs = 0;
     bool help = false;
     bool check = false;  ///< only check every case's deck and list the cases
+    bool table = false;  ///< only write the table from the case folders; run nothing
     int shard = 0, shards = 1;  ///< --shard K/N: this process runs the cases i with i % N == K
 };
 
@@ -141,6 +168,8 @@ Options parse_args(int argc, char** argv) {
             o.help = true;
         else if (s == "--check")
             o.check = true;
+        else if (s == "--table")
+            o.table = true;
         else if (s == "-o" || s == "--output")
             o.out = value();
         else if (s == "-j" || s == "--jobs")
@@ -162,6 +191,8 @@ Options parse_args(int argc, char** argv) {
     }
     if (o.help) return o;
     if (o.study.empty()) throw std::invalid_argument("sweep needs a study file");
+    if (o.table && (o.check || o.shards > 1))
+        throw std::invalid_argument("--table writes the whole table: not with --check or --shard");
     if (o.out.empty()) o.out = fs::path("results") / o.study.stem();
     return o;
 }
@@ -431,6 +462,7 @@ public:
             jobs_[i].dir = opt_.out / "cases" / st_.cases[i].name;
         }
         lock_output();
+        if (opt_.table) return table_only();
 
         // This process's cases (all of them unless ranks or shards split the study): done
         // ones are skipped, every other one is checked before anything runs.
@@ -462,11 +494,11 @@ public:
             to_run.push_back(&j);
         }
         if (!to_run.empty())
-            std::cerr << prefix() << "vfsim sweep: " << st_.file.string() << ": running " << to_run.size() << " of "
-                      << (parts_ > 1 ? std::to_string(mine_) + " (of " + std::to_string(jobs_.size()) + ")"
-                                     : std::to_string(jobs_.size()))
-                      << " cases, " << std::min<std::size_t>(opt_.jobs, to_run.size()) << " at a time, into "
-                      << opt_.out.string() << "\n";
+            Line() << prefix() << "vfsim sweep: " << st_.file.string() << ": running " << to_run.size() << " of "
+                   << (parts_ > 1 ? std::to_string(mine_) + " (of " + std::to_string(jobs_.size()) + ")"
+                                  : std::to_string(jobs_.size()))
+                   << " cases, " << std::min<std::size_t>(opt_.jobs, to_run.size()) << " at a time, into "
+                   << opt_.out.string();
 
         const int signal = run_all(to_run);
         if (ranks_) return gather_and_write(signal);
@@ -486,7 +518,7 @@ private:
     }
 
     void report(const Job& j, const std::string& what) {
-        std::cerr << prefix() << "[" << ++reported_ << "/" << mine_ << "] case " << j.c->name << " " << what << "\n";
+        Line() << prefix() << "[" << ++reported_ << "/" << mine_ << "] case " << j.c->name << " " << what;
     }
 
     // The table of every case, from jobs_; exit status of the whole sweep.
@@ -513,6 +545,28 @@ private:
                   << failed << " failed" << (parts_ > 1 ? " on " + std::to_string(parts_) + " ranks" : std::string())
                   << "; table in " << table << "\n";
         return failed ? exit_solver_failure : exit_ok;
+    }
+
+    // --table: the cases as their folders say (same deck and overrides, summary.json completed
+    // or failed), every other one pending; nothing runs.
+    int table_only() {
+        std::size_t pending = 0;
+        for (Job& j : jobs_) {
+            std::string text = read_summary_text(j.dir);
+            const std::string status = summary_status(parse_summary(text));
+            if ((status == "completed" || status == "failed") && case_toml_matches(j.dir / "case.toml", deck_abs_, *j.c)) {
+                j.state = status == "completed" ? State::completed : State::failed;
+                j.summary = std::move(text);
+            } else {
+                ++pending;
+            }
+        }
+        const int code = write_table(0);
+        if (pending)
+            std::cerr << "vfsim sweep: " << pending << " of " << jobs_.size()
+                      << " cases are not finished (\"pending\" in the table); run the sweep without --table to "
+                         "finish them\n";
+        return pending ? exit_solver_failure : code;
     }
 
     // MPI: every rank sends what became of its cases to rank 0, which writes the one table;
@@ -577,10 +631,11 @@ private:
             if (j.state == State::completed) ++completed;
             if (j.state == State::failed) ++failed;
         }
-        std::cerr << prefix() << "vfsim sweep: " << completed << " of this shard's " << mine_ << " cases completed, "
-                  << failed << " failed" << (signal ? std::string(", interrupted by SIG") + sigabbrev_np(signal) : "")
-                  << "; once every shard has finished, `vfsim sweep " << st_.file.string() << " -o "
-                  << opt_.out.string() << "` writes study.csv (it skips the completed cases)\n";
+        Line() << prefix() << "vfsim sweep: " << completed << " of this shard's " << mine_ << " cases completed, "
+               << failed << " failed" << (signal ? std::string(", interrupted by SIG") + sigabbrev_np(signal) : "")
+               << "; once every shard has finished, `vfsim sweep " << st_.file.string() << " -o "
+               << opt_.out.string() << " --table` writes study.csv (or the same without --table, which also runs "
+               << "what is unfinished)";
         if (signal) return 128 + signal;
         return failed ? exit_solver_failure : exit_ok;
     }
@@ -647,7 +702,7 @@ private:
         } else if (signal) {
             // Stopped by us (or together with us): it runs again next time.
             j.state = State::interrupted;
-            std::cerr << "case " << j.c->name << " interrupted after " << seconds_text(secs) << "\n";
+            Line() << prefix() << "case " << j.c->name << " interrupted after " << seconds_text(secs);
         } else {
             j.state = State::failed;
             const auto s = parse_summary(j.summary);
@@ -696,8 +751,8 @@ private:
                 // The first signal asks the cases to stop; a second one insists.
                 const int forward = ++signals == 1 ? s : SIGKILL;
                 if (signals == 1)
-                    std::cerr << "vfsim sweep: SIG" << sigabbrev_np(s) << " received: stopping " << running_.size()
-                              << " running case(s) and writing the table\n";
+                    Line() << prefix() << "vfsim sweep: SIG" << sigabbrev_np(s) << " received: stopping "
+                           << running_.size() << " running case(s) and writing the table";
                 for (const auto& [pid, j] : running_) ::kill(pid, forward);
             }
         }
@@ -749,7 +804,7 @@ int sweep_command(int argc, char** argv) {
     ::sigprocmask(SIG_SETMASK, nullptr, &child_mask);
     std::unique_ptr<Ranks> ranks;
     try {
-        const bool mpi = launched_by_mpi() && !opt.check;
+        const bool mpi = launched_by_mpi() && !opt.check && !opt.table;
         if (mpi) {
             if (opt.shards > 1) throw Error("--shard and mpirun split the study two ways; use one of them");
             const sigset_t set = sweep_signals();
