@@ -70,8 +70,7 @@ const char* const usage =
     "  -j N       number of cases run at once (per MPI rank or shard; default: the cores this\n"
     "             process may use)\n"
     "  --shard K/N  run only the cases i with i mod N = K (0 <= K < N), e.g. one task of a Slurm\n"
-    "             job array; writes no table: a last `vfsim sweep` without --shard writes it\n"
-    "             (skipping the completed cases)\n"
+    "             job array; writes no table: --table (or a last sweep without --shard) does\n"
     "  --check    check every case's deck and list the cases with their overrides; run nothing\n"
     "  --table    only write study.csv and study.json from the case folders as they are (after\n"
     "             the shards of a job array); cases not finished are \"pending\"\n"
@@ -281,7 +280,6 @@ std::optional<Record> parse_summary(const std::string& text) {
     }
 }
 
-
 std::string summary_status(const std::optional<Record>& s) {
     if (!s) return "";
     const Cell* c = find(*s, "status");
@@ -438,6 +436,17 @@ sigset_t sweep_signals() {
     return set;
 }
 
+/// Takes the signals of `set` already pending, without waiting; returns the first SIGINT or
+/// SIGTERM among them, or 0.
+int take_pending_signals(const sigset_t& set) {
+    const timespec zero{0, 0};
+    siginfo_t info;
+    int first = 0;
+    for (int s; (s = ::sigtimedwait(&set, &info, &zero)) > 0;)
+        if ((s == SIGINT || s == SIGTERM) && !first) first = s;
+    return first;
+}
+
 class Sweep {
 public:
     /// `ranks`: the MPI ranks this sweep is spread over, or null for one process (maybe one
@@ -471,11 +480,7 @@ public:
         for (std::size_t i = 0; i < jobs_.size(); ++i) {
             if (!is_mine(i)) continue;
             Job& j = jobs_[i];
-            std::string text = read_summary_text(j.dir);
-            if (summary_status(parse_summary(text)) == "completed" &&
-                case_toml_matches(j.dir / "case.toml", deck_abs_, *j.c)) {
-                j.state = State::completed;
-                j.summary = std::move(text);
+            if (adopt_finished(j, /*failed_too=*/false)) {
                 ++skipped_;
                 report(j, "skipped (done)");
                 continue;
@@ -517,6 +522,29 @@ private:
         return (ranks_ ? "rank " : "shard ") + std::to_string(part_) + "/" + std::to_string(parts_) + ": ";
     }
 
+    // A case whose folder holds a finished run of this sweep's deck and overrides (summary.json
+    // "completed", or also "failed") takes that state and summary; returns whether it did.
+    bool adopt_finished(Job& j, bool failed_too) {
+        std::string text = read_summary_text(j.dir);
+        const std::string status = summary_status(parse_summary(text));
+        if (!(status == "completed" || (failed_too && status == "failed")) ||
+            !case_toml_matches(j.dir / "case.toml", deck_abs_, *j.c))
+            return false;
+        j.state = status == "completed" ? State::completed : State::failed;
+        j.summary = std::move(text);
+        return true;
+    }
+
+    // How many of the cases are completed and how many failed.
+    std::pair<std::size_t, std::size_t> completed_failed() const {
+        std::size_t completed = 0, failed = 0;
+        for (const Job& j : jobs_) {
+            completed += j.state == State::completed;
+            failed += j.state == State::failed;
+        }
+        return {completed, failed};
+    }
+
     void report(const Job& j, const std::string& what) {
         Line() << prefix() << "[" << ++reported_ << "/" << mine_ << "] case " << j.c->name << " " << what;
     }
@@ -527,11 +555,7 @@ private:
         write_file_atomic(opt_.out / "study.csv", to_csv(t));
         write_file_atomic(opt_.out / "study.json", to_json(t));
 
-        std::size_t completed = 0, failed = 0;
-        for (const Job& j : jobs_) {
-            if (j.state == State::completed) ++completed;
-            if (j.state == State::failed) ++failed;
-        }
+        const auto [completed, failed] = completed_failed();
         const std::string table = (opt_.out / "study.csv").string();
         if (signal) {
             std::cerr << "vfsim sweep: interrupted by SIG" << sigabbrev_np(signal) << ": " << completed << " of "
@@ -551,16 +575,7 @@ private:
     // or failed), every other one pending; nothing runs.
     int table_only() {
         std::size_t pending = 0;
-        for (Job& j : jobs_) {
-            std::string text = read_summary_text(j.dir);
-            const std::string status = summary_status(parse_summary(text));
-            if ((status == "completed" || status == "failed") && case_toml_matches(j.dir / "case.toml", deck_abs_, *j.c)) {
-                j.state = status == "completed" ? State::completed : State::failed;
-                j.summary = std::move(text);
-            } else {
-                ++pending;
-            }
-        }
+        for (Job& j : jobs_) pending += !adopt_finished(j, /*failed_too=*/true);
         const int code = write_table(0);
         if (pending)
             std::cerr << "vfsim sweep: " << pending << " of " << jobs_.size()
@@ -615,22 +630,14 @@ private:
         }
         code = ranks_->broadcast(code);
         // A signal that came during the collectives is taken here, then the mask goes back.
-        const sigset_t set = sweep_signals();
-        const timespec zero{0, 0};
-        siginfo_t info;
-        while (::sigtimedwait(&set, &info, &zero) > 0) {
-        }
+        take_pending_signals(sweep_signals());
         ::sigprocmask(SIG_SETMASK, &child_mask_, nullptr);
         return code;
     }
 
     // --shard K/N: this process's cases only; the table is for a last sweep without --shard.
     int shard_done(int signal) {
-        std::size_t completed = 0, failed = 0;
-        for (const Job& j : jobs_) {
-            if (j.state == State::completed) ++completed;
-            if (j.state == State::failed) ++failed;
-        }
+        const auto [completed, failed] = completed_failed();
         Line() << prefix() << "vfsim sweep: " << completed << " of this shard's " << mine_ << " cases completed, "
                << failed << " failed" << (signal ? std::string(", interrupted by SIG") + sigabbrev_np(signal) : "")
                << "; once every shard has finished, `vfsim sweep " << st_.file.string() << " -o "
@@ -672,13 +679,13 @@ private:
             }
     }
 
-    void start(Job& j, const sigset_t& child_mask) {
+    void start(Job& j) {
         std::vector<std::string> args = {"run", deck_abs_.string(), "-o", fs::absolute(j.dir).string()};
         for (const std::string& o : j.c->overrides) args.insert(args.end(), {"--set", o});
         args.push_back("--quiet");
         j.start = clock::now();
         try {
-            j.pid = spawn(self_path_, args, j.dir / "case.log", child_mask);
+            j.pid = spawn(self_path_, args, j.dir / "case.log", child_mask_);
             j.state = State::running;
             running_.emplace(j.pid, &j);
         } catch (const Error& e) {
@@ -723,12 +730,11 @@ private:
         const sigset_t wait_set = sweep_signals();
         ::signal(SIGCHLD, SIG_DFL);  // an inherited SIG_IGN would reap the children for us
         ::sigprocmask(SIG_BLOCK, &wait_set, nullptr);
-        const sigset_t& old_mask = child_mask_;
 
         int stop_signal = 0, signals = 0;
         std::size_t next = 0;
         for (;;) {
-            while (!stop_signal && running_.size() < opt_.jobs && next < to_run.size()) start(*to_run[next++], old_mask);
+            while (!stop_signal && running_.size() < opt_.jobs && next < to_run.size()) start(*to_run[next++]);
             if (running_.empty()) break;
             bool reaped = false;
             for (;;) {
@@ -758,16 +764,10 @@ private:
         }
 
         // Take what arrived after the last wait, so unblocking cannot kill us mid-write.
-        const timespec zero{0, 0};
-        siginfo_t info;
-        while (true) {
-            const int s = ::sigtimedwait(&wait_set, &info, &zero);
-            if (s < 0) break;
-            if ((s == SIGINT || s == SIGTERM) && !stop_signal) stop_signal = s;
-        }
+        if (const int late = take_pending_signals(wait_set); !stop_signal) stop_signal = late;
         // Under MPI the signals stay blocked through the collectives that follow: a rank that
         // is done must not die of a SIGTERM while the others still report to rank 0.
-        if (!ranks_) ::sigprocmask(SIG_SETMASK, &old_mask, nullptr);
+        if (!ranks_) ::sigprocmask(SIG_SETMASK, &child_mask_, nullptr);
         return stop_signal;
     }
 
