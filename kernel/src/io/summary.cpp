@@ -8,8 +8,6 @@
 
 namespace vfsim {
 
-namespace {
-
 void append_json_string(std::string& out, std::string_view s) {
     static constexpr char hex[] = "0123456789abcdef";
     out += '"';
@@ -35,6 +33,8 @@ void append_json_string(std::string& out, std::string_view s) {
     }
     out += '"';
 }
+
+namespace {
 
 void append_json_double(std::string& out, double v) {
     // JSON has no NaN/Inf; null is what Python/JS readers understand as "no value".

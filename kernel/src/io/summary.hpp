@@ -21,6 +21,10 @@
 
 namespace vfsim {
 
+/// Appends `s` as a JSON string (quotes included), escaped per RFC 8259: the one escaper of
+/// summary.json, timing.json and the sweep's study.json. UTF-8 passes through unchanged.
+void append_json_string(std::string& out, std::string_view s);
+
 /// Ordered flat key → value store written as pretty JSON.
 ///
 /// Keys keep the order of their first set(); setting an existing key replaces its value in

@@ -5,6 +5,8 @@
 
 #include <vfsim/error.hpp>
 
+#include "io/summary.hpp"
+
 namespace vfsim::sweep {
 
 namespace {
@@ -197,27 +199,9 @@ private:
 };
 
 std::string json_string(const std::string& s) {
-    static constexpr char hex[] = "0123456789abcdef";
-    std::string out = "\"";
-    for (char c : s) {
-        const auto u = static_cast<unsigned char>(c);
-        switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            case '\r': out += "\\r"; break;
-            case '\t': out += "\\t"; break;
-            default:
-                if (u < 0x20) {
-                    out += "\\u00";
-                    out += hex[u >> 4];
-                    out += hex[u & 0xf];
-                } else {
-                    out += c;
-                }
-        }
-    }
-    return out + "\"";
+    std::string out;
+    append_json_string(out, s);
+    return out;
 }
 
 std::string csv_quoted(const std::string& s) {
