@@ -7,10 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <new>
 #include <sstream>
 
 #include <vfsim/error.hpp>
+
+#include "../common/channel.hpp"
 
 namespace vfsim::laws {
 
@@ -25,11 +26,7 @@ BernoulliFixedSeparation::BernoulliFixedSeparation(const BernoulliFixedSeparatio
 }
 
 void BernoulliFixedSeparation::setup(const FlowGeometry& g) {
-    std::ostringstream why;
-    if (g.reference.empty()) why << "the flow surface has no nodes. ";
-    if (!std::isfinite(g.y_mid)) why << "Y_mid = " << g.y_mid << " m must be finite. ";
-    if (!std::isfinite(g.area_floor)) why << "the area floor A_lb = " << g.area_floor << " m must be finite. ";
-    if (!why.str().empty()) throw Error("bernoulli_fixed_separation: " + why.str());
+    check_flow_geometry(g, "bernoulli_fixed_separation");
     int index = -1;
     std::string names;
     for (const auto& [name, i] : g.named_points) {
@@ -51,22 +48,10 @@ void BernoulliFixedSeparation::setup(const FlowGeometry& g) {
 }
 
 Status BernoulliFixedSeparation::evaluate(const std::vector<Vec2>& x, FlowResult& out) const noexcept {
-    if (!ready_ || x.size() != n_nodes_) return Status::failed;
-    for (const Vec2& xi : x)
-        if (!xi.allFinite()) return Status::inadmissible;
-    const std::size_t n = x.size();
-    try {
-        out.p.resize(n);
-        out.area.resize(n);
-    } catch (const std::bad_alloc&) {
-        return Status::failed;
-    }
-
+    if (!ready_) return Status::failed;
     std::size_t i_min = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        out.area[i] = std::max(2.0 * (y_mid_ - x[i].y()), area_floor_);
-        if (out.area[i] < out.area[i_min]) i_min = i;  // first index on ties (diagnostic only)
-    }
+    if (const Status s = channel_areas(x, n_nodes_, y_mid_, area_floor_, out, i_min); s != Status::ok) return s;
+    const std::size_t n = x.size();
     // Effective separation: the jet cannot re-expand after the narrowest section of a channel
     // that diverges before the named point, so it separates at the first minimum over i ≤ i_sep
     // when that is strictly narrower than the point, else at the point.

@@ -5,10 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <new>
 #include <sstream>
 
 #include <vfsim/error.hpp>
+
+#include "../common/channel.hpp"
 
 namespace vfsim::laws {
 
@@ -29,11 +30,7 @@ BernoulliSeparation::BernoulliSeparation(const BernoulliSeparationParameters& p)
 }
 
 void BernoulliSeparation::setup(const FlowGeometry& g) {
-    std::ostringstream why;
-    if (g.reference.empty()) why << "the flow surface has no nodes. ";
-    if (!std::isfinite(g.y_mid)) why << "Y_mid = " << g.y_mid << " m must be finite. ";
-    if (!std::isfinite(g.area_floor)) why << "the area floor A_lb = " << g.area_floor << " m must be finite. ";
-    if (!why.str().empty()) throw Error("bernoulli_separation: " + why.str());
+    check_flow_geometry(g, "bernoulli_separation");
     n_nodes_ = g.reference.size();
     y_mid_ = g.y_mid;
     area_floor_ = g.area_floor;
@@ -41,24 +38,10 @@ void BernoulliSeparation::setup(const FlowGeometry& g) {
 }
 
 Status BernoulliSeparation::evaluate(const std::vector<Vec2>& x, FlowResult& out) const noexcept {
-    if (!ready_ || x.size() != n_nodes_) return Status::failed;
-    for (const Vec2& xi : x)
-        if (!xi.allFinite()) return Status::inadmissible;
-    const std::size_t n = x.size();
-    try {
-        out.p.resize(n);
-        out.area.resize(n);
-    } catch (const std::bad_alloc&) {
-        return Status::failed;
-    }
-
-    // safe widths A_i and the first minimum
+    if (!ready_) return Status::failed;
     std::size_t i_min = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double A_raw = 2.0 * (y_mid_ - x[i].y());
-        out.area[i] = std::max(A_raw, area_floor_);
-        if (out.area[i] < out.area[i_min]) i_min = i;  // strict: the first index wins ties
-    }
+    if (const Status s = channel_areas(x, n_nodes_, y_mid_, area_floor_, out, i_min); s != Status::ok) return s;
+    const std::size_t n = x.size();
     const double A_min = out.area[i_min];
     if (!(A_min > 0)) return Status::failed;  // only possible with A_lb ≤ 0: no division by 0
 
