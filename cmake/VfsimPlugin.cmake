@@ -1,6 +1,6 @@
 # vfsim_add_plugin(NAME SOURCES src... [OUTPUT_DIRECTORY dir])
 # Builds lib<NAME>.so as a MODULE: hidden visibility, a linker version script that exports
-# only the ABI entry point `vfsim_plugin_v1`, and the kernel's flags (so the build fingerprint
+# only the ABI entry point `vfsim_plugin`, and the kernel's flags (so the build fingerprint
 # matches). Without OUTPUT_DIRECTORY the library lands in <build>/lib/vfsim/plugins and is
 # installed to <prefix>/lib/vfsim/plugins, the folder `vfsim` searches first; name it
 # vfsim_<something> so that folder loading (libvfsim_*.so) picks it up.

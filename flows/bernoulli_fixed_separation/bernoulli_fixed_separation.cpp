@@ -11,11 +11,12 @@
 
 #include <vfsim/error.hpp>
 
-#include "../common/channel.hpp"
+#include <new>
 
 namespace vfsim::laws {
 
-BernoulliFixedSeparation::BernoulliFixedSeparation(const BernoulliFixedSeparationParameters& p) : par_(p) {
+BernoulliFixedSeparation::BernoulliFixedSeparation(const BernoulliFixedSeparationParameters& p)
+    : BernoulliFlow(p.channel, p.p_sup_from, "bernoulli_fixed_separation"), par_(p) {
     std::ostringstream why;
     if (!std::isfinite(p.p_sub)) why << "p_sub = " << p.p_sub << " Pa must be finite. ";
     if (!std::isfinite(p.p_sup)) why << "p_sup = " << p.p_sup << " Pa must be finite. ";
@@ -23,13 +24,13 @@ BernoulliFixedSeparation::BernoulliFixedSeparation(const BernoulliFixedSeparatio
         why << "rho_air = " << p.rho_air << " kg/m^3 must be finite and > 0. ";
     if (p.separation_point.empty()) why << "separation_point must name a point group of the mesh. ";
     if (!why.str().empty()) throw Error("bernoulli_fixed_separation: " + why.str());
+    set_constant_p_sup(p.p_sup);
 }
 
-void BernoulliFixedSeparation::setup(const FlowGeometry& g) {
-    check_flow_geometry(g, "bernoulli_fixed_separation");
+void BernoulliFixedSeparation::setup_separation(const CouplingSurface& s) {
     int index = -1;
     std::string names;
-    for (const auto& [name, i] : g.named_points) {
+    for (const auto& [name, i] : s.named_points) {
         names += (names.empty() ? "" : ", ") + name;
         if (name == par_.separation_point) index = i;
     }
@@ -37,21 +38,23 @@ void BernoulliFixedSeparation::setup(const FlowGeometry& g) {
         throw Error("bernoulli_fixed_separation: separation_point '" + par_.separation_point +
                     "' is not a named mesh point on the flow surface; named points on it: " +
                     (names.empty() ? "(none)" : names));
-    if (static_cast<std::size_t>(index) >= g.reference.size())
+    if (static_cast<std::size_t>(index) >= s.nodes.size())
         throw Error("bernoulli_fixed_separation: separation point index " + std::to_string(index) +
-                    " lies outside the chain of " + std::to_string(g.reference.size()) + " nodes");
-    n_nodes_ = g.reference.size();
+                    " lies outside the surface of " + std::to_string(s.nodes.size()) + " nodes");
     i_sep_ = static_cast<std::size_t>(index);
-    y_mid_ = g.y_mid;
-    area_floor_ = g.area_floor;
-    ready_ = true;
 }
 
-Status BernoulliFixedSeparation::evaluate(const std::vector<Vec2>& x, FlowResult& out) const noexcept {
-    if (!ready_) return Status::failed;
+Status BernoulliFixedSeparation::solve(const std::vector<Vec3>& x, double p_sup, FlowSolution& out) const noexcept {
+    if (!ready()) return Status::failed;
     std::size_t i_min = 0;
-    if (const Status s = channel_areas(x, n_nodes_, y_mid_, area_floor_, out, i_min); s != Status::ok) return s;
+    if (const Status s = channel_.areas(x, out.area, i_min); s != Status::ok) return s;
     const std::size_t n = x.size();
+    if (!std::isfinite(p_sup)) return Status::inadmissible;
+    try {
+        out.p.resize(n);
+    } catch (const std::bad_alloc&) {
+        return Status::failed;
+    }
     // Effective separation: the jet cannot re-expand after the narrowest section of a channel
     // that diverges before the named point, so it separates at the first minimum over i ≤ i_sep
     // when that is strictly narrower than the point, else at the point.
@@ -62,12 +65,12 @@ Status BernoulliFixedSeparation::evaluate(const std::vector<Vec2>& x, FlowResult
     const double A_sep = out.area[i_eff];
     if (!(A_sep > 0) || !(out.area[i_min] > 0)) return Status::failed;  // only with A_lb ≤ 0
 
-    const double dp = par_.p_sub - par_.p_sup;
+    const double dp = par_.p_sub - p_sup;
     const double sign = dp > 0 ? 1.0 : (dp < 0 ? -1.0 : 0.0);
     const double q = sign * std::sqrt(2.0 * std::abs(dp) / par_.rho_air) * A_sep;
     const double dynamic = 0.5 * par_.rho_air * q * q;  // ½ρq² (Pa·m²)
     for (std::size_t i = 0; i < n; ++i)
-        out.p[i] = i < i_eff ? par_.p_sub - dynamic / (out.area[i] * out.area[i]) : par_.p_sup;
+        out.p[i] = i < i_eff ? par_.p_sub - dynamic / (out.area[i] * out.area[i]) : p_sup;
 
     out.q = q;
     out.i_min = static_cast<int>(i_min);

@@ -17,7 +17,9 @@
 ///     p_i   = p_sub − ½ ρ q² / A_i²              for i < i_eff          (Pa)
 ///     p_i   = p_sup                              for i ≥ i_eff (the separation node included)
 ///
-/// Symbols: p_sub subglottal and p_sup supraglottal pressure (Pa), ρ = ρ_air (kg/m³). The
+/// Symbols: p_sub subglottal and p_sup supraglottal pressure (Pa; a constant or a signal of
+/// another coupling, bernoulli_flow.hpp), ρ = ρ_air (kg/m³); Y_mid and A_lb come from the
+/// symmetric channel (channel.hpp). The
 /// subglottal area is infinite and the jet leaves the separation node at p_sup, so for Δp ≥ 0
 /// Bernoulli p_i + ½ρ(q/A_i)² = p_sub holds upstream and p_i = p_sub − Δp A_{i_eff}²/A_i².
 ///
@@ -37,40 +39,40 @@
 #include <string>
 #include <vector>
 
-#include <vfsim/flow.hpp>
+#include "../common/bernoulli_flow.hpp"
 
 namespace vfsim::laws {
 
 struct BernoulliFixedSeparationParameters {
     double p_sub = 0;      ///< subglottal pressure p_sub (Pa)
-    double p_sup = 0;      ///< supraglottal (= separation) pressure p_sup (Pa)
+    double p_sup = 0;      ///< supraglottal (= separation) pressure p_sup (Pa), when p_sup_from is empty
     double rho_air = 1.2;  ///< air density ρ (kg/m³)
     std::string separation_point = "separation-sup";  ///< named mesh point; the flow separates there or at the minimum upstream of it
+    std::string p_sup_from;     ///< signal giving p_sup (empty: the constant)
+    ChannelParameters channel;  ///< the symmetric channel
 };
 
-class BernoulliFixedSeparation final : public Flow {
+class BernoulliFixedSeparation final : public BernoulliFlow {
 public:
     /// Throws vfsim::Error for non-finite pressures, ρ ≤ 0 or an empty point name.
     explicit BernoulliFixedSeparation(const BernoulliFixedSeparationParameters& p);
 
-    /// Finds `separation_point` among FlowGeometry::named_points; throws vfsim::Error listing
-    /// the named points of the chain when it is not one of them, and for an empty chain or a
-    /// non-finite Y_mid / A_lb.
-    void setup(const FlowGeometry& g) override;
-
     /// Status::inadmissible for non-finite coordinates, Status::failed before setup(), for a
     /// coordinate count that does not match it or when A_{i_eff} ≤ 0 (only possible with A_lb ≤ 0).
-    Status evaluate(const std::vector<Vec2>& x, FlowResult& out) const noexcept override;
+    Status solve(const std::vector<Vec3>& x, double p_sup, FlowSolution& out) const noexcept override;
+    using BernoulliFlow::solve;
 
-    /// Index of the named separation node i_sep in the chain (valid after setup()); the node
-    /// where the flow actually separates, i_eff ≤ i_sep, is FlowResult::i_sep of evaluate().
+    /// Index of the named separation node i_sep in the surface (valid after setup()); the node
+    /// where the flow actually separates, i_eff ≤ i_sep, is FlowSolution::i_sep of solve().
     int separation_index() const { return static_cast<int>(i_sep_); }
 
 private:
+    /// Finds `separation_point` among the surface's named points; throws vfsim::Error listing
+    /// the named points of the surface when it is not one of them.
+    void setup_separation(const CouplingSurface& s) override;
+
     BernoulliFixedSeparationParameters par_;
-    std::size_t n_nodes_ = 0, i_sep_ = 0;
-    double y_mid_ = 0, area_floor_ = 0;
-    bool ready_ = false;
+    std::size_t i_sep_ = 0;
 };
 
 }  // namespace vfsim::laws

@@ -14,11 +14,13 @@ vfsim::ParamList bernoulli_fixed_separation_params() {
     p.real("rho_air", "kg/m^3", "air density ρ").fallback(1.2).positive();
     p.string("separation_point", "named mesh point (physical point group) on the flow surface where the flow separates, or at the narrowest section upstream of it if narrower")
         .fallback(std::string("separation-sup"));
+    vfsim::laws::declare_p_sup_source(p);
+    vfsim::laws::declare_channel_params(p);
     return p;
 }
 
 void register_all(vfsim::Registry& r) {
-    r.add<vfsim::Flow>(
+    r.add<vfsim::Coupling>(
         "bernoulli_fixed_separation",
         "quasi-steady Bernoulli flow separating at a fixed named mesh point or at the minimum upstream of it, q = sqrt(2Δp/ρ)·A_eff",
         bernoulli_fixed_separation_params(),
@@ -28,6 +30,8 @@ void register_all(vfsim::Registry& r) {
             p.p_sup = v.real("p_sup");
             p.rho_air = v.real("rho_air");
             p.separation_point = v.string("separation_point");
+            p.p_sup_from = v.string("p_sup_from");
+            p.channel = vfsim::laws::read_channel_params(v);
             return std::make_unique<vfsim::laws::BernoulliFixedSeparation>(p);
         },
         // the M5 deck's flow, separating at the superior edge of the medial surface

@@ -11,10 +11,13 @@
 
 #include <vfsim/error.hpp>
 
+#include "../common/test_support.hpp"
 #include "bernoulli_fixed_separation.hpp"
 
-using vfsim::FlowGeometry;
-using vfsim::FlowResult;
+using vfsim::laws::FlowSolution;
+using vfsim::laws::testing::NullResults;
+using vfsim::laws::testing::to3;
+using vfsim::laws::testing::y_mid;
 using vfsim::Status;
 using vfsim::Vec2;
 using vfsim::laws::BernoulliFixedSeparation;
@@ -22,7 +25,6 @@ using vfsim::laws::BernoulliFixedSeparationParameters;
 
 namespace {
 
-constexpr double y_mid = 5.3e-3;  // m
 constexpr double A_lb = 6e-5;     // m
 constexpr double p_sub = 300.0;   // Pa
 constexpr double rho = 1.2;       // kg/m³
@@ -43,20 +45,16 @@ std::vector<Vec2> channel(const std::vector<double>& A, double x0 = 0.0) {
     return x;
 }
 
-FlowGeometry geometry(const std::vector<Vec2>& x, int i_sep = 9) {
-    FlowGeometry g;
-    g.reference = x;
-    g.y_mid = y_mid;
-    g.area_floor = A_lb;
-    g.named_points = {{"separation-inf", 4}, {"separation-sup", i_sep}};
-    return g;
+vfsim::CouplingSurface geometry(const std::vector<Vec2>& x, int i_sep = 9) {
+    return vfsim::laws::testing::surface(x, {{"separation-inf", 4}, {"separation-sup", i_sep}});
 }
 
-FlowResult run(const BernoulliFixedSeparationParameters& p, const std::vector<Vec2>& x, int i_sep = 9) {
+FlowSolution run(const BernoulliFixedSeparationParameters& p, const std::vector<Vec2>& x, int i_sep = 9) {
     BernoulliFixedSeparation flow(p);
-    flow.setup(geometry(x, i_sep));
-    FlowResult r;
-    REQUIRE(flow.evaluate(x, r) == Status::ok);
+    NullResults sink;
+    flow.setup(geometry(x, i_sep), sink);
+    FlowSolution r;
+    REQUIRE(flow.solve(to3(x), r) == Status::ok);
     REQUIRE(r.p.size() == x.size());
     return r;
 }
@@ -75,7 +73,7 @@ const std::vector<double> convergent = {10e-4, 8e-4, 6e-4, 4e-4, 3e-4, 2.5e-4, 2
 TEST_CASE("bernoulli_fixed_separation: convergent channel, separation at the named point",
           "[bernoulli_fixed_separation]") {
     for (const double psup : {0.0, 50.0}) {
-        const FlowResult r = run(study(p_sub, psup), channel(convergent));
+        const FlowSolution r = run(study(p_sub, psup), channel(convergent));
         CAPTURE(psup);
         CHECK(r.i_sep == 9);
         CHECK(r.i_min == 9);
@@ -101,7 +99,7 @@ TEST_CASE("bernoulli_fixed_separation: minimum upstream of the point, separation
           "[bernoulli_fixed_separation]") {
     // glottis: divergent between the minimum (node 6, 1.0e-4) and the named point (node 9)
     for (const double psup : {0.0, 50.0}) {
-        const FlowResult r = run(study(p_sub, psup), channel(glottis));
+        const FlowSolution r = run(study(p_sub, psup), channel(glottis));
         CAPTURE(psup);
         CHECK(r.i_min == 6);
         CHECK(r.i_sep == 6);
@@ -135,7 +133,7 @@ TEST_CASE("bernoulli_fixed_separation: the separation point does not move with t
           "[bernoulli_fixed_separation]") {
     std::vector<double> A = convergent;
     A[12] = 0.9e-4;  // a new, downstream minimum: bernoulli_separation would separate after it
-    const FlowResult r = run(study(), channel(A));
+    const FlowSolution r = run(study(), channel(A));
     CHECK(r.i_min == 12);
     CHECK(r.i_sep == 9);  // only the channel up to the named point decides
     for (std::size_t i = 9; i < A.size(); ++i) CHECK(r.p[i] == 0.0);
@@ -145,17 +143,17 @@ TEST_CASE("bernoulli_fixed_separation: closure, no pressure drop, shift invarian
           "[bernoulli_fixed_separation]") {
     std::vector<double> A = glottis;
     for (int i = 5; i <= 10; ++i) A[i] = -2e-4;  // folds overlapping: clamped at A_lb
-    const FlowResult closed = run(study(), channel(A));
+    const FlowSolution closed = run(study(), channel(A));
     CHECK(std::isfinite(closed.q));
     CHECK(closed.q == Approx(std::sqrt(2 * p_sub / rho) * A_lb).epsilon(1e-14));
     for (double p : closed.p) CHECK(std::isfinite(p));
     for (int i = 5; i < 9; ++i) CHECK(closed.p[i] == Approx(0.0).margin(1e-12 * p_sub));  // A_i = A_sep
 
-    const FlowResult still = run(study(100.0, 100.0), channel(glottis));
+    const FlowSolution still = run(study(100.0, 100.0), channel(glottis));
     CHECK(still.q == 0.0);
     for (double p : still.p) CHECK(p == 100.0);
 
-    const FlowResult a = run(study(), channel(glottis)), b = run(study(), channel(glottis, 0.0123));
+    const FlowSolution a = run(study(), channel(glottis)), b = run(study(), channel(glottis, 0.0123));
     CHECK(a.q == b.q);
     CHECK(a.p == b.p);
 }
@@ -163,7 +161,8 @@ TEST_CASE("bernoulli_fixed_separation: closure, no pressure drop, shift invarian
 TEST_CASE("bernoulli_fixed_separation: bad set-up and input", "[bernoulli_fixed_separation]") {
     BernoulliFixedSeparation flow(study(p_sub, 0.0, "separation-mid"));
     try {
-        flow.setup(geometry(channel(glottis)));
+        NullResults sink;
+        flow.setup(geometry(channel(glottis)), sink);
         FAIL("expected an error");
     } catch (const vfsim::Error& e) {
         const std::string m = e.what();
@@ -171,13 +170,14 @@ TEST_CASE("bernoulli_fixed_separation: bad set-up and input", "[bernoulli_fixed_
         CHECK(m.find("separation-inf, separation-sup") != std::string::npos);
     }
     BernoulliFixedSeparation ok(study());
-    FlowResult r;
-    CHECK(ok.evaluate(channel(glottis), r) == Status::failed);  // before setup
-    ok.setup(geometry(channel(glottis)));
+    FlowSolution r;
+    NullResults sink;
+    CHECK(ok.solve(to3(channel(glottis)), r) == Status::failed);  // before setup
+    ok.setup(geometry(channel(glottis)), sink);
     std::vector<Vec2> x = channel(glottis);
-    CHECK(ok.evaluate(std::vector<Vec2>(x.begin(), x.begin() + 3), r) == Status::failed);
+    CHECK(ok.solve(to3(std::vector<Vec2>(x.begin(), x.begin() + 3)), r) == Status::failed);
     x[2].y() = NAN;
-    CHECK(ok.evaluate(x, r) == Status::inadmissible);
+    CHECK(ok.solve(to3(x), r) == Status::inadmissible);
     BernoulliFixedSeparationParameters bad = study();
     bad.rho_air = 0;
     CHECK_THROWS_AS(BernoulliFixedSeparation(bad), vfsim::Error);

@@ -9,7 +9,7 @@
 
 #include <vfsim/error.hpp>
 
-#include "../common/channel.hpp"
+#include <new>
 
 namespace vfsim::laws {
 
@@ -19,7 +19,8 @@ double flow_rate(double p_sub, double p_sup, double rho_air, double A_sep) {
     return sign * std::sqrt(2.0 * std::abs(dp) / rho_air) * A_sep;
 }
 
-BernoulliSeparation::BernoulliSeparation(const BernoulliSeparationParameters& p) : par_(p) {
+BernoulliSeparation::BernoulliSeparation(const BernoulliSeparationParameters& p)
+    : BernoulliFlow(p.channel, p.p_sup_from, "bernoulli_separation"), par_(p) {
     std::ostringstream why;
     if (!std::isfinite(p.p_sub)) why << "p_sub = " << p.p_sub << " Pa must be finite. ";
     if (!std::isfinite(p.p_sup)) why << "p_sup = " << p.p_sup << " Pa must be finite. ";
@@ -27,23 +28,22 @@ BernoulliSeparation::BernoulliSeparation(const BernoulliSeparationParameters& p)
     if (!(p.rho_air > 0) || !std::isfinite(p.rho_air))
         why << "rho_air = " << p.rho_air << " kg/m^3 must be finite and > 0. ";
     if (!why.str().empty()) throw Error("bernoulli_separation: " + why.str());
+    set_constant_p_sup(p.p_sup);
 }
 
-void BernoulliSeparation::setup(const FlowGeometry& g) {
-    check_flow_geometry(g, "bernoulli_separation");
-    n_nodes_ = g.reference.size();
-    y_mid_ = g.y_mid;
-    area_floor_ = g.area_floor;
-    ready_ = true;
-}
-
-Status BernoulliSeparation::evaluate(const std::vector<Vec2>& x, FlowResult& out) const noexcept {
-    if (!ready_) return Status::failed;
+Status BernoulliSeparation::solve(const std::vector<Vec3>& x, double p_sup, FlowSolution& out) const noexcept {
+    if (!ready()) return Status::failed;
     std::size_t i_min = 0;
-    if (const Status s = channel_areas(x, n_nodes_, y_mid_, area_floor_, out, i_min); s != Status::ok) return s;
+    if (const Status s = channel_.areas(x, out.area, i_min); s != Status::ok) return s;
     const std::size_t n = x.size();
     const double A_min = out.area[i_min];
     if (!(A_min > 0)) return Status::failed;  // only possible with A_lb ≤ 0: no division by 0
+    if (!std::isfinite(p_sup)) return Status::inadmissible;
+    try {
+        out.p.resize(n);
+    } catch (const std::bad_alloc&) {
+        return Status::failed;
+    }
 
     // separation: the first node at or after the minimum whose width is closest to A_sep
     const double A_sep = par_.r_sep * A_min;
@@ -51,10 +51,10 @@ Status BernoulliSeparation::evaluate(const std::vector<Vec2>& x, FlowResult& out
     for (std::size_t i = i_min + 1; i < n; ++i)
         if (std::abs(out.area[i] - A_sep) < std::abs(out.area[i_sep] - A_sep)) i_sep = i;
 
-    const double q = flow_rate(par_.p_sub, par_.p_sup, par_.rho_air, A_sep);
+    const double q = flow_rate(par_.p_sub, p_sup, par_.rho_air, A_sep);
     const double dynamic = 0.5 * par_.rho_air * q * q;  // ½ρq² (Pa·m²)
     for (std::size_t i = 0; i < n; ++i)
-        out.p[i] = i < i_sep ? par_.p_sub - dynamic / (out.area[i] * out.area[i]) : par_.p_sup;
+        out.p[i] = i < i_sep ? par_.p_sub - dynamic / (out.area[i] * out.area[i]) : p_sup;
 
     out.q = q;
     out.i_min = static_cast<int>(i_min);

@@ -15,48 +15,46 @@
 ///     p_i     = p_sub − ½ ρ q² / A_i²            for i < i_sep        (Pa)
 ///     p_i     = p_sup                            for i ≥ i_sep (the separation node included)
 ///
-/// Symbols: p_sub subglottal and p_sup supraglottal pressure (Pa), ρ = ρ_air (kg/m³), r_sep
-/// separation area ratio (1). The subglottal area is infinite (1/A_sub² = 0) and the
+/// Symbols: p_sub subglottal and p_sup supraglottal pressure (Pa; a constant or a signal of
+/// another coupling, bernoulli_flow.hpp), ρ = ρ_air (kg/m³), r_sep separation area ratio (1);
+/// Y_mid and A_lb come from the symmetric channel (channel.hpp). The subglottal area is infinite (1/A_sub² = 0) and the
 /// separation pressure is p_sup. Upstream of separation, for Δp ≥ 0, p_i + ½ρ(q/A_i)² = p_sub
 /// (Bernoulli) and p_i = p_sub − Δp r_sep² A_min²/A_i²; at the minimum p = (1 − r_sep²) p_sub
 /// when p_sup = 0. No smoothing of any kind. The flow has no state: (q, p) is an explicit
 /// function of the current node positions.
 #include <cstddef>
+#include <string>
 #include <vector>
 
-#include <vfsim/flow.hpp>
+#include "../common/bernoulli_flow.hpp"
 
 namespace vfsim::laws {
 
 struct BernoulliSeparationParameters {
     double p_sub = 0;      ///< subglottal pressure p_sub (Pa)
-    double p_sup = 0;      ///< supraglottal (= separation) pressure p_sup (Pa)
+    double p_sup = 0;      ///< supraglottal (= separation) pressure p_sup (Pa), when p_sup_from is empty
     double r_sep = 1.2;    ///< separation area ratio r_sep ≥ 1 (1)
     double rho_air = 1.2;  ///< air density ρ (kg/m³)
+    std::string p_sup_from;     ///< signal giving p_sup (empty: the constant)
+    ChannelParameters channel;  ///< the symmetric channel
 };
 
 /// q = sign(Δp) sqrt(2|Δp|/ρ) A_sep (m²/s).
 double flow_rate(double p_sub, double p_sup, double rho_air, double A_sep);
 
-class BernoulliSeparation final : public Flow {
+class BernoulliSeparation final : public BernoulliFlow {
 public:
     /// Throws vfsim::Error for non-finite pressures, r_sep < 1 or ρ ≤ 0.
     explicit BernoulliSeparation(const BernoulliSeparationParameters& p);
 
-    /// Stores the node count of the chain, Y_mid and A_lb; throws vfsim::Error for an empty
-    /// chain or a non-finite Y_mid / A_lb.
-    void setup(const FlowGeometry& g) override;
-
-    /// Returns Status::inadmissible for non-finite coordinates, Status::failed for a
-    /// coordinate count that does not match setup() or when A_min ≤ 0 (possible only with
+    /// Returns Status::inadmissible for non-finite coordinates, Status::failed before setup(),
+    /// for a coordinate count that does not match it or when A_min ≤ 0 (possible only with
     /// A_lb ≤ 0), and fills every field of `out` on success.
-    Status evaluate(const std::vector<Vec2>& x, FlowResult& out) const noexcept override;
+    Status solve(const std::vector<Vec3>& x, double p_sup, FlowSolution& out) const noexcept override;
+    using BernoulliFlow::solve;
 
 private:
     BernoulliSeparationParameters par_;
-    std::size_t n_nodes_ = 0;
-    double y_mid_ = 0, area_floor_ = 0;
-    bool ready_ = false;
 };
 
 }  // namespace vfsim::laws

@@ -12,18 +12,21 @@
 
 #include <vfsim/error.hpp>
 
+#include "../common/test_support.hpp"
 #include "bernoulli_separation.hpp"
 
-using vfsim::FlowGeometry;
-using vfsim::FlowResult;
 using vfsim::Status;
+using vfsim::laws::FlowSolution;
+using vfsim::laws::testing::NullResults;
+using vfsim::laws::testing::surface;
+using vfsim::laws::testing::to3;
+using vfsim::laws::testing::y_mid;
 using vfsim::Vec2;
 using vfsim::laws::BernoulliSeparation;
 using vfsim::laws::BernoulliSeparationParameters;
 
 namespace {
 
-constexpr double y_mid = 5.3e-3;  // m: y_max + half gap of the M5 mesh (§6.3, SI)
 constexpr double A_lb = 6e-5;     // m
 constexpr double p_sub = 300.0;   // Pa
 constexpr double rho = 1.2;       // kg/m³
@@ -34,6 +37,8 @@ BernoulliSeparationParameters study(double r_sep = 1.2, double psub = p_sub, dou
     p.p_sup = psup;
     p.r_sep = r_sep;
     p.rho_air = rho;
+    p.channel.half_gap = vfsim::laws::testing::half_gap;
+    p.channel.contact_offset = 0.5 * A_lb;
     return p;
 }
 
@@ -44,16 +49,13 @@ std::vector<Vec2> channel(const std::vector<double>& A, double x0 = 0.0) {
     return x;
 }
 
-FlowResult run(const BernoulliSeparationParameters& p, const std::vector<Vec2>& x,
-               double area_floor = A_lb) {
+FlowSolution run(BernoulliSeparationParameters p, const std::vector<Vec2>& x, double area_floor = A_lb) {
+    p.channel.contact_offset = 0.5 * area_floor;
     BernoulliSeparation flow(p);
-    FlowGeometry g;
-    g.reference = x;
-    g.y_mid = y_mid;
-    g.area_floor = area_floor;
-    flow.setup(g);
-    FlowResult r;
-    REQUIRE(flow.evaluate(x, r) == Status::ok);
+    NullResults sink;
+    flow.setup(surface(x), sink);
+    FlowSolution r;
+    REQUIRE(flow.solve(to3(x), r) == Status::ok);
     REQUIRE(r.p.size() == x.size());
     REQUIRE(r.area.size() == x.size());
     return r;
@@ -68,7 +70,7 @@ const std::vector<double> glottis = {10e-4, 8e-4, 6e-4, 4e-4, 1.2e-4, 1.5e-4, 1.
 }  // namespace
 
 TEST_CASE("bernoulli_separation: minimum, separation and flow rate on a glottis", "[bernoulli_separation]") {
-    const FlowResult r = run(study(), channel(glottis));
+    const FlowSolution r = run(study(), channel(glottis));
     CHECK(r.i_min == 6);
     CHECK(r.i_sep == 9);
     const double A_min = r.area[6];
@@ -86,7 +88,7 @@ TEST_CASE("bernoulli_separation: minimum, separation and flow rate on a glottis"
 TEST_CASE("bernoulli_separation: p = p_sup at and after separation", "[bernoulli_separation]") {
     for (const double psup : {0.0, 40.0}) {
         CAPTURE(psup);
-        const FlowResult r = run(study(1.2, p_sub, psup), channel(glottis));
+        const FlowSolution r = run(study(1.2, p_sub, psup), channel(glottis));
         REQUIRE(r.i_sep == 9);
         for (std::size_t i = 9; i < glottis.size(); ++i) CHECK(r.p[i] == psup);
         // upstream of separation the pressure follows Bernoulli (the next test), the inlet
@@ -99,7 +101,7 @@ TEST_CASE("bernoulli_separation: p = p_sup at and after separation", "[bernoulli
 TEST_CASE("bernoulli_separation: Bernoulli invariant upstream of separation", "[bernoulli_separation]") {
     for (const double psup : {0.0, 40.0}) {
         CAPTURE(psup);
-        const FlowResult r = run(study(1.2, p_sub, psup), channel(glottis));
+        const FlowSolution r = run(study(1.2, p_sub, psup), channel(glottis));
         for (int i = 0; i < r.i_sep; ++i) {
             CAPTURE(i);
             const double u = r.q / r.area[i];
@@ -116,7 +118,7 @@ TEST_CASE("bernoulli_separation: closure clamps at the area floor", "[bernoulli_
     // node 10 has 7.0e-5, the closest to A_sep = 1.2 A_lb = 7.2e-5 downstream.
     const std::vector<double> A = {10e-4, 6e-4, 3e-4, 1.5e-4, 0.8e-4, 0.5e-4, -0.4e-4, -0.1e-4,
                                    0.2e-4, 0.9e-4, 0.70e-4, 1.6e-4, 4e-4};
-    const FlowResult r = run(study(), channel(A));
+    const FlowSolution r = run(study(), channel(A));
     for (std::size_t i = 0; i < A.size(); ++i) {
         CAPTURE(i);
         CHECK(std::isfinite(r.p[i]));
@@ -136,7 +138,7 @@ TEST_CASE("bernoulli_separation: closure clamps at the area floor", "[bernoulli_
 TEST_CASE("bernoulli_separation: first-index tie rules", "[bernoulli_separation]") {
     SECTION("two equal minima: i_min is the first") {
         const std::vector<double> A = {5e-4, 3e-4, 1.0e-4, 2e-4, 1.0e-4, 1.25e-4, 3e-4};
-        const FlowResult r = run(study(), channel(A));
+        const FlowSolution r = run(study(), channel(A));
         REQUIRE(r.area[2] == r.area[4]);  // the same y gives the same width, bit for bit
         CHECK(r.i_min == 2);
         CHECK(r.i_sep == 5);
@@ -146,7 +148,7 @@ TEST_CASE("bernoulli_separation: first-index tie rules", "[bernoulli_separation]
     }
     SECTION("two equally close separation candidates: i_sep is the first") {
         const std::vector<double> A = {5e-4, 3e-4, 1.0e-4, 1.25e-4, 1.25e-4, 3e-4};
-        const FlowResult r = run(study(), channel(A));
+        const FlowSolution r = run(study(), channel(A));
         CHECK(r.i_min == 2);
         CHECK(r.i_sep == 3);
         CHECK(r.p[3] == 0.0);
@@ -154,7 +156,7 @@ TEST_CASE("bernoulli_separation: first-index tie rules", "[bernoulli_separation]
     }
     SECTION("the minimum itself is a candidate (r_sep = 1 separates at i_min)") {
         const std::vector<double> A = {5e-4, 3e-4, 1.0e-4, 2e-4, 1.0e-4, 3e-4};
-        const FlowResult r = run(study(1.0), channel(A));
+        const FlowSolution r = run(study(1.0), channel(A));
         CHECK(r.i_min == 2);
         CHECK(r.i_sep == 2);
         CHECK(r.p[2] == 0.0);
@@ -163,8 +165,8 @@ TEST_CASE("bernoulli_separation: first-index tie rules", "[bernoulli_separation]
 }
 
 TEST_CASE("bernoulli_separation: invariant under a shift of the channel along x", "[bernoulli_separation]") {
-    const FlowResult a = run(study(), channel(glottis));
-    const FlowResult b = run(study(), channel(glottis, 0.37));
+    const FlowSolution a = run(study(), channel(glottis));
+    const FlowSolution b = run(study(), channel(glottis, 0.37));
     CHECK(a.q == b.q);
     CHECK(a.p == b.p);
     CHECK(a.area == b.area);
@@ -175,61 +177,99 @@ TEST_CASE("bernoulli_separation: invariant under a shift of the channel along x"
 TEST_CASE("bernoulli_separation: no pressure drop, no flow", "[bernoulli_separation]") {
     for (const double p : {0.0, 150.0}) {
         CAPTURE(p);
-        const FlowResult r = run(study(1.2, p, p), channel(glottis));
+        const FlowSolution r = run(study(1.2, p, p), channel(glottis));
         CHECK(r.q == 0.0);
         for (const double pi : r.p) CHECK(pi == p);
     }
 }
 
 TEST_CASE("bernoulli_separation: reverse pressure drop reverses q", "[bernoulli_separation]") {
-    const FlowResult r = run(study(1.2, 100.0, 300.0), channel(glottis));
+    const FlowSolution r = run(study(1.2, 100.0, 300.0), channel(glottis));
     CHECK(r.q == Approx(-std::sqrt(2 * 200.0 / rho) * 1.2 * 1.0e-4).epsilon(1e-12));
 }
 
 TEST_CASE("bernoulli_separation: guards", "[bernoulli_separation]") {
     const std::vector<double> closed = {5e-4, 2e-4, 0.0, -1e-4, 3e-4};
-    BernoulliSeparation flow(study());
-    FlowGeometry g;
-    g.reference = channel(closed);
-    g.y_mid = y_mid;
-    FlowResult r;
+    const std::vector<Vec2> x_closed = channel(closed);
+    NullResults sink;
+    FlowSolution r;
     SECTION("A_lb = 0 and a closed channel: failed, no division by zero") {
-        g.area_floor = 0.0;
-        flow.setup(g);
-        CHECK(flow.evaluate(g.reference, r) == Status::failed);
+        BernoulliSeparationParameters p = study();
+        p.channel.contact_offset = 0.0;
+        BernoulliSeparation flow(p);
+        flow.setup(surface(x_closed), sink);
+        CHECK(flow.solve(to3(x_closed), r) == Status::failed);
     }
     SECTION("A_lb = 0 and an open channel: fine") {
-        g.area_floor = 0.0;
-        g.reference = channel(glottis);
-        flow.setup(g);
-        CHECK(flow.evaluate(g.reference, r) == Status::ok);
+        BernoulliSeparationParameters p = study();
+        p.channel.contact_offset = 0.0;
+        BernoulliSeparation flow(p);
+        flow.setup(surface(channel(glottis)), sink);
+        CHECK(flow.solve(to3(channel(glottis)), r) == Status::ok);
     }
     SECTION("non-finite coordinates") {
-        g.area_floor = A_lb;
-        flow.setup(g);
-        std::vector<Vec2> x = g.reference;
+        BernoulliSeparation flow(study());
+        flow.setup(surface(x_closed), sink);
+        std::vector<Vec2> x = x_closed;
         x[3].y() = NAN;
-        CHECK(flow.evaluate(x, r) == Status::inadmissible);
+        CHECK(flow.solve(to3(x), r) == Status::inadmissible);
         x[3].y() = INFINITY;
-        CHECK(flow.evaluate(x, r) == Status::inadmissible);
+        CHECK(flow.solve(to3(x), r) == Status::inadmissible);
     }
     SECTION("coordinate count differs from setup, or no setup") {
-        CHECK(flow.evaluate(g.reference, r) == Status::failed);  // before setup()
-        g.area_floor = A_lb;
-        flow.setup(g);
-        std::vector<Vec2> x = g.reference;
+        BernoulliSeparation flow(study());
+        CHECK(flow.solve(to3(x_closed), r) == Status::failed);  // before setup()
+        flow.setup(surface(x_closed), sink);
+        std::vector<Vec2> x = x_closed;
         x.pop_back();
-        CHECK(flow.evaluate(x, r) == Status::failed);
+        CHECK(flow.solve(to3(x), r) == Status::failed);
     }
     SECTION("bad configuration is an error") {
-        g.area_floor = NAN;
-        CHECK_THROWS_AS(flow.setup(g), vfsim::Error);
-        g.area_floor = A_lb;
-        g.reference.clear();
-        CHECK_THROWS_AS(flow.setup(g), vfsim::Error);
-        CHECK_THROWS_AS(BernoulliSeparation(study(0.9)), vfsim::Error);
         BernoulliSeparationParameters p = study();
+        p.channel.contact_offset = NAN;
+        BernoulliSeparation bad_floor(p);
+        CHECK_THROWS_AS(bad_floor.setup(surface(x_closed), sink), vfsim::Error);
+        BernoulliSeparation flow(study());
+        CHECK_THROWS_AS(flow.setup(surface({}), sink), vfsim::Error);
+        CHECK_THROWS_AS(BernoulliSeparation(study(0.9)), vfsim::Error);
+        p = study();
         p.rho_air = 0;
         CHECK_THROWS_AS(BernoulliSeparation(p), vfsim::Error);
     }
+}
+
+TEST_CASE("bernoulli_separation: as a coupling, signals and the channel's constants", "[bernoulli_separation]") {
+    BernoulliSeparation flow(study());
+    struct Capture final : vfsim::Results {
+        std::vector<std::pair<std::string, double>> v;
+        void scalar(const std::string& k, double x) override { v.emplace_back(k, x); }
+        void cell_field(const std::string&, const std::vector<double>&) override {}
+    } sc;
+    const std::vector<Vec2> x = channel(glottis);
+    flow.setup(surface(x), sc);
+    REQUIRE(sc.v.size() == 4);
+    CHECK(sc.v[0].first == "y_mid_m");
+    CHECK(sc.v[0].second == y_mid);
+    CHECK(sc.v[1].first == "y_contact_m");
+    CHECK(sc.v[1].second == y_mid - 0.5 * A_lb);
+    CHECK(sc.v[2].second == A_lb);
+    CHECK(sc.v[3].first == "prephonatory_gap_m");
+    CHECK(sc.v[3].second == Approx(1.0e-4).epsilon(1e-10));  // the narrowest width of the glottis
+    const std::vector<vfsim::Vec3> x3 = to3(x);
+    std::vector<double> signals(2, NAN);
+    vfsim::CouplingOutput out;
+    out.pressure.assign(x.size(), 0.0);
+    out.signals = signals.data();
+    vfsim::CouplingStep in;
+    in.x = &x3;
+    REQUIRE(flow.start(in, out) == Status::ok);
+    CHECK(signals[1] == 0.0);  // q⁰ = 0
+    for (double p : out.pressure) CHECK(p == 0.0);  // no load from the static level
+    in.step = 1;
+    REQUIRE(flow.evaluate(in, out) == Status::ok);
+    FlowSolution direct;
+    REQUIRE(flow.solve(x3, direct) == Status::ok);
+    CHECK(signals[0] == Approx(1.0e-4).epsilon(1e-10));
+    CHECK(signals[1] == direct.q);
+    CHECK(out.pressure == direct.p);
 }

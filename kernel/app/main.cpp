@@ -123,8 +123,8 @@ int cmd_describe(vfsim::PluginManager& pm, const std::string& name) {
         {"[mesh]", sec::mesh},         {"[time]", sec::time},         {"[newmark]", sec::newmark},
         {"[newton]", sec::newton},     {"[static]", sec::statics},    {"[[dirichlet]]", sec::dirichlet},
         {"[[region]]", sec::region},   {"[[surface]]", sec::surface}, {"[[traction]]", sec::traction},
-        {"[glottis]", sec::glottis},   {"[model]", sec::model},       {"[output]", sec::output},
-        {"[failure]", sec::failure}};
+        {"[[flow]]", sec::flow},       {"[[contact]]", sec::contact}, {"[model]", sec::model},
+        {"[output]", sec::output},     {"[failure]", sec::failure}};
     bool found = false;
     for (const auto& [n, fn] : kernel)
         if (n == name || n == "[" + name + "]" || n == "[[" + name + "]]") {

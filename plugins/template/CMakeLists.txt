@@ -4,7 +4,7 @@
 #   cmake --build build && ctest --test-dir build --output-on-failure
 #
 # find_package(vfsim) brings vfsim::kernel, vfsim::vfsim, vfsim_add_plugin() (hidden
-# visibility, the version script exporting only vfsim_plugin_v1, the kernel's build checks)
+# visibility, the version script exporting only vfsim_plugin, the kernel's build checks)
 # and vfsim_add_conformance_test(). Without -DCMAKE_BUILD_TYPE the kernel's build type is used.
 cmake_minimum_required(VERSION 3.25)
 project(vfsim_template_plugin VERSION 1.0.0 LANGUAGES CXX)

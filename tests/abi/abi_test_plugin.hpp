@@ -14,7 +14,7 @@
         return &info;                                                                            \
     }                                                                                            \
     }                                                                                            \
-    BOOST_DLL_ALIAS(vfsim_test_plugin_info, vfsim_plugin_v1)
+    BOOST_DLL_ALIAS(vfsim_test_plugin_info, vfsim_plugin)
 
 namespace vfsim_abi_test {
 

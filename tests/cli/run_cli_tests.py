@@ -300,7 +300,7 @@ def abi_no_entry():
     return Case("[plugins] load: library without the entry point", RUN, EXIT_INPUT,
                 deck=with_plugins("libvfsim_abi_no_entry.so"),
                 stderr=[r"{line:load = }: '" + re.escape(lib) + r"' is not a vfsim plugin",
-                        r"no entry point 'vfsim_plugin_v1'"])
+                        r"no entry point 'vfsim_plugin'"])
 
 
 @case
@@ -558,10 +558,10 @@ def check_plugin_exports(folder: str):
         out = subprocess.run(["nm", "-D", "--defined-only", os.path.join(P["plugins"], f)], capture_output=True,
                              text=True, check=True).stdout
         syms = [line.split()[-1] for line in out.splitlines() if line.strip()]
-        if syms != ["vfsim_plugin_v1"]:
+        if syms != ["vfsim_plugin"]:
             bad.append(f"{f}: {syms}")
     if bad:
-        raise Failure("plugins must export exactly vfsim_plugin_v1:\n    " + "\n    ".join(bad))
+        raise Failure("plugins must export exactly vfsim_plugin:\n    " + "\n    ".join(bad))
 
 
 def check_plugin_removal(folder: str):
@@ -608,7 +608,7 @@ def check_plugin_removal(folder: str):
 
 CHECKS = [
     ("ldd: bin/vfsim and libvfsim_kernel.so link no law", check_links_no_law),
-    ("nm: every shipped plugin exports exactly vfsim_plugin_v1", check_plugin_exports),
+    ("nm: every shipped plugin exports exactly vfsim_plugin", check_plugin_exports),
     ("plugin removal: copied prefix without libvfsim_linear_elastic.so", check_plugin_removal),
 ]
 

@@ -38,8 +38,21 @@ foreach(case IN LISTS broken_cases)
   set_tests_properties(conform_fails_${name} PROPERTIES LABELS conformance TIMEOUT 120)
 endforeach()
 
-# A plugin built with the frozen ABI 1.0 headers (TypeEntry before `example`) still loads and
-# passes: the 1.1 kernel keeps the 1.0 registration path (Registry::insert reads the 1.0 layout).
-vfsim_add_plugin(vfsim_abi_v1_0_svk SOURCES abi_v1_0/old_abi_plugin.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
+# A plugin built with the frozen ABI 1.0 headers of abi_v1_0/ (entry point vfsim_plugin_v1,
+# TypeEntry before `example`, the Flow interface) is refused at load time by the ABI-2 kernel
+# with a message naming both majors, never loaded half-way.
+# Built like an ABI-1 plugin was (its own exports map with the ABI-1 entry point), but without
+# --no-undefined: the ABI-1 registration function it calls no longer exists, as for a library
+# that really was built against an ABI-1 kernel. The loader reads the entry point lazily first,
+# so the library is refused by its major before any of its undefined symbols matter.
+add_library(vfsim_abi_v1_0_svk MODULE abi_v1_0/old_abi_plugin.cpp)
 target_include_directories(vfsim_abi_v1_0_svk BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi_v1_0)
-vfsim_add_conformance_test(vfsim_abi_v1_0_svk NAME conform_abi_v1_0_plugin)
+target_link_libraries(vfsim_abi_v1_0_svk PRIVATE vfsim::kernel)
+set_target_properties(vfsim_abi_v1_0_svk PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
+target_link_options(vfsim_abi_v1_0_svk PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/abi_v1_0/exports_v1.map")
+add_test(NAME conform_abi_v1_0_refused
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
+          --expect-refused "built for vfsim plugin ABI 1.0" --expect-refused "this kernel has ABI 2.0"
+          --lib $<TARGET_FILE:vfsim_abi_v1_0_svk>)
+set_tests_properties(conform_abi_v1_0_refused PROPERTIES LABELS conformance TIMEOUT 120)

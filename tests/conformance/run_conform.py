@@ -6,6 +6,8 @@
     run_conform.py VFSIM --expect-fail CHECK LIB.so
         LIB.so must fail: exit status 5, and the report has a row whose name starts with
         CHECK and whose result is FAIL
+    run_conform.py VFSIM --expect-refused TEXT [--expect-refused TEXT ...] --lib LIB.so
+        LIB.so must be refused at load time: exit status 1 and every TEXT in the message
 
 Python 3 standard library only.
 """
@@ -36,7 +38,17 @@ def main() -> int:
     ap.add_argument("vfsim")
     ap.add_argument("--all", metavar="PLUGIN_DIR")
     ap.add_argument("--expect-fail", nargs=2, metavar=("CHECK", "LIB"))
+    ap.add_argument("--expect-refused", action="append", metavar="TEXT")
+    ap.add_argument("--lib", metavar="LIB")
     a = ap.parse_args()
+    if a.expect_refused:
+        r = conform(a.vfsim, a.lib)
+        print(r.stdout + r.stderr)
+        missing = [t for t in a.expect_refused if t not in r.stderr]
+        ok = r.returncode == 1 and not missing
+        print(f"expected: exit 1 and a message with {a.expect_refused}; got exit {r.returncode}, "
+              f"missing: {missing if missing else 'none'} -> {'ok' if ok else 'NOT AS EXPECTED'}")
+        return 0 if ok else 1
     if a.all:
         libs = sorted(glob.glob(os.path.join(a.all, "libvfsim_*.so")))
         if not libs:

@@ -87,7 +87,6 @@ void walk(Deck& d) {
     try_validate(d, root.get("newmark"), sections::newmark(), "[newmark]");
     try_validate(d, root.get("newton"), sections::newton(), "[newton]");
     try_validate(d, root.get("static"), sections::statics(), "[static]");
-    try_validate(d, root.get("glottis"), sections::glottis(), "[glottis]");
     try_validate(d, root.get("model"), sections::model(), "[model]");
     try_validate(d, root.get("output"), sections::output(), "[output]");
     try_validate(d, root.get("dirichlet"), sections::dirichlet(), "[[dirichlet]]");
@@ -95,7 +94,7 @@ void walk(Deck& d) {
     try_validate(d, root.get("traction"), sections::traction(), "[[traction]]");
     try_validate(d, root.get("region"), sections::region(), "[[region]]", {"material", "viscosity"});
     try_validate(d, root.get("flow"), plugin, "[flow]", {"type", "facets"});
-    try_validate(d, root.get("contact"), plugin, "[contact]", {"type", "facets"});
+    try_validate(d, root.get("contact"), sections::contact(), "[contact]", {"type", "k"});
     if (auto* regions = root["region"].as_array())
         for (toml::node& r : *regions)
             if (auto* t = r.as_table()) try_validate(d, t->get("material"), plugin, "material", {"type"});

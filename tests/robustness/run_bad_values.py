@@ -80,6 +80,7 @@ r_sep = 1.2
 type = "cubic_penalty"
 facets = "pressure"
 k = 1e20
+plane_from = "y_contact_m"
 """
 
 

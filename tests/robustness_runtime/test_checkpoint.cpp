@@ -65,8 +65,9 @@ Checkpoint sample() {
     c.v = Vector::Constant(7, -0.0);  // the sign of zero must survive too
     c.a = Vector::Constant(7, std::numeric_limits<double>::denorm_min());
     c.a[2] = std::numeric_limits<double>::quiet_NaN();
-    c.nodal_pressure = {0.0, 300.0, 1.0 / 3.0};
-    c.q = 0.1 + 0.2;
+    c.u_static = Vector::LinSpaced(7, 0.0, 1e-4);
+    c.pressures = {{0.0, 300.0, 1.0 / 3.0}, {}};
+    c.signals = {0.1 + 0.2, std::numeric_limits<double>::quiet_NaN(), -0.0};
     c.newton_cache.factorised = true, c.newton_cache.refresh = false, c.newton_cache.factorisations = 99;
     c.klu.pivot_values = {1.0, 2.0, 3.0}, c.klu.last_values = {4.0, 5.0, 6.0}, c.klu.full = 2, c.klu.refactor = 97;
     c.newton_iterations_total = 2468, c.cut_steps = 3;
@@ -76,7 +77,7 @@ Checkpoint sample() {
                  {"area_m2", 6.878e-06},
                  {"static_load_steps", std::int64_t{30}},
                  {"flag", true}};
-    c.y_mid = 0.0053, c.y_contact = 0.00527;
+    c.coupling_states = {std::string("lag\0\x01", 5), ""};
     c.post_states = {"", std::string("\0binary\xff", 8)};
     return c;
 }
@@ -94,8 +95,10 @@ TEST_CASE("a checkpoint reads back bit for bit") {
     CHECK(same_bits(r.u, c.u));
     CHECK(same_bits(r.v, c.v));
     CHECK(same_bits(r.a, c.a));
-    CHECK(r.nodal_pressure == c.nodal_pressure);
-    CHECK(same_bits(r.q, c.q));
+    CHECK(same_bits(r.u_static, c.u_static));
+    CHECK(r.pressures == c.pressures);
+    REQUIRE(r.signals.size() == c.signals.size());
+    for (size_t i = 0; i < c.signals.size(); ++i) CHECK(same_bits(r.signals[i], c.signals[i]));
     CHECK(r.newton_cache.factorised);
     CHECK_FALSE(r.newton_cache.refresh);
     CHECK(r.newton_cache.factorisations == 99);
@@ -113,8 +116,7 @@ TEST_CASE("a checkpoint reads back bit for bit") {
     CHECK(same_bits(r.fields[1].time, c.fields[1].time));
     CHECK(r.fields[1].file == "fields/step_000400.vtu");
     CHECK(r.summary == c.summary);
-    CHECK(same_bits(r.y_mid, c.y_mid));
-    CHECK(same_bits(r.y_contact, c.y_contact));
+    CHECK(r.coupling_states == c.coupling_states);
     CHECK(r.post_states == c.post_states);
 }
 

@@ -11,7 +11,7 @@
 3. `ctest` in the template's build: its conformance test (`vfsim conform`) and its deck run,
    both with the *installed* vfsim;
 4. the installed vfsim finds the installed plugins (TMP/prefix/lib/vfsim/plugins), conform
-   passes when called directly, the template library exports only vfsim_plugin_v1, the run
+   passes when called directly, the template library exports only vfsim_plugin, the run
    wrote a completed summary;
 5. configuring the template with the other build type (Debug vs Release) fails at configure
    time, naming the mismatch.
@@ -106,7 +106,7 @@ def main() -> int:
     if nm:
         lines = run([nm, "-D", "--defined-only", lib], env=env).stdout.splitlines()
         exported = sorted(l.split()[-1] for l in lines if l.strip())
-        check(exported == ["vfsim_plugin_v1"], f"the template exports only vfsim_plugin_v1 (got {exported})")
+        check(exported == ["vfsim_plugin"], f"the template exports only vfsim_plugin (got {exported})")
     summary = os.path.join(build, "example_run", "summary.json")
     ok = os.path.exists(summary) and json.load(open(summary)).get("status") == "completed"
     check(ok, "the template deck ran: example_run/summary.json says completed")

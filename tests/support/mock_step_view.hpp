@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include <vfsim/error.hpp>
 #include <vfsim/postprocessor.hpp>
 
 namespace vfsim::testing {
@@ -60,11 +61,27 @@ public:
     Mat3 viscous_stress(int c) const override { return cells.at(c).sigma_v; }
     Mat3 strain_rate(int c) const override { return cells.at(c).rate; }
     double density(int c) const override { return cells.at(c).density; }
-    bool has_glottis() const override { return glottis; }
-    double glottal_width() const override { return glottis ? width : NAN; }
-    double flow_rate() const override { return q; }
-    int num_contact_facets() const override { return static_cast<int>(facets.size()); }
-    ContactFacet contact_facet(int i) const override { return facets.at(i); }
+    /// Slot 0: the glottal width (NaN without a glottis), slot 1: the flow rate (MockSetup).
+    double signal(int slot) const override { return slot == 0 ? (glottis ? width : NAN) : q; }
+    int num_contact_facets(int) const override { return static_cast<int>(facets.size()); }
+    ContactFacet contact_facet(int, int i) const override { return facets.at(i); }
+};
+
+/// The run a mock view belongs to: it publishes glottal_width_m (slot 0) and flow_rate_m2_s
+/// (slot 1) and has one contact block, "contact" (index 0), unless `glottis` is false.
+class MockSetup final : public RunSetup {
+public:
+    bool glottis = true;
+    int signal(const std::string& name) const override {
+        if (glottis && name == "glottal_width_m") return 0;
+        if (glottis && name == "flow_rate_m2_s") return 1;
+        throw Error("the mock run reads the signal '" + name + "', which no plugin publishes; published signals: " +
+                    (glottis ? "glottal_width_m, flow_rate_m2_s" : "(none)"));
+    }
+    int contact(const std::string& name) const override {
+        if (glottis && name == "contact") return 0;
+        throw Error("there is no contact block named '" + name + "'");
+    }
 };
 
 /// Collects scalars and cell fields; a repeated key is a test failure (thrown).
@@ -92,6 +109,9 @@ inline MockResults play(Postprocessor& p, MockStepView& v, int total_steps, doub
                         const std::function<void(MockStepView&, int)>& fill) {
     v.total_ = total_steps;
     v.dt_ = dt;
+    MockSetup setup;
+    setup.glottis = v.glottis;
+    p.setup(setup);
     std::vector<double> row(p.columns().size());
     for (int n = 0; n <= total_steps; ++n) {
         v.step_ = n;
@@ -114,6 +134,10 @@ MockResults play_with_restart(const Make& make, MockStepView& v, int total_steps
     v.dt_ = dt;
     auto first = make();
     auto second = make();
+    MockSetup setup;
+    setup.glottis = v.glottis;
+    first->setup(setup);
+    second->setup(setup);
     std::vector<double> row(first->columns().size());
     for (int n = 0; n <= total_steps; ++n) {
         if (n == restart_after + 1) second->load_state(first->save_state());

@@ -174,7 +174,7 @@ def test_shipped():
           "paper_isolation: variants in file order, 7 values of v each")
     geo = [l for l in listed["paper_isolation.toml"] if l.startswith("geometry_only__v=1.3 ")]
     check(geo == ['geometry_only__v=1.3  params.m_slope=-0.8  model.density="reference"  '
-                  'glottis.y_max_from="swollen"  params.m_slope=0  params.v=1.3'],
+                  'flow.y_max_from="swollen"  params.m_slope=0  params.v=1.3'],
           f"geometry_only: the variant's m_slope=0 after the study-wide -0.8, the grid value last: {geo}")
     ind = listed["independence.toml"]
     check(bool(ind) and ind[0] == "base__file=m5_ga3_cl1.00.msh__dt=5e-05  params.v=1.3  params.m_slope=-1.6  "

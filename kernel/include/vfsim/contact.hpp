@@ -2,10 +2,15 @@
 /// @file contact.hpp
 /// Contact pressure law against a rigid plane.
 ///
-/// The kernel computes, per surface node, the penetration δ = (x·n_c) − Y_c (m; δ > 0 means
-/// the node is beyond the contact plane, with the current position x) and asks the law for
-/// the contact pressure p_c(δ) ≥ 0 (Pa) and dp_c/dδ (Pa/m). The kernel interpolates the nodal
-/// pressures linearly along the facets and integrates them in the reference configuration.
+/// A `[contact]` block of the deck (one or several `[[contact]]`) puts a rigid plane
+/// {x : x·n = c} against a facet group: the unit normal n (`normal`, pointing from the solid
+/// towards the plane) and the position c (m) are parameters of the block, c either a number
+/// (`plane_at`) or a constant another plugin publishes (`plane_from`, e.g. a flow's channel).
+/// The kernel computes, per surface node, the penetration δ = x·n − c (m; δ > 0 means the
+/// node is beyond the plane, with the current position x) and asks the law for the contact
+/// pressure p_c(δ) ≥ 0 (Pa) and dp_c/dδ (Pa/m). It interpolates the nodal pressures linearly
+/// over the facets and integrates them in the reference configuration. The plane acts in the
+/// time steps, not in the static solve.
 #include <vfsim/types.hpp>
 
 namespace vfsim {

@@ -1,7 +1,10 @@
 #pragma once
 /// @file plugin.hpp
-/// The plugin ABI. Every plugin library exports exactly one symbol, `vfsim_plugin_v1`
-/// (through BOOST_DLL_ALIAS), a function returning a PluginInfo. The kernel accepts a library
+/// The plugin ABI. Every plugin library exports exactly one symbol, `vfsim_plugin` (through
+/// BOOST_DLL_ALIAS), a function returning a PluginInfo. The symbol's name and the first two
+/// fields of PluginInfo never change between ABI majors, so the kernel can always read which
+/// ABI a library was built for (a library of ABI 1 exports `vfsim_plugin_v1`, which the
+/// kernel also looks for, only to refuse it by name). The kernel accepts a library
 /// when its ABI major equals the kernel's, its minor is ≤ the kernel's, and its build
 /// fingerprint (compiler, NDEBUG, Eigen version, index width) equals the kernel's.
 ///
@@ -13,8 +16,10 @@
 
 #include <vfsim/registry.hpp>
 
-#define VFSIM_ABI_MAJOR 1
-#define VFSIM_ABI_MINOR 1  // 1: postprocessor kind; TypeEntry::example and Registry::add(..., example)
+// ABI 2.0: couplings (stateful, time-aware, chained by signals) instead of flows; signals and
+// RunSetup for postprocessors; contact planes as block parameters; versionless entry point.
+#define VFSIM_ABI_MAJOR 2
+#define VFSIM_ABI_MINOR 0
 
 #define VFSIM_STR2(x) #x
 #define VFSIM_STR(x) VFSIM_STR2(x)
@@ -54,4 +59,4 @@ const char* kernel_fingerprint();
         return &info;                                                                       \
     }                                                                                       \
     }                                                                                       \
-    BOOST_DLL_ALIAS(vfsim_plugin_info, vfsim_plugin_v1)
+    BOOST_DLL_ALIAS(vfsim_plugin_info, vfsim_plugin)

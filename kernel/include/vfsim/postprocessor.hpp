@@ -2,8 +2,9 @@
 /// @file postprocessor.hpp
 /// A measure computed on the fly from the stored time levels of a run.
 ///
-/// The kernel calls observe() for the static state (step 0, t = 0) and after every time step
-/// with a read-only StepView; the postprocessor may add columns to timeseries.csv and, in
+/// The kernel calls setup() once when it builds the run (before any solve, so `vfsim check`
+/// sees a bad signal name), observe() for the static state (step 0, t = 0) and after every
+/// time step with a read-only StepView; the postprocessor may add columns to timeseries.csv and, in
 /// finish(), scalars to summary.json and per-cell fields to averages.vtu. Stresses and rates
 /// come from the region's own law objects through the view, so no postprocessor re-implements
 /// a constitutive law. Keys and column names carry their SI unit (`f0_hz`, `spl_db`, …).
@@ -15,7 +16,7 @@
 
 namespace vfsim {
 
-/// A facet of the contact surface at one time level.
+/// A facet of a contact block's surface at one time level.
 struct ContactFacet {
     int a = -1, b = -1;       ///< node indices (streamwise a → b not guaranteed)
     int cell = -1;            ///< the triangle the facet bounds
@@ -48,11 +49,23 @@ public:
     virtual Mat3 strain_rate(int cell) const = 0;           ///< ε̇ = sym ∇u̇ (1/s)
     virtual double density(int cell) const = 0;             ///< ρ in the inertia (kg/m³)
 
-    virtual bool has_glottis() const = 0;     ///< a flow or a contact is present
-    virtual double glottal_width() const = 0; ///< unclamped min over the chain of 2(Y_mid − y) (m)
-    virtual double flow_rate() const = 0;     ///< q at this level (m²/s); 0 at step 0
-    virtual int num_contact_facets() const = 0;
-    virtual ContactFacet contact_facet(int i) const = 0;
+    /// Value of a published signal at this level; `slot` from RunSetup::signal().
+    virtual double signal(int slot) const = 0;
+    /// Facets of contact block `contact` (from RunSetup::contact()) with their nodal pressures.
+    virtual int num_contact_facets(int contact) const = 0;
+    virtual ContactFacet contact_facet(int contact, int i) const = 0;
+};
+
+/// What a postprocessor may ask of the run when it is set up.
+class RunSetup {
+public:
+    virtual ~RunSetup();
+    /// Slot of the signal `name` for StepView::signal(). Throws vfsim::Error naming the signal
+    /// and listing the published ones when no plugin publishes it.
+    virtual int signal(const std::string& name) const = 0;
+    /// Index of the contact block `name` ([contact] name = ...). Throws vfsim::Error listing
+    /// the contact blocks of the deck when there is none of that name.
+    virtual int contact(const std::string& name) const = 0;
 };
 
 /// Where a postprocessor puts its results at the end of a run.
@@ -68,6 +81,8 @@ public:
 class Postprocessor {
 public:
     virtual ~Postprocessor();
+    /// Resolve the signals and contact blocks it reads; throws vfsim::Error (see RunSetup).
+    virtual void setup(const RunSetup& s) { (void)s; }
     /// Columns added to timeseries.csv (names with units); default none.
     virtual std::vector<std::string> columns() const { return {}; }
     /// Called for step 0 and after every step; `row` holds columns().size() values to fill.

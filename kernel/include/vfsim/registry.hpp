@@ -10,7 +10,7 @@
 #include <vector>
 
 #include <vfsim/contact.hpp>
-#include <vfsim/flow.hpp>
+#include <vfsim/coupling.hpp>
 #include <vfsim/material.hpp>
 #include <vfsim/params.hpp>
 #include <vfsim/postprocessor.hpp>
@@ -19,14 +19,14 @@
 
 namespace vfsim {
 
-enum class Kind { material, viscosity, surface_law, flow, contact, postprocessor };
+enum class Kind { material, viscosity, surface_law, coupling, contact, postprocessor };
 const char* to_string(Kind k);
 
 template <class T> struct KindOf;
 template <> struct KindOf<Material> { static constexpr Kind value = Kind::material; };
 template <> struct KindOf<Viscosity> { static constexpr Kind value = Kind::viscosity; };
 template <> struct KindOf<SurfaceLaw> { static constexpr Kind value = Kind::surface_law; };
-template <> struct KindOf<Flow> { static constexpr Kind value = Kind::flow; };
+template <> struct KindOf<Coupling> { static constexpr Kind value = Kind::coupling; };
 template <> struct KindOf<Contact> { static constexpr Kind value = Kind::contact; };
 template <> struct KindOf<Postprocessor> { static constexpr Kind value = Kind::postprocessor; };
 
@@ -41,35 +41,20 @@ struct TypeEntry {
     ParamList params;
     std::function<std::shared_ptr<void>(const ParamValues&)> make;  ///< returns the kind's interface
     std::string library;  ///< path of the owning library (filled by the kernel)
-    /// Example values (ABI minor 1): a complete, valid parameter set for `vfsim conform` and
-    /// the docs, e.g. the values of the M5 deck. Keys must be declared in `params`; together
-    /// with the defaults they must give every required parameter a value. May be empty.
-    /// Appended last on purpose: the fields above keep their ABI 1.0 offsets.
+    /// Example values: a complete, valid parameter set for `vfsim conform` and the docs, e.g.
+    /// the values of the M5 deck. Keys must be declared in `params`; together with the
+    /// defaults they must give every required parameter a value. May be empty.
     ParamExample example;
 };
 
 class Registry {
 public:
-    /// Register a type of kind T. `make` builds an instance from validated parameters.
-    template <class T>
-    void add(std::string name, std::string summary, ParamList params,
-             std::function<std::unique_ptr<T>(const ParamValues&)> make) {
-        TypeEntry e;
-        e.kind = KindOf<T>::value;
-        e.name = std::move(name);
-        e.summary = std::move(summary);
-        e.params = std::move(params);
-        e.make = [make = std::move(make)](const ParamValues& v) -> std::shared_ptr<void> {
-            return std::shared_ptr<T>(make(v));
-        };
-        insert_entry(std::move(e));
-    }
-
-    /// Same, with example values (see TypeEntry::example), e.g.
+    /// Register a type of kind T. `make` builds an instance from validated parameters;
+    /// `example` (may be empty) is a complete valid parameter set (see TypeEntry::example), e.g.
     /// `r.add<Material>("my_law", "...", params(), make, {{"E", 2.5e3}, {"nu", 0.4}})`.
     template <class T>
     void add(std::string name, std::string summary, ParamList params,
-             std::function<std::unique_ptr<T>(const ParamValues&)> make, ParamExample example) {
+             std::function<std::unique_ptr<T>(const ParamValues&)> make, ParamExample example = {}) {
         TypeEntry e;
         e.kind = KindOf<T>::value;
         e.name = std::move(name);
@@ -98,11 +83,7 @@ public:
     void set_current_library(std::string path) { current_library_ = std::move(path); }
 
 private:
-    /// Called by plugins built for ABI minor ≥ 1 (reads every field).
     void insert_entry(TypeEntry e);
-    /// Called by plugins built for ABI 1.0, whose TypeEntry ends before `example`: reads only
-    /// the fields of the 1.0 layout (the caller owns and destroys the argument).
-    void insert(TypeEntry e);
     std::map<std::pair<Kind, std::string>, TypeEntry> entries_;
     std::string current_library_ = "<kernel>";
 };

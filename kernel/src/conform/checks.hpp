@@ -88,7 +88,7 @@ double declared_real(const TypeEntry& e, const ParamValues& v, const std::string
 void check_material(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_viscosity(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_surface_law(const TypeEntry& e, const ParamValues& v, TypeReport& r);
-void check_flow(const TypeEntry& e, const ParamValues& v, TypeReport& r);
+void check_coupling(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_contact(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 
 }  // namespace vfsim::conform

@@ -116,7 +116,7 @@ TypeReport check_type(const TypeEntry& e) {
             case Kind::material: check_material(e, v, r); break;
             case Kind::viscosity: check_viscosity(e, v, r); break;
             case Kind::surface_law: check_surface_law(e, v, r); break;
-            case Kind::flow: check_flow(e, v, r); break;
+            case Kind::coupling: check_coupling(e, v, r); break;
             case Kind::contact: check_contact(e, v, r); break;
             default:
                 // ---- POSTPROCESSOR CHECKS GO HERE --------------------------------------------

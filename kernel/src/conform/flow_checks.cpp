@@ -1,17 +1,23 @@
-// Conformance checks of a Flow, on analytic converging–diverging channels built here.
+// Conformance checks of a Coupling that loads a surface (a flow), on analytic converging–
+// diverging channels built here.
 //
 // Channel: length L = 10 mm along x, n nodes at x_i = c + L ξ_i, ξ_i = i/(n − 1), below the
-// symmetry plane Y_mid = 5 mm at y_i = Y_mid − A(ξ_i)/2 with the width (m)
+// symmetry plane Y_mid at y_i = Y_mid − A(ξ_i)/2 with the width (m)
 //
 //     A(ξ) = A_min + (A_in − A_min) ((ξ − ξ_c)/ξ_c)²              for ξ ≤ ξ_c
 //     A(ξ) = A_min + (A_out − A_min) ((ξ − ξ_c)/(1 − ξ_c))²       for ξ > ξ_c
 //
-// with A_min = 0.2 mm, A_in = 4 mm, A_out = 3 mm, ξ_c = 0.55 and the area floor A_lb = 0.06 mm
-// (the M5 deck's). Named points on the chain (FlowGeometry::named_points): "separation-inf"
-// at ξ = 0.45 (converging part), "minimum" at ξ_c and "separation-sup" at ξ = 0.70 (diverging
-// part). The plugin's p_sub, p_sup and rho_air (when it declares them) give the pressure
-// scale P = max(|p_sub|, |p_sup|, |p_sub − p_sup|) (Pa) of every pressure tolerance.
+// with A_min = 0.2 mm, A_in = 4 mm, A_out = 3 mm, ξ_c = 0.55. The coupling is set up on a
+// surface whose body reaches y = 4.7 mm; a flow with a channel publishes the constants
+// y_mid_m and area_lower_bound_m (the M5 deck's 5 mm and 0.06 mm with the default half gap and
+// contact offset), and the nodes are placed below that Y_mid. Named points on the surface
+// (CouplingSurface::named_points): "separation-inf" at ξ = 0.45 (converging part), "minimum"
+// at ξ_c and "separation-sup" at ξ = 0.70 (diverging part). The plugin's p_sub, p_sup and
+// rho_air (when it declares them) give the pressure scale P = max(|p_sub|, |p_sup|,
+// |p_sub − p_sup|) (Pa) of every pressure tolerance. The first signal the coupling publishes
+// whose name begins with "flow_rate" is q.
 #include <algorithm>
+#include <cstring>
 
 #include <vfsim/error.hpp>
 
@@ -21,32 +27,110 @@ namespace vfsim::conform {
 
 namespace {
 
-constexpr double channel_length = 1e-2, y_mid = 5e-3, area_floor = 6e-5;
+constexpr double channel_length = 1e-2, body_top = 4.7e-3;
 constexpr double A_min = 2e-4, A_in = 4e-3, A_out = 3e-3, xi_c = 0.55;
 
-struct Channel {
-    std::vector<Vec2> x;
-    FlowGeometry g;
-    std::vector<double> area;  ///< max(2(Y_mid − y_i), A_lb), as a flow computes it
+/// Captures the scalars a coupling writes at setup.
+struct SetupScalars final : Results {
+    std::vector<std::pair<std::string, double>> values;
+    void scalar(const std::string& key, double value) override { values.emplace_back(key, value); }
+    void cell_field(const std::string&, const std::vector<double>&) override {}
+    double get(const std::string& key) const {
+        for (const auto& [k, x] : values)
+            if (k == key) return x;
+        return NAN;
+    }
 };
 
-/// The channel with n nodes (n − 1 a multiple of 20), shifted by `shift` along x and narrowed by
-/// `narrow` (m) everywhere (a narrowing beyond A_min closes it: y above Y_mid − A_lb/2).
-Channel channel(int n, double shift = 0.0, double narrow = 0.0) {
-    Channel c;
+/// One evaluation's result in the terms of the checks below.
+struct FlowResult {
+    double q = NAN;
+    std::vector<double> p, area;
+    int i_sep = -1;
+};
+
+struct Channel {
+    int n = 0;
+    double shift = 0, narrow = 0;
+};
+
+CouplingSurface surface_of(int n, double y_mid_guess) {
+    CouplingSurface s;
+    s.group = "conformance-channel";
+    s.dim = 2;
     for (int i = 0; i < n; ++i) {
         const double xi = double(i) / double(n - 1);
-        const double t = xi <= xi_c ? (xi - xi_c) / xi_c : (xi - xi_c) / (1 - xi_c);
-        const double A = A_min + (xi <= xi_c ? A_in - A_min : A_out - A_min) * t * t - narrow;
-        c.x.emplace_back(shift + channel_length * xi, y_mid - 0.5 * A);
-        c.area.push_back(std::max(2.0 * (y_mid - c.x.back().y()), area_floor));
+        s.nodes.push_back(i);
+        s.reference.emplace_back(channel_length * xi, y_mid_guess - 0.5 * A_in, 0.0);
     }
-    c.g.reference = c.x;
-    c.g.y_mid = y_mid;
-    c.g.area_floor = area_floor;
+    s.static_position = s.reference;
+    s.body_max_reference = s.body_max_static = Vec3(channel_length, body_top, 0.0);
     const int m = (n - 1) / 20;
-    c.g.named_points = {{"separation-inf", 9 * m}, {"minimum", 11 * m}, {"separation-sup", 14 * m}};
-    return c;
+    s.named_points = {{"separation-inf", 9 * m}, {"minimum", 11 * m}, {"separation-sup", 14 * m}};
+    return s;
+}
+
+/// Node positions of channel c below the symmetry plane y_mid (a narrowing beyond A_min
+/// closes it).
+std::vector<Vec3> positions(const Channel& c, double y_mid) {
+    std::vector<Vec3> x;
+    for (int i = 0; i < c.n; ++i) {
+        const double xi = double(i) / double(c.n - 1);
+        const double t = xi <= xi_c ? (xi - xi_c) / xi_c : (xi - xi_c) / (1 - xi_c);
+        const double A = A_min + (xi <= xi_c ? A_in - A_min : A_out - A_min) * t * t - c.narrow;
+        x.emplace_back(c.shift + channel_length * xi, y_mid - 0.5 * A, 0.0);
+    }
+    return x;
+}
+
+/// A set-up coupling and what evaluating it needs.
+struct Instance {
+    std::shared_ptr<Coupling> law;
+    std::string error;  ///< set when setup() threw
+    double y_mid = NAN, area_floor = NAN;
+    int q_slot = -1;
+    std::vector<double> inputs, signals;
+};
+
+Instance instance(const TypeEntry& e, const ParamValues& v, int n) {
+    Instance it;
+    it.law = make_instance<Coupling>(e, v);
+    SetupScalars sc;
+    try {
+        it.law->setup(surface_of(n, body_top + 3e-4), sc);
+    } catch (const std::exception& err) {
+        it.error = err.what();
+        return it;
+    }
+    it.y_mid = sc.get("y_mid_m");
+    it.area_floor = sc.get("area_lower_bound_m");
+    const SignalList sig = it.law->signals();
+    for (size_t k = 0; k < sig.size(); ++k)
+        if (it.q_slot < 0 && sig[k].name.rfind("flow_rate", 0) == 0) it.q_slot = static_cast<int>(k);
+    it.inputs.assign(it.law->input_signals().size(), 0.0);
+    it.signals.assign(sig.size(), NAN);
+    return it;
+}
+
+Status evaluate(Instance& it, const std::vector<Vec3>& x, FlowResult& r, int step = 1) {
+    CouplingStep in;
+    in.step = step, in.t = 1e-3 * step, in.dt = 1e-3, in.x = &x, in.inputs = it.inputs.data();
+    CouplingOutput out;
+    out.pressure.assign(x.size(), NAN);
+    out.signals = it.signals.data();
+    const Status st = it.law->evaluate(in, out);
+    r.p = out.pressure;
+    r.q = it.q_slot >= 0 ? it.signals[it.q_slot] : NAN;
+    r.area.clear();
+    for (const Vec3& xi : x) r.area.push_back(std::max(2.0 * (it.y_mid - xi.y()), it.area_floor));
+    // The separation node: the first node from which on the pressure stays at its last value.
+    r.i_sep = -1;
+    if (!r.p.empty()) {
+        int i = static_cast<int>(r.p.size()) - 1;
+        while (i > 0 && r.p[i - 1] == r.p.back()) --i;
+        r.i_sep = i;
+    }
+    return st;
 }
 
 struct Run {
@@ -64,26 +148,90 @@ struct Run {
 
 Run run(const TypeEntry& e, const ParamValues& v, const Channel& c) {
     Run out;
-    const auto flow = make_instance<Flow>(e, v);
-    try {
-        flow->setup(c.g);
-    } catch (const std::exception& err) {
-        out.error = err.what();
+    Instance it = instance(e, v, c.n);
+    if (!it.error.empty()) {
+        out.error = it.error;
         return out;
     }
-    out.status = flow->evaluate(c.x, out.r);
-    if (out.status == Status::ok && out.r.p.size() != c.x.size()) out.status = Status::failed;
+    if (!std::isfinite(it.y_mid) || !std::isfinite(it.area_floor)) {
+        out.error = "the coupling publishes no y_mid_m and area_lower_bound_m at setup (no channel)";
+        return out;
+    }
+    out.status = evaluate(it, positions(c, it.y_mid), out.r);
     return out;
+}
+
+/// Outputs (signals, then pressures) of one evaluation at level `step` on channel c.
+std::vector<double> outputs(Instance& it, const Channel& c, int step, Status& st) {
+    FlowResult res;
+    const double y_mid = std::isfinite(it.y_mid) ? it.y_mid : body_top + 3e-4;
+    st = evaluate(it, positions(c, y_mid), res, step);
+    std::vector<double> all = it.signals;
+    all.insert(all.end(), res.p.begin(), res.p.end());
+    return all;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
+               return std::memcmp(&x, &y, sizeof x) == 0;
+           });
 }
 
 bool valid_index(int i, std::size_t n) { return i >= 0 && static_cast<std::size_t>(i) < n; }
 
 }  // namespace
 
-void check_flow(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
+/// The state contract of every coupling (coupling.hpp): a trial leaves the committed state
+/// alone, discard() forgets it, and save_state()/load_state() continue bitwise.
+void check_coupling_state(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
+    auto& out = r.checks;
+    const int n = 41;
+    const Channel c1{n, 0.0, 0.0}, c2{n, 0.0, 5e-5}, c3{n, 0.0, 1e-4};
+    Instance a = instance(e, v, n);
+    if (!a.error.empty()) {
+        out.push_back(row("state: set up on a channel surface", "setup() succeeds", "setup threw: " + a.error, false));
+        return;
+    }
+    Status s1, s2, s3;
+    const std::vector<double> first = outputs(a, c1, 1, s1);
+    const std::vector<double> again = outputs(a, c1, 1, s2);
+    a.law->discard();
+    const std::vector<double> after_discard = outputs(a, c1, 1, s3);
+    const bool ok_trial = s1 == Status::ok && s2 == Status::ok && s3 == Status::ok && same_bits(first, again) &&
+                          same_bits(first, after_discard);
+    out.push_back(row("state: a trial leaves the committed state alone", "the same evaluation twice, and after "
+                      "discard(), gives the same bits", ok_trial ? "same bits" : "outputs differ or failed", ok_trial));
+
+    a.law->commit();
+    outputs(a, c2, 2, s1);
+    a.law->commit();
+    const std::string saved = a.law->save_state();
+    Instance b = instance(e, v, n);
+    std::string load_error;
+    try {
+        b.law->load_state(saved);
+    } catch (const std::exception& err) {
+        load_error = err.what();
+    }
+    const std::vector<double> next_a = outputs(a, c3, 3, s2);
+    const std::vector<double> next_b = outputs(b, c3, 3, s3);
+    const bool ok_ck = load_error.empty() && s2 == Status::ok && s3 == Status::ok && same_bits(next_a, next_b);
+    out.push_back(row("state: save_state/load_state continue bitwise", "a restored copy evaluates the next level "
+                      "to the same bits", !load_error.empty() ? "load_state threw: " + load_error
+                                          : ok_ck         ? "same bits (" + std::to_string(saved.size()) + " state bytes)"
+                                                          : std::string("outputs differ or failed"),
+                      ok_ck));
+}
+
+void check_coupling(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
     auto& out = r.checks;
     const int n0 = 101;
-    const Channel base = channel(n0);
+    if (!make_instance<Coupling>(e, v)->loads_surface()) {
+        out.push_back(not_applicable("flow checks", "the coupling loads no surface"));
+        check_coupling_state(e, v, r);
+        return;
+    }
+    const Channel base{n0};
     const Run open = run(e, v, base);
     if (!open.error.empty() || !open.complete() || !open.finite()) {
         out.push_back(row("evaluates on a converging-diverging channel", "Status::ok, finite, n values",
@@ -104,7 +252,7 @@ void check_flow(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
                                std::abs((have_bernoulli ? p_sub : 0.0) - (have_sup ? p_sup : 0.0))});
     const bool scaled = P > 0;
     if (scaled) r.scale = "P = " + sci(P) + " Pa (p_sub, p_sup), channel A_min = 0.2 mm, L = 10 mm";
-    const std::size_t n = base.x.size();
+    const std::size_t n = static_cast<std::size_t>(n0);
     const int i_sep = open.r.i_sep;
     const std::size_t i_up = valid_index(i_sep, n) ? static_cast<std::size_t>(i_sep) : n;
 
@@ -115,7 +263,7 @@ void check_flow(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
     } else {
         double worst = 0;
         for (std::size_t i = 0; i < i_up; ++i) {
-            const double u = open.r.q / base.area[i];
+            const double u = open.r.q / open.r.area[i];
             worst = std::max(worst, std::abs(open.r.p[i] + 0.5 * rho * u * u - p_sub) / P);
         }
         out.push_back(row(bern, "<= 1e-10 P", sci(worst) + " P (" + std::to_string(i_up) + " nodes)", worst <= 1e-10));
@@ -127,7 +275,7 @@ void check_flow(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
     } else {
         int violations = 0;
         for (std::size_t i = 0; i + 1 < i_up; ++i) {
-            const double dp = open.r.p[i + 1] - open.r.p[i], dA = base.area[i + 1] - base.area[i];
+            const double dp = open.r.p[i + 1] - open.r.p[i], dA = open.r.area[i + 1] - open.r.area[i];
             if (dp * dA < 0 && std::abs(dp) > 1e-12 * P) ++violations;
         }
         out.push_back(row("pressure monotone in A up to separation", "0 violations",
@@ -154,7 +302,7 @@ void check_flow(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
         std::vector<double> h, jump;
         bool ok = true;
         for (int nn : {101, 201, 401, 801, 1601}) {
-            const Run rr = run(e, v, channel(nn));
+            const Run rr = run(e, v, Channel{nn});
             const int is = rr.r.i_sep;
             if (!rr.complete() || !valid_index(is, rr.r.p.size()) || is == 0) {
                 ok = false;
@@ -177,7 +325,7 @@ void check_flow(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
 
     // --- invariance under a shift along the flow
     {
-        const Run shifted = run(e, v, channel(n0, 0.37 * channel_length));
+        const Run shifted = run(e, v, Channel{n0, 0.37 * channel_length});
         double worst = INFINITY;
         if (shifted.complete()) {
             worst = std::abs(shifted.r.q - open.r.q) / std::max(std::abs(open.r.q), 1e-300);
@@ -206,7 +354,7 @@ void check_flow(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
 
     // --- closure: no NaN or inf when the channel closes (and overlaps)
     {
-        const Run closed = run(e, v, channel(n0, 0.0, A_min + 2e-4));
+        const Run closed = run(e, v, Channel{n0, 0.0, A_min + 2e-4});
         const bool ok = closed.complete() && closed.finite();
         out.push_back(row("closure (A < 0 over the minimum): finite", "Status::ok, finite q and p",
                           closed.status != Status::ok ? std::string(status_name(closed.status))
@@ -217,30 +365,15 @@ void check_flow(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
 
     // --- NaN coordinates
     {
-        Channel bad = base;
-        bad.x[n / 2].y() = NAN;
-        const auto flow = make_instance<Flow>(e, v);
-        flow->setup(base.g);
+        Instance it = instance(e, v, n0);
+        std::vector<Vec3> bad = positions(base, it.y_mid);
+        bad[n / 2].y() = NAN;
         FlowResult res;
-        const Status st = flow->evaluate(bad.x, res);
+        const Status st = evaluate(it, bad, res);
         out.push_back(row("NaN coordinate -> Status::inadmissible", "inadmissible", status_name(st), st == Status::inadmissible));
     }
 
-    // --- reentrancy (one instance, concurrent evaluations)
-    const auto flow = make_instance<Flow>(e, v);
-    flow->setup(base.g);
-    const Channel narrow = channel(n0, 0.0, 1e-4);
-    out.push_back(reentrancy_row([&] {
-        std::vector<double> all;
-        for (const Channel* c : {&base, &narrow}) {
-            FlowResult res;
-            all.push_back(static_cast<double>(flow->evaluate(c->x, res)));
-            all.push_back(res.q);
-            all.insert(all.end(), res.p.begin(), res.p.end());
-            all.push_back(res.i_sep);
-        }
-        return all;
-    }));
+    check_coupling_state(e, v, r);
 }
 
 }  // namespace vfsim::conform

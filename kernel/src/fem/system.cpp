@@ -338,7 +338,7 @@ AssemblyStatus System::assemble(const AssemblyRequest& q, Vector& R, SparseMatri
         }
     }
 
-    // Contact against a rigid plane: nodal penalty pressures, P1 along facets, reference length.
+    // Contact against a rigid plane: the law's nodal pressures, P1 along facets, reference length.
     if (q.with_contact)
         for (ContactTerm& term : contacts_) {
             if (!std::isfinite(term.plane)) continue;

@@ -124,7 +124,9 @@ public:
     const std::vector<OrientedFacet>& facets() const { return facets_; }
     const std::vector<Region>& regions() const { return regions_; }
     std::vector<ContactTerm>& contacts() { return contacts_; }
+    const std::vector<ContactTerm>& contacts() const { return contacts_; }
     std::vector<PressureTerm>& pressures() { return pressures_; }
+    const std::vector<PressureTerm>& pressures() const { return pressures_; }
     std::vector<TractionTerm>& tractions() { return tractions_; }
     const std::vector<char>& constrained() const { return constrained_; }
     /// Region index of each cell (-1 if the cell belongs to no region).

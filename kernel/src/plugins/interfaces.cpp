@@ -3,7 +3,7 @@
 // the plugin boundary).
 #include <vfsim/contact.hpp>
 #include <vfsim/error.hpp>
-#include <vfsim/flow.hpp>
+#include <vfsim/coupling.hpp>
 #include <vfsim/material.hpp>
 #include <vfsim/plugin.hpp>
 #include <vfsim/postprocessor.hpp>
@@ -17,9 +17,10 @@ Error::~Error() = default;
 Material::~Material() = default;
 Viscosity::~Viscosity() = default;
 SurfaceLaw::~SurfaceLaw() = default;
-Flow::~Flow() = default;
+Coupling::~Coupling() = default;
 Contact::~Contact() = default;
 StepView::~StepView() = default;
+RunSetup::~RunSetup() = default;
 Results::~Results() = default;
 Postprocessor::~Postprocessor() = default;
 

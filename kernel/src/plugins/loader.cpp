@@ -54,21 +54,23 @@ void PluginManager::load_folder(const fs::path& dir) {
     for (const auto& f : files) load_library(f);
 }
 
-void PluginManager::load_library(const fs::path& file) {
-    std::error_code ec;
-    const fs::path canon = fs::canonical(file, ec);
-    if (ec) throw Error("cannot load plugin library '" + file.string() + "': file not found");
-    if (libs_->paths.count(canon.string())) return;
+namespace {
 
+/// Refuses a library that is no vfsim plugin, or one of another ABI or build fingerprint,
+/// reading only its entry point (loaded with lazy binding, unloaded again).
+void check_library(const fs::path& canon) {
     boost::dll::shared_library lib;
     boost::system::error_code bec;
-    lib.load(boost::dll::fs::path(canon.string()), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local,
+    lib.load(boost::dll::fs::path(canon.string()), boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local,
              bec);
     if (bec) throw Error("cannot load plugin library '" + canon.string() + "': " + bec.message());
-    if (!lib.has("vfsim_plugin_v1"))
-        throw Error("'" + canon.string() + "' is not a vfsim plugin: it exports no entry point 'vfsim_plugin_v1'");
-    auto& entry = lib.get_alias<PluginEntry>("vfsim_plugin_v1");
-    const PluginInfo* info = entry();
+    // The entry point of ABI ≥ 2, or the one of ABI 1 (read only to refuse the library).
+    const char* entry_name = lib.has("vfsim_plugin")      ? "vfsim_plugin"
+                             : lib.has("vfsim_plugin_v1") ? "vfsim_plugin_v1"
+                                                          : nullptr;
+    if (!entry_name)
+        throw Error("'" + canon.string() + "' is not a vfsim plugin: it exports no entry point 'vfsim_plugin'");
+    const PluginInfo* info = lib.get_alias<PluginEntry>(entry_name)();
     const std::string kver = std::to_string(VFSIM_ABI_MAJOR) + "." + std::to_string(VFSIM_ABI_MINOR);
     const std::string pver = std::to_string(info->abi_major) + "." + std::to_string(info->abi_minor);
     if (info->abi_major != VFSIM_ABI_MAJOR || info->abi_minor > VFSIM_ABI_MINOR)
@@ -80,6 +82,27 @@ void PluginManager::load_library(const fs::path& file) {
         throw Error("plugin library '" + canon.string() + "' (" + info->name + ") was built with '" +
                     info->fingerprint + "' but the kernel with '" + kernel_fingerprint() +
                     "' (compiler, NDEBUG, Eigen version and index width must match); rebuild the plugin");
+}
+
+}  // namespace
+
+void PluginManager::load_library(const fs::path& file) {
+    std::error_code ec;
+    const fs::path canon = fs::canonical(file, ec);
+    if (ec) throw Error("cannot load plugin library '" + file.string() + "': file not found");
+    if (libs_->paths.count(canon.string())) return;
+
+    // Two passes. First the entry point alone, bound lazily, so that a library of another ABI
+    // (whose undefined symbols may no longer exist in this kernel) is refused by its version
+    // rather than by a missing symbol; then, accepted, the library bound with rtld_now so that
+    // any missing symbol fails here and never in the middle of a run.
+    check_library(canon);
+    boost::dll::shared_library lib;
+    boost::system::error_code bec;
+    lib.load(boost::dll::fs::path(canon.string()), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local,
+             bec);
+    if (bec) throw Error("cannot load plugin library '" + canon.string() + "': " + bec.message());
+    const PluginInfo* info = lib.get_alias<PluginEntry>("vfsim_plugin")();
     registry_->set_current_library(canon.string());
     try {
         info->register_all(*registry_);

@@ -9,23 +9,11 @@ const char* to_string(Kind k) {
         case Kind::material: return "material";
         case Kind::viscosity: return "viscosity";
         case Kind::surface_law: return "surface law";
-        case Kind::flow: return "flow";
+        case Kind::coupling: return "coupling";
         case Kind::contact: return "contact";
         case Kind::postprocessor: return "postprocessor";
     }
     return "?";
-}
-
-void Registry::insert(TypeEntry e) {
-    // A plugin built for ABI 1.0 passes a TypeEntry of the 1.0 layout, which ends after
-    // `library`: copy the fields of that layout only and never touch `e.example`.
-    TypeEntry v1;
-    v1.kind = e.kind;
-    v1.name = std::move(e.name);
-    v1.summary = std::move(e.summary);
-    v1.params = std::move(e.params);
-    v1.make = std::move(e.make);
-    insert_entry(std::move(v1));
 }
 
 void Registry::insert_entry(TypeEntry e) {

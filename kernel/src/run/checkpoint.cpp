@@ -102,7 +102,10 @@ std::string encode_checkpoint(const Checkpoint& c) {
     w.pod(c.deck_hash), w.pod(c.mesh_hash), w.pod(c.checkpoint_every);
     w.pod(c.step), w.pod(c.t);
     w.vector(c.u), w.vector(c.v), w.vector(c.a);
-    w.doubles(c.nodal_pressure), w.pod(c.q);
+    w.vector(c.u_static);
+    w.pod(static_cast<std::uint64_t>(c.pressures.size()));
+    for (const auto& p : c.pressures) w.doubles(p);
+    w.doubles(c.signals);
     w.pod(static_cast<std::uint8_t>(c.newton_cache.factorised));
     w.pod(static_cast<std::uint8_t>(c.newton_cache.refresh));
     w.pod(static_cast<std::int64_t>(c.newton_cache.factorisations));
@@ -128,7 +131,8 @@ std::string encode_checkpoint(const Checkpoint& c) {
             },
             value);
     }
-    w.pod(c.y_mid), w.pod(c.y_contact);
+    w.pod(static_cast<std::uint64_t>(c.coupling_states.size()));
+    for (const auto& s : c.coupling_states) w.text(s);
     w.pod(static_cast<std::uint64_t>(c.post_states.size()));
     for (const auto& s : c.post_states) w.text(s);
 
@@ -170,7 +174,10 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::filesystem::pa
     c.checkpoint_every = r.pod<std::int64_t>();
     c.step = r.pod<std::int64_t>(), c.t = r.pod<double>();
     c.u = r.vector(), c.v = r.vector(), c.a = r.vector();
-    c.nodal_pressure = r.doubles(), c.q = r.pod<double>();
+    c.u_static = r.vector();
+    const auto npt = r.pod<std::uint64_t>();
+    for (std::uint64_t i = 0; i < npt; ++i) c.pressures.push_back(r.doubles());
+    c.signals = r.doubles();
     c.newton_cache.factorised = r.pod<std::uint8_t>() != 0;
     c.newton_cache.refresh = r.pod<std::uint8_t>() != 0;
     c.newton_cache.factorisations = static_cast<long>(r.pod<std::int64_t>());
@@ -198,7 +205,8 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::filesystem::pa
             default: r.corrupt("a summary value of unknown type");
         }
     }
-    c.y_mid = r.pod<double>(), c.y_contact = r.pod<double>();
+    const auto nc = r.pod<std::uint64_t>();
+    for (std::uint64_t i = 0; i < nc; ++i) c.coupling_states.push_back(r.text());
     const auto np = r.pod<std::uint64_t>();
     for (std::uint64_t i = 0; i < np; ++i) c.post_states.push_back(r.text());
     r.done();

@@ -2,18 +2,20 @@
 // The restart file DIR/checkpoint.bin of `vfsim run --checkpoint-every N` / `--restart`: the
 // whole state a run needs to go on from a stored time level as if it had never stopped.
 //
-// What is in it and why (the time loop is explicit in the flow, so the flow's output of the
+// What is in it and why (the time loop is explicit in the couplings, so their output of the
 // last level is state; the reusable Jacobian makes the linear solver's factorisation state):
 //   identity     hashes of the resolved deck text and of the mesh: a restart with other
 //                input is refused, saying which changed
 //   time level   step, t (s), u (m), u̇ (m/s), ü (m/s²)
-//   flow         the nodal pressures applied during the next step (Pa) and q (m²/s)
+//   static state u of the static solve (m): the couplings are set up on it again, so
+//                their constants (a channel's planes) come back as they were
+//   couplings    the nodal pressures of every pressure term for the next step (Pa), the
+//                signals of the level (lagged inputs of a chain), each coupling's save_state()
 //   Newton       NewtonCache and the KLU pivot/last matrices (KluSnapshot), so that a restart
 //                factorises and reuses exactly as the uninterrupted run does
 //   counters     Newton iterations, cut steps
 //   outputs      timeseries.csv: bytes, rows and FNV-1a of what was written up to this level;
 //                the fields.pvd entries; the summary as it stood before the time loop
-//   glottis      Y_mid and Y_c (m), which the static state fixed
 //   postprocess  each postprocessor's save_state() bytes, in deck order
 //
 // File layout (host byte order; a file from a machine of the other order is refused):
@@ -35,7 +37,7 @@
 namespace vfsim {
 
 struct Checkpoint {
-    static constexpr std::uint32_t format_version = 1;
+    static constexpr std::uint32_t format_version = 2;  // 2: couplings and signals (ABI 2)
 
     std::uint64_t deck_hash = 0, mesh_hash = 0;
     std::int64_t checkpoint_every = 0;  ///< the interval of the run that wrote it (0: none)
@@ -44,8 +46,9 @@ struct Checkpoint {
     double t = 0;  ///< s
     Vector u, v, a;
 
-    std::vector<double> nodal_pressure;  ///< Pa, the flow's pressure for the next step (all nodes)
-    double q = 0;                        ///< m²/s at this level
+    Vector u_static;                               ///< m, the static state the couplings were set up on
+    std::vector<std::vector<double>> pressures;    ///< Pa per node, each pressure term, for the next step
+    std::vector<double> signals;                   ///< the signals of this level, by slot
 
     NewtonCache newton_cache;
     KluSnapshot klu;
@@ -57,7 +60,7 @@ struct Checkpoint {
     std::vector<VtuSeries::Entry> fields;
     std::vector<std::pair<std::string, Summary::Value>> summary;
 
-    double y_mid = 0, y_contact = 0;  ///< m
+    std::vector<std::string> coupling_states;  ///< Coupling::save_state(), deck order
     std::vector<std::string> post_states;
 };
 

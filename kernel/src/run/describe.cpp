@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "run/kernel_sections.hpp"
+
 namespace vfsim {
 
 static std::string value_text(const ParamValue& v) {
@@ -41,6 +43,10 @@ std::string describe_markdown(const TypeEntry& e) {
     std::ostringstream s;
     s << "## `" << e.name << "` (" << to_string(e.kind) << ")\n\n" << e.summary << "\n\nLibrary: `" << e.library
       << "`\n\n" << params_markdown(e.params);
+    // A coupling or contact table also holds the kernel's keys of its block.
+    if (e.kind == Kind::coupling || e.kind == Kind::contact)
+        s << "\nKeys of the `[" << (e.kind == Kind::coupling ? "flow" : "contact") << "]` block itself (kernel):\n\n"
+          << params_markdown(e.kind == Kind::coupling ? sections::flow() : sections::contact());
     if (!e.example.empty()) {
         s << "\nExample values (used by `vfsim conform`):";
         for (const auto& [name, value] : e.example) s << " `" << name << " = " << value_text(value) << "`";

@@ -84,15 +84,22 @@ ParamList traction() {
     return p;
 }
 
-ParamList glottis() {
+ParamList flow() {
     ParamList p;
-    p.real("half_gap", "m", "symmetry plane above the highest node: Y_mid = y_max + half_gap").fallback(3e-4).positive();
-    p.real("contact_offset", "m", "contact plane below the symmetry plane: Y_c = Y_mid − offset; A_lb = 2·offset")
-        .fallback(3e-5)
-        .positive();
-    p.string("y_max_from", "configuration whose highest node sets Y_mid (swollen = constant prephonatory gap)")
-        .fallback(std::string("reference"))
-        .one_of({"reference", "swollen"});
+    p.string("facets", "facet group the coupling lives on (and loads with its pressure)");
+    return p;
+}
+
+ParamList contact() {
+    ParamList p;
+    p.string("facets", "facet group that may touch the rigid plane");
+    p.string("name", "name of the block: prefix of its signals <name>_force_n_per_m, <name>_length_m")
+        .fallback(std::string("contact"));
+    p.real_list("normal", "1", "unit normal n of the rigid plane {x : x·n = c}, pointing from the body to the plane")
+        .fallback(std::vector<double>{0.0, 1.0});
+    p.real("plane_at", "m", "plane position c (used when plane_from is empty)").fallback(0.0);
+    p.string("plane_from", "constant published by another block that gives c, e.g. a flow's \"y_contact_m\"")
+        .fallback(std::string());
     return p;
 }
 
@@ -130,7 +137,7 @@ ParamList failure() {
 const std::vector<std::string>& top_level_keys() {
     static const std::vector<std::string> keys = {"params",   "plugins", "mesh",    "time",    "newmark",
                                                   "newton",   "static",  "dirichlet", "region", "surface",
-                                                  "traction", "flow",    "contact", "glottis", "model",
+                                                  "traction", "flow",    "contact", "model",
                                                   "output",   "postprocess", "failure"};
     return keys;
 }

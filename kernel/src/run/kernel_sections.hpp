@@ -17,7 +17,8 @@ ParamList dirichlet();   ///< [[dirichlet]]
 ParamList region();      ///< [[region]] (besides the material/viscosity tables)
 ParamList surface();     ///< [[surface]] (besides the law table)
 ParamList traction();    ///< [[traction]]
-ParamList glottis();     ///< [glottis]
+ParamList flow();        ///< [flow] / [[flow]] (besides the coupling's own keys)
+ParamList contact();     ///< [contact] / [[contact]] (besides the law's own keys)
 ParamList model();       ///< [model]
 ParamList output();      ///< [output]
 ParamList failure();     ///< [failure]

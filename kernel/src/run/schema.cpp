@@ -237,14 +237,18 @@ std::string deck_schema_json(const Registry& registry) {
         kinds.emplace_back(k, JsonArray{});
         return kinds.back().second;
     };
-    for (Kind k : {Kind::material, Kind::viscosity, Kind::surface_law, Kind::flow, Kind::contact, Kind::postprocessor})
+    for (Kind k : {Kind::material, Kind::viscosity, Kind::surface_law, Kind::coupling, Kind::contact, Kind::postprocessor})
         kind_list(k);
     for (const TypeEntry* e : registry.entries()) {
         JsonObject extra;
         std::vector<std::string> extra_required;
-        if (e->kind == Kind::flow || e->kind == Kind::contact) {
-            extra.emplace_back("facets", string_schema("line group of the fluid-facing surface"));
-            extra_required.push_back("facets");
+        // The kernel's own keys of a coupling or contact block (kernel_sections), beside the law's.
+        if (e->kind == Kind::coupling || e->kind == Kind::contact) {
+            const ParamList block = e->kind == Kind::coupling ? sec::flow() : sec::contact();
+            for (const ParamSpec& p : block.specs()) {
+                extra.emplace_back(p.name, param_schema(p));
+                if (p.required()) extra_required.push_back(p.name);
+            }
         }
         JsonObject leading;
         leading.emplace_back("type", object().set("const", e->name).set("description", e->summary));
@@ -266,7 +270,7 @@ std::string deck_schema_json(const Registry& registry) {
     // Kernel sections.
     const std::vector<std::pair<std::string, ParamList (*)()>> single = {
         {"mesh", sec::mesh},     {"time", sec::time},       {"newmark", sec::newmark}, {"newton", sec::newton},
-        {"static", sec::statics}, {"glottis", sec::glottis}, {"model", sec::model},     {"output", sec::output}};
+        {"static", sec::statics}, {"model", sec::model},     {"output", sec::output}};
     JsonObject props;
     for (const std::string& key : sec::top_level_keys()) {
         Json s;
@@ -297,9 +301,9 @@ std::string deck_schema_json(const Registry& registry) {
             s = one_or_many(object_schema(sec::surface(), "[[surface]]: a surface law on a line group",
                                           {{"law", def_ref(slug(Kind::surface_law))}}, {"law"}));
         } else if (key == "flow") {
-            s = def_ref(slug(Kind::flow));
+            s = one_or_many(def_ref(slug(Kind::coupling)));
         } else if (key == "contact") {
-            s = def_ref(slug(Kind::contact));
+            s = one_or_many(def_ref(slug(Kind::contact)));
         } else if (key == "postprocess") {
             s = one_or_many(def_ref(slug(Kind::postprocessor)));
         } else {

@@ -1,35 +1,21 @@
 #pragma once
-// One simulation built from a validated deck: the System with its plugin laws, the optional
-// flow and contact, the static and Newmark drivers, and the outputs. Construction validates
-// the whole deck against the plugins' declarations (this is `vfsim check`); run() solves and
-// writes into an output folder.
+// One simulation: the Model built from a validated deck (run/model.hpp) and its run into an
+// output folder. The run is in parts, each in its own unit:
 //
-// Run sequence (design.md §1, physics-spec §5–6):
-//   static equilibrium by load stepping (no fluid, no contact)
-//   → symmetry plane Y_mid = y_max + half_gap, contact plane Y_c = Y_mid − offset,
-//     A_lb = 2·offset (y_max from the reference or the static configuration)
-//   → Newmark steps; after each, the flow is evaluated on the new geometry and its pressure
-//     is applied during the next step (explicit coupling, pressure lagged one step, p⁰ = 0).
-//
-// Robustness (design: "Robustness"):
-//   [failure] policy = "stop": a failed step (Newton failure, non-finite residual, J ≤ 0 in a
-//     cell) ends the run with the results up to the last good step (exit 3); "cut_step" redoes
-//     it as two half steps, recursively down to Δt / 2^max_cuts, with the flow pressure of
-//     level n, and goes on at the nominal Δt (summary key cut_steps, one log line per cut step).
-//   Checkpoints (run/checkpoint.hpp) every N steps and when interrupted; a restart continues
-//     bitwise as the uninterrupted run. SIGINT/SIGTERM stop after the current step (exit 4).
+//   model       run/model.*       deck → System, couplings, contacts, probes, postprocessors
+//   static      drivers/static_solve.*   equilibrium by load stepping (no coupling, no contact)
+//   coupling    run/couplings.*   set up on the static state; staggered, one step lagged
+//   time steps  run/time_loop.*   Newmark with the failure policy and the coupling
+//   outputs     run/outputs.*     run.log, timeseries.csv, fields, postprocessors
+//   control     run/restart.*, run/checkpoint.*, run/interrupt.*, here: restart,
+//               checkpoints, signals (SIGINT/SIGTERM finish the step, exit 4), progress, timing
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <vector>
 
-#include <vfsim/flow.hpp>
-
-#include "drivers/newmark.hpp"
-#include "fem/system.hpp"
 #include "input/deck.hpp"
 #include "plugins/loader.hpp"
-#include "solve/newton.hpp"
+#include "run/model.hpp"
 
 namespace vfsim {
 
@@ -38,7 +24,7 @@ enum ExitCode {
     exit_ok = 0,
     exit_input_error = 1,     ///< bad deck, mesh or plugin; a restart refused
     exit_usage = 2,           ///< bad command line
-    exit_solver_failure = 3,  ///< the static solve, a time step or the flow failed
+    exit_solver_failure = 3,  ///< the static solve, a time step or a coupling failed
     exit_interrupted = 4,     ///< SIGINT/SIGTERM: stopped cleanly after a step, resumable
 };
 
@@ -51,9 +37,6 @@ struct RunOptions {
     bool restart = false;
 };
 
-/// Read `[plugins]` of a deck and load what it names (before the deck can be validated).
-void load_deck_plugins(PluginManager& pm, Deck& deck);
-
 class Simulation {
 public:
     /// Validates the deck and builds the model; throws vfsim::Error with file:line:col.
@@ -64,13 +47,11 @@ public:
     int run(const std::filesystem::path& out_dir, const RunOptions& options);
     int run(const std::filesystem::path& out_dir, bool progress);
     const Deck& deck() const { return deck_; }
-    System& system() { return *system_; }
+    System& system() { return *model_.system; }
 
 private:
-    struct Impl;
     Deck deck_;
-    std::unique_ptr<System> system_;
-    std::unique_ptr<Impl> impl_;
+    Model model_;
 };
 
 }  // namespace vfsim

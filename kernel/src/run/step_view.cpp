@@ -1,17 +1,15 @@
 #include "run/step_view.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace vfsim {
 
-SystemStepView::SystemStepView(const System& sys, const std::vector<int>& chain, const ContactTerm* contact,
-                               double y_mid, int total_steps, double dt)
-    : sys_(sys), chain_(chain), contact_(contact), y_mid_(y_mid), total_(total_steps), dt_(dt) {}
+SystemStepView::SystemStepView(const System& sys, const SignalBus& signals, const ContactBlocks& contacts,
+                               int total_steps, double dt)
+    : sys_(sys), signals_(signals), contacts_(contacts), total_(total_steps), dt_(dt) {}
 
-void SystemStepView::set_level(int step, double t, const Vector& u, const Vector& v, double q) {
-    step_ = step, t_ = t, u_ = &u, v_ = &v, q_ = q;
+void SystemStepView::set_level(int step, double t, const Vector& u, const Vector& v) {
+    step_ = step, t_ = t, u_ = &u, v_ = &v;
 }
 
 const std::string& SystemStepView::cell_region(int c) const { return sys_.regions()[sys_.cell_region()[c]].name; }
@@ -34,28 +32,16 @@ Mat3 SystemStepView::viscous_stress(int c) const {
 
 double SystemStepView::density(int c) const { return sys_.regions()[sys_.cell_region()[c]].density; }
 
-double SystemStepView::glottal_width() const {
-    double w = std::numeric_limits<double>::infinity();
-    for (int n : chain_) w = std::min(w, 2 * (y_mid_ - (sys_.mesh().nodes[n].y() + (*u_)[2 * n + 1])));
-    return chain_.empty() ? NAN : w;
+int SystemStepView::num_contact_facets(int k) const {
+    return static_cast<int>(sys_.contacts()[contacts_.blocks()[k].term].facets.size());
 }
 
-int SystemStepView::num_contact_facets() const { return contact_ ? static_cast<int>(contact_->facets.size()) : 0; }
-
-double SystemStepView::contact_pressure(int n) const {
-    if (!std::isfinite(contact_->plane)) return 0.0;
-    const Vec2 x = sys_.mesh().nodes[n] + displacement(n);
-    double p = 0, dp = 0;
-    contact_->law->pressure(x.dot(contact_->normal) - contact_->plane, p, dp);
-    return p;
-}
-
-ContactFacet SystemStepView::contact_facet(int i) const {
-    const OrientedFacet& of = sys_.facets()[contact_->facets[i]];
+ContactFacet SystemStepView::contact_facet(int k, int i) const {
+    const OrientedFacet& of = sys_.facets()[sys_.contacts()[contacts_.blocks()[k].term].facets[i]];
     ContactFacet f;
     f.a = of.a, f.b = of.b, f.cell = of.cell, f.length = of.length;
-    f.pressure_a = contact_pressure(of.a);
-    f.pressure_b = contact_pressure(of.b);
+    f.pressure_a = contacts_.pressure(sys_, k, of.a, *u_);
+    f.pressure_b = contacts_.pressure(sys_, k, of.b, *u_);
     return f;
 }
 

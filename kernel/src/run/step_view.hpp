@@ -1,21 +1,23 @@
 #pragma once
 // The kernel's StepView: one time level of a run, evaluated through the System's own law
-// objects (so stresses in postprocessing are exactly those of the solve).
+// objects (so stresses in postprocessing are exactly those of the solve), with the signals of
+// the level and the contact blocks' nodal pressures.
 #include <vector>
 
 #include <vfsim/postprocessor.hpp>
 
 #include "fem/system.hpp"
+#include "run/contacts.hpp"
+#include "run/signal_bus.hpp"
 
 namespace vfsim {
 
 class SystemStepView final : public StepView {
 public:
-    /// `chain`: ordered glottal surface nodes (empty without a glottis); `contact`: may be null.
-    SystemStepView(const System& sys, const std::vector<int>& chain, const ContactTerm* contact, double y_mid,
-                   int total_steps, double dt);
+    SystemStepView(const System& sys, const SignalBus& signals, const ContactBlocks& contacts, int total_steps,
+                   double dt);
     /// Point the view at a level (the vectors must outlive the observe() calls).
-    void set_level(int step, double t, const Vector& u, const Vector& v, double q);
+    void set_level(int step, double t, const Vector& u, const Vector& v);
 
     int step() const override { return step_; }
     int total_steps() const override { return total_; }
@@ -34,22 +36,18 @@ public:
     Mat3 viscous_stress(int c) const override;
     Mat3 strain_rate(int c) const override { return sys_.strain_rate(c, *v_); }
     double density(int c) const override;
-    bool has_glottis() const override { return !chain_.empty(); }
-    double glottal_width() const override;
-    double flow_rate() const override { return q_; }
-    int num_contact_facets() const override;
-    ContactFacet contact_facet(int i) const override;
+    double signal(int slot) const override { return signals_.value(slot); }
+    int num_contact_facets(int contact) const override;
+    ContactFacet contact_facet(int contact, int i) const override;
 
 private:
-    double contact_pressure(int node) const;
     const System& sys_;
-    const std::vector<int>& chain_;
-    const ContactTerm* contact_;
-    double y_mid_;
+    const SignalBus& signals_;
+    const ContactBlocks& contacts_;
     int total_;
     double dt_;
     int step_ = 0;
-    double t_ = 0, q_ = 0;
+    double t_ = 0;
     const Vector* u_ = nullptr;
     const Vector* v_ = nullptr;
 };

@@ -13,11 +13,16 @@
 
 namespace vfsim::post {
 
+Collision::Collision(std::string contact) : contact_name_(std::move(contact)) {}
+
+void Collision::setup(const RunSetup& s) { contact_ = s.contact(contact_name_); }
+
 void Collision::observe(const StepView& s, double*) {
-    const int nf = s.num_contact_facets();
+    if (contact_ < 0) throw Error("collision: observe() before setup()");
+    const int nf = s.num_contact_facets(contact_);
     if (s.step() == 0) {
         if (nf == 0)
-            throw Error("collision: the run has no contact facets (no [contact] section), "
+            throw Error("collision: the contact block '" + contact_name_ + "' has no facets, "
                         "so there are no collisions to measure");
         num_cells_ = s.num_cells();
         facet_slot_.assign(static_cast<size_t>(nf), -1);
@@ -25,7 +30,7 @@ void Collision::observe(const StepView& s, double*) {
         slot_length_.clear();
         std::map<int, int> slot_of;
         for (int i = 0; i < nf; ++i) {
-            const ContactFacet f = s.contact_facet(i);
+            const ContactFacet f = s.contact_facet(contact_, i);
             if (f.cell < 0 || f.cell >= num_cells_ || !(f.length > 0))
                 throw Error("collision: contact facet " + std::to_string(i) + " has no valid cell or length");
             auto [it, added] = slot_of.emplace(f.cell, static_cast<int>(slot_cell_.size()));
@@ -48,7 +53,7 @@ void Collision::observe(const StepView& s, double*) {
     double force = 0, length = 0;
     std::fill(slot_force_.begin(), slot_force_.end(), 0.0);
     for (int i = 0; i < nf; ++i) {
-        const ContactFacet f = s.contact_facet(i);
+        const ContactFacet f = s.contact_facet(contact_, i);
         const double fi = f.length * 0.5 * (f.pressure_a + f.pressure_b);
         force += fi;
         if (std::max(f.pressure_a, f.pressure_b) > 0) length += f.length;

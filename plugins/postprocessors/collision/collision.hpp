@@ -36,6 +36,10 @@ namespace vfsim::post {
 
 class Collision final : public Postprocessor {
 public:
+    /// `contact`: the name of the contact block measured ([contact] name, "contact" by default).
+    explicit Collision(std::string contact = "contact");
+    /// Resolves the contact block; throws vfsim::Error listing the blocks when it is not one.
+    void setup(const RunSetup& s) override;
     void observe(const StepView& s, double* row) override;
     /// Scalars closed_quotient, collision_pressure_mean_pa, collision_pressure_max_pa,
     /// contact_length_mean_m; cell field contact_pressure_mean_pa.
@@ -45,6 +49,8 @@ public:
     void load_state(const std::string& state) override;
 
 private:
+    std::string contact_name_;
+    int contact_ = -1;
     int num_cells_ = 0;
     std::vector<int> facet_slot_;      ///< per contact facet: index into the contact cells
     std::vector<int> slot_cell_;       ///< contact cells (cell ids)

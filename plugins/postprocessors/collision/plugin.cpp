@@ -7,10 +7,17 @@
 
 namespace {
 
+vfsim::ParamList collision_params() {
+    vfsim::ParamList p;
+    p.string("contact", "name of the contact block measured ([contact] name)").fallback(std::string("contact"));
+    return p;
+}
+
 void register_all(vfsim::Registry& r) {
     r.add<vfsim::Postprocessor>(
         "collision", "closed quotient, collision pressure (mean, max) and contact length from the contact law, second half",
-        vfsim::ParamList{}, [](const vfsim::ParamValues&) { return std::make_unique<vfsim::post::Collision>(); });
+        collision_params(),
+        [](const vfsim::ParamValues& v) { return std::make_unique<vfsim::post::Collision>(v.string("contact")); });
 }
 
 }  // namespace

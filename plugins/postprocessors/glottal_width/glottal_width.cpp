@@ -57,7 +57,8 @@ F0Estimate estimate_f0(const std::vector<double>& x, double dt, double peak_frac
     return e;
 }
 
-GlottalWidth::GlottalWidth(double peak_fraction) : peak_fraction_(peak_fraction) {
+GlottalWidth::GlottalWidth(double peak_fraction, std::string signal)
+    : peak_fraction_(peak_fraction), signal_(std::move(signal)) {
     if (!(peak_fraction > 0 && peak_fraction <= 1)) {
         std::ostringstream s;
         s << "glottal_width: peak_fraction = " << peak_fraction << " must lie in (0, 1]";
@@ -65,16 +66,16 @@ GlottalWidth::GlottalWidth(double peak_fraction) : peak_fraction_(peak_fraction)
     }
 }
 
+void GlottalWidth::setup(const RunSetup& s) { slot_ = s.signal(signal_); }
+
 void GlottalWidth::observe(const StepView& s, double*) {
     if (s.step() == 0) {
-        if (!s.has_glottis())
-            throw Error("glottal_width: the run has no glottis (neither a [flow] nor a [contact]), "
-                        "so there is no glottal width to analyse");
+        if (slot_ < 0) throw Error("glottal_width: observe() before setup()");
         width_.clear();
         width_.reserve(static_cast<size_t>(s.total_steps() + 1 - window_start(s.total_steps())));
         dt_ = s.dt();
     }
-    if (in_window(s)) width_.push_back(s.glottal_width());
+    if (in_window(s)) width_.push_back(s.signal(slot_));
 }
 
 void GlottalWidth::finish(Results& r) {

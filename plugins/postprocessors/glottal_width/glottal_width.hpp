@@ -2,8 +2,9 @@
 /// @file glottal_width.hpp
 /// Fundamental frequency and amplitude of the glottal width, physics-spec §7.1–7.3.
 ///
-/// Signal: gw(t_n) = view.glottal_width() (m), the unclamped min over the glottal surface of
-/// 2(Y_mid − y), on the window W_A = {n ≥ ⌊N_t/2⌋} (window.hpp; the spec's W_B drops the
+/// Signal: gw(t_n), by default the signal glottal_width_m a Bernoulli flow publishes (m, the
+/// unclamped min over the glottal surface of 2(Y_mid − y)); any other signal can be named. On
+/// the window W_A = {n ≥ ⌊N_t/2⌋} (window.hpp; the spec's W_B drops the
 /// first of these samples).
 ///
 /// Peaks i_k: local maxima with scipy.signal.find_peaks semantics (no filters): a sample
@@ -39,8 +40,11 @@ F0Estimate estimate_f0(const std::vector<double>& x, double dt, double peak_frac
 
 class GlottalWidth final : public Postprocessor {
 public:
-    /// peak_fraction in (0, 1]: the relative height a peak must reach (1).
-    explicit GlottalWidth(double peak_fraction);
+    /// peak_fraction in (0, 1]: the relative height a peak must reach (1); `signal`: the name of
+    /// the published signal analysed (m).
+    GlottalWidth(double peak_fraction, std::string signal = "glottal_width_m");
+    /// Resolves the signal; throws vfsim::Error when no plugin publishes it.
+    void setup(const RunSetup& s) override;
     void observe(const StepView& s, double* row) override;
     /// Scalars f0_hz, f0_std_hz, glottal_width_amplitude_m.
     void finish(Results& r) override;
@@ -50,6 +54,8 @@ public:
 
 private:
     double peak_fraction_;
+    std::string signal_;
+    int slot_ = -1;
     double dt_ = 0;              ///< s
     std::vector<double> width_;  ///< gw on the window (m)
 };

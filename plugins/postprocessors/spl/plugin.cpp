@@ -21,6 +21,8 @@ vfsim::ParamList spl_params() {
              "samples = M (spec §7.4 text, 3.01 dB lower)")
         .fallback(std::string("rfft_bins"))
         .one_of({"rfft_bins", "samples"});
+    p.string("flow_rate", "the published signal of the flow rate per unit depth q (m²/s)")
+        .fallback(std::string("flow_rate_m2_s"));
     return p;
 }
 
@@ -35,7 +37,7 @@ void register_all(vfsim::Registry& r) {
             air.c = v.real("c");
             const auto norm = v.string("power_normalisation") == "samples" ? vfsim::post::PowerNormalisation::samples
                                                                              : vfsim::post::PowerNormalisation::rfft_bins;
-            return std::make_unique<vfsim::post::Spl>(air, v.real("tukey_alpha"), norm);
+            return std::make_unique<vfsim::post::Spl>(air, v.real("tukey_alpha"), norm, v.string("flow_rate"));
         });
 }
 

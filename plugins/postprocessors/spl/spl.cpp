@@ -145,8 +145,8 @@ double radiated_pressure_rms(const std::vector<double>& q, double dt, const Pist
     return std::sqrt(S / static_cast<double>(M));
 }
 
-Spl::Spl(const PistonRadiation& air, double tukey_alpha, PowerNormalisation norm)
-    : air_(air), alpha_(tukey_alpha), norm_(norm) {
+Spl::Spl(const PistonRadiation& air, double tukey_alpha, PowerNormalisation norm, std::string flow_rate)
+    : air_(air), alpha_(tukey_alpha), norm_(norm), signal_(std::move(flow_rate)) {
     require_positive(air.length, "L_VF", "m");
     require_positive(air.distance, "r", "m");
     require_positive(air.rho, "rho", "kg/m^3");
@@ -158,8 +158,11 @@ Spl::Spl(const PistonRadiation& air, double tukey_alpha, PowerNormalisation norm
     }
 }
 
+void Spl::setup(const RunSetup& s) { slot_ = s.signal(signal_); }
+
 void Spl::observe(const StepView& s, double*) {
     if (s.step() == 0) {
+        if (slot_ < 0) throw Error("spl: observe() before setup()");
         q_.clear();
         q_.reserve(static_cast<size_t>(s.total_steps()) + 1);
         dt_ = s.dt();
@@ -170,7 +173,7 @@ void Spl::observe(const StepView& s, double*) {
         m << "spl: expected the levels in order, got step " << s.step() << " after " << q_.size() << " levels";
         throw Error(m.str());
     }
-    q_.push_back(s.flow_rate());
+    q_.push_back(s.signal(slot_));
 }
 
 void Spl::finish(Results& r) {

@@ -90,7 +90,11 @@ double spl_from_pressure(double p_pa);
 class Spl final : public Postprocessor {
 public:
     /// Throws vfsim::Error unless every constant is finite and positive and α ∈ [0, 1].
-    Spl(const PistonRadiation& air, double tukey_alpha, PowerNormalisation norm = PowerNormalisation::rfft_bins);
+    /// `flow_rate`: the published signal of the flow rate per unit depth q (m²/s).
+    Spl(const PistonRadiation& air, double tukey_alpha, PowerNormalisation norm = PowerNormalisation::rfft_bins,
+        std::string flow_rate = "flow_rate_m2_s");
+    /// Resolves the flow-rate signal; throws vfsim::Error when no plugin publishes it.
+    void setup(const RunSetup& s) override;
     void observe(const StepView& s, double* row) override;
     /// Scalars spl_db (paper recipe) and spl_corrected_db (true RMS over W_A).
     void finish(Results& r) override;
@@ -102,6 +106,8 @@ private:
     PistonRadiation air_;
     double alpha_;
     PowerNormalisation norm_;
+    std::string signal_;
+    int slot_ = -1;
     double dt_ = 0;          ///< s
     int total_steps_ = 0;
     std::vector<double> q_;  ///< q_n for n = 0, 1, … (m²/s)

@@ -225,6 +225,7 @@ TEST_CASE("spl: bad parameters and out-of-order levels are refused", "[spl]") {
     air.rho = NAN;
     CHECK_THROWS_AS(Spl(air, 0.15), vfsim::Error);
     Spl spl(PistonRadiation{}, 0.15);
+    spl.setup(vfsim::testing::MockSetup{});
     MockStepView v;
     v.total_ = 10;
     std::vector<double> row;

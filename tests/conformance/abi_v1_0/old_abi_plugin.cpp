@@ -1,6 +1,7 @@
-// A plugin built against the frozen ABI 1.0 headers of this folder (TypeEntry without
-// `example`, Registry::add calling the 1.0 insert()). The current kernel (ABI 1.1) must load
-// it and run it: the conformance suite passes on it (test conform_abi_v1_0_plugin).
+// A plugin built against the frozen ABI 1.0 headers of this folder (entry point
+// vfsim_plugin_v1, TypeEntry without `example`, Registry::add calling the 1.0 insert()). The
+// ABI-2 kernel must refuse it at load time with a message naming both majors (test
+// conform_abi_v1_0_refused), without running any of its code but the entry point.
 //
 //     S = λ tr(E) I + 2μ E,   E = ½(FᵀF − I),   C = λ I⊗I + 2μ 𝕀   (Pa; E, ν from the defaults)
 #include <vfsim/plugin.hpp>

@@ -1,0 +1,113 @@
+#pragma once
+/// @file coupling.hpp
+/// A coupling: a model outside the solid that the time loop exchanges data with once per
+/// step (explicit, staggered coupling) — a quasi-steady glottal flow, a vocal tract, a
+/// controller. Deck: one `[flow]` table or several `[[flow]]` tables, in deck order.
+///
+/// Life cycle, as the kernel calls it:
+///
+///   construction      from validated parameters (the factory); declares signals(),
+///                     constants() and input_signals(), which may depend on the parameters
+///   setup(s, r)       once, after the static state: the coupling's surface (reference and
+///                     static positions), the body's extent; writes its constants (and any
+///                     other static scalar) into r, which go to summary.json
+///   start(in, out)    the level of the static state (step 0): fill the signals only. The
+///                     explicit scheme applies no coupling load in the first step (p⁰ = 0).
+///   evaluate(in, out) after every accepted solid step n → n+1, on the new positions: the
+///                     trial output (signals, nodal pressures applied during step n+2) and a
+///                     trial state; must not change the committed state
+///   commit()          the step is accepted: the trial state becomes the state
+///   discard()         the step is rejected (a later coupling of the chain failed, the step is
+///                     cut and redone): forget the trial state
+///   save_state()      checkpoint: the committed state as bytes; load_state() gets them back
+///                     in a new process on an object built from the same parameters, after
+///                     setup(); a restart must continue bitwise as the uninterrupted run
+///
+/// Chaining: `input_signals()` names signals of other plugins. Couplings are evaluated in deck
+/// order; an input published by an earlier coupling has its value of the new level, one
+/// published by a later coupling (or by this one) the value of the previous level. So a flow
+/// whose downstream pressure comes from a tract fed with the flow rate reads the tract's
+/// pressure of level n while the tract reads the flow rate of level n+1.
+///
+/// Units: SI. In 2D the model is per unit depth (a flow rate in m²/s, a force in N/m).
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <vfsim/postprocessor.hpp>
+#include <vfsim/signals.hpp>
+#include <vfsim/types.hpp>
+
+namespace vfsim {
+
+/// How the kernel orders the surface nodes it hands to a coupling.
+enum class SurfaceOrder : int {
+    none = 0,   ///< node order of the mesh (sorted node indices)
+    chain = 1,  ///< 2D: the facets form one open chain, walked from the end nearest the origin
+};
+
+/// The facet group a coupling lives on, as the static state left it.
+struct CouplingSurface {
+    std::string group;  ///< the facet group's name (`facets = "..."` of the deck block)
+    int dim = 2;        ///< dimension of the mesh (2 or 3)
+    std::vector<int> nodes;              ///< mesh node indices, in the order asked for
+    std::vector<Vec3> reference;         ///< reference coordinates of `nodes` (m)
+    std::vector<Vec3> static_position;   ///< their positions in the static state (m)
+    /// Named mesh points (point groups) that lie on the surface, with their index in `nodes`
+    /// (e.g. {"separation-sup", 41}).
+    std::vector<std::pair<std::string, int>> named_points;
+    Vec3 body_max_reference = Vec3::Zero();  ///< componentwise maximum over all mesh nodes, reference (m)
+    Vec3 body_max_static = Vec3::Zero();     ///< the same in the static state (m)
+};
+
+/// What a coupling gets at a level.
+struct CouplingStep {
+    int step = 0;      ///< level index: 0 = the static state
+    double t = 0;      ///< time of the level (s)
+    double dt = 0;     ///< time step that led to it (s; the nominal Δt, also after a cut step)
+    const std::vector<Vec3>* x = nullptr;  ///< current positions of the surface nodes (m), CouplingSurface order
+    const double* inputs = nullptr;        ///< values of input_signals(), same order
+};
+
+/// What a coupling returns at a level.
+struct CouplingOutput {
+    /// Nodal pressure on the surface (Pa, CouplingSurface order, acting against the outward
+    /// normal), applied as a follower load during the next step. Sized by the kernel; left as
+    /// it is by a coupling that loads nothing.
+    std::vector<double> pressure;
+    double* signals = nullptr;  ///< values of signals(), same order (filled by the coupling)
+};
+
+class Coupling {
+public:
+    virtual ~Coupling();
+
+    /// Per-level signals this coupling publishes (timeseries columns), fixed after construction.
+    virtual SignalList signals() const { return {}; }
+    /// Values fixed at setup that other blocks may name (they also go to summary.json).
+    virtual SignalList constants() const { return {}; }
+    /// Signals of other plugins this coupling reads at every level (see the file comment).
+    virtual std::vector<std::string> input_signals() const { return {}; }
+    /// Whether the kernel should apply `CouplingOutput::pressure` to the surface.
+    virtual bool loads_surface() const { return true; }
+    /// How the surface nodes should be ordered.
+    virtual SurfaceOrder surface_order() const { return SurfaceOrder::none; }
+
+    /// Once after the static state; throws vfsim::Error on a surface it cannot work on.
+    /// Every constant of constants() must be written into r (r.scalar).
+    virtual void setup(const CouplingSurface& s, Results& r) = 0;
+    /// Signals of the static level (no load is applied from it). Never throws.
+    virtual Status start(const CouplingStep& in, CouplingOutput& out) noexcept = 0;
+    /// Trial output and state of a new level (see the file comment). Never throws.
+    virtual Status evaluate(const CouplingStep& in, CouplingOutput& out) noexcept = 0;
+    virtual void commit() noexcept {}
+    virtual void discard() noexcept {}
+
+    /// Checkpoint of the committed state (opaque bytes; doubles bit for bit). A coupling with
+    /// state MUST implement both; the defaults suit a stateless one.
+    virtual std::string save_state() const { return {}; }
+    virtual void load_state(const std::string& state) { (void)state; }
+};
+
+}  // namespace vfsim

@@ -1,0 +1,69 @@
+#include "run/contacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <vfsim/error.hpp>
+
+namespace vfsim {
+
+void ContactBlocks::add(ContactBlock b, SignalBus& bus) {
+    for (const ContactBlock& o : blocks_)
+        if (o.name == b.name)
+            throw Error(b.context + ": a contact block named '" + b.name + "' exists already (" + o.context +
+                        "); give each block its own name = \"...\"");
+    b.force_signal = bus.publish({b.name + "_force_n_per_m", "N/m", "resultant contact force of " + b.context}, b.context);
+    b.length_signal = bus.publish({b.name + "_length_m", "m", "length of the facets in contact of " + b.context}, b.context);
+    blocks_.push_back(std::move(b));
+}
+
+void ContactBlocks::resolve(const SignalBus& constants) {
+    for (ContactBlock& b : blocks_)
+        if (!b.plane_from.empty()) b.constant = constants.resolve(b.plane_from, b.context + " plane_from");
+}
+
+void ContactBlocks::place_planes(System& sys, const SignalBus& constants) const {
+    for (const ContactBlock& b : blocks_) {
+        const double c = b.plane_from.empty() ? b.plane_at : constants.value(b.constant);
+        if (!std::isfinite(c))
+            throw Error(b.context + ": the contact plane position " + (b.plane_from.empty() ? "" : "from '" + b.plane_from + "' ") +
+                        "is not finite");
+        sys.contacts()[b.term].plane = c;
+    }
+}
+
+double ContactBlocks::pressure(const System& sys, int k, int n, const Vector& u) const {
+    const ContactTerm& c = sys.contacts()[blocks_[k].term];
+    if (!std::isfinite(c.plane)) return 0.0;
+    const Vec2 x = sys.mesh().nodes[n] + Vec2(u[2 * n], u[2 * n + 1]);
+    double p = 0, dp = 0;
+    c.law->pressure(x.dot(c.normal) - c.plane, p, dp);
+    return p;
+}
+
+void ContactBlocks::measure(const System& sys, const Vector& u, SignalBus& bus) const {
+    for (int k = 0; k < static_cast<int>(blocks_.size()); ++k) {
+        const ContactTerm& c = sys.contacts()[blocks_[k].term];
+        double force = 0, length = 0;
+        for (int f : c.facets) {
+            const OrientedFacet& of = sys.facets()[f];
+            const double pa = pressure(sys, k, of.a, u), pb = pressure(sys, k, of.b, u);
+            force += of.length * 0.5 * (pa + pb);
+            if (std::max(pa, pb) > 0) length += of.length;
+        }
+        bus.set(blocks_[k].force_signal, force);
+        bus.set(blocks_[k].length_signal, length);
+    }
+}
+
+int ContactBlocks::index(const std::string& name) const {
+    std::string list;
+    for (size_t k = 0; k < blocks_.size(); ++k) {
+        if (blocks_[k].name == name) return static_cast<int>(k);
+        list += (list.empty() ? "" : ", ") + blocks_[k].name;
+    }
+    throw Error("there is no contact block named '" + name + "'; contact blocks of the deck: " +
+                (list.empty() ? "(none)" : list));
+}
+
+}  // namespace vfsim

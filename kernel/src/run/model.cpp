@@ -1,0 +1,366 @@
+// Deck → Model, one small reader per deck section (model.hpp).
+#include "run/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include <vfsim/error.hpp>
+
+#include "input/suggest.hpp"
+#include "mesh/gmsh_reader.hpp"
+#include "run/deck_tables.hpp"
+#include "run/kernel_sections.hpp"
+
+namespace vfsim {
+
+namespace fs = std::filesystem;
+
+void Model::set_traction_phase(bool dynamic_phase) {
+    for (const TractionPhase& t : traction_phases)
+        system->tractions()[t.term].active = t.active == "always" || (t.active == "dynamic") == dynamic_phase;
+}
+
+void load_deck_plugins(PluginManager& pm, Deck& deck) {
+    toml::table* t = table_at(deck, deck.root(), "plugins", "the deck");
+    if (!t) return;
+    for (auto& [k, node] : *t) {
+        const std::string key(k.str());
+        if (key != "paths" && key != "load") {
+            auto close = closest_names(key, {"paths", "load"});
+            throw Error(deck.where(node) + ": unknown key '" + key + "' in [plugins]" +
+                        (close.empty() ? "" : "; did you mean '" + close.front() + "'?") + " valid keys: load, paths");
+        }
+        toml::array* arr = node.as_array();
+        if (!arr) throw Error(deck.where(node) + ": [plugins] " + key + " must be an array of strings");
+        for (auto& e : *arr) {
+            auto s = e.value<std::string>();
+            if (!s) throw Error(deck.where(e) + ": [plugins] " + key + " must be an array of strings");
+            fs::path p(*s);
+            if (p.is_relative()) p = deck.dir() / p;
+            at_node(deck, e, [&] {
+                if (key == "paths")
+                    pm.load_folder(p);
+                else
+                    pm.load_library(p);
+                return 0;
+            });
+        }
+    }
+}
+
+namespace {
+
+/// Builds a Model from a deck, one member function per section.
+class ModelReader {
+public:
+    ModelReader(const Registry& reg, Deck& deck) : reg_(reg), deck_(deck), root_(deck.root()) {}
+    Model read();
+
+private:
+    void check_sections() const;
+    void read_mesh();
+    void read_settings();
+    void read_output();
+    void read_regions();
+    void read_dirichlet();
+    void read_surfaces();
+    void read_tractions();
+    void read_couplings();
+    void read_contacts();
+    void read_postprocessors();
+    void check_time_grid() const;
+    std::string facets_key(toml::table& t, const std::string& ctx) const;
+
+    const Registry& reg_;
+    Deck& deck_;
+    toml::table& root_;
+    Model m_;
+    bool reference_density_ = false;
+};
+
+Model ModelReader::read() {
+    check_sections();
+    read_mesh();
+    read_settings();
+    read_output();
+    read_regions();
+    read_dirichlet();
+    read_surfaces();
+    read_tractions();
+    read_couplings();
+    read_contacts();
+    m_.couplings.resolve_inputs(m_.signals);
+    m_.contacts.resolve(m_.constants);
+    read_postprocessors();
+    check_time_grid();
+    if (m_.settings.dynamic) m_.settings.steps = static_cast<int>(std::llround(m_.settings.t_end / m_.settings.dt));
+    m_.system->finalize();
+    return std::move(m_);
+}
+
+void ModelReader::check_sections() const {
+    const auto& keys = sections::top_level_keys();
+    for (auto& [k, node] : root_) {
+        const std::string key(k.str());
+        if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+        auto close = closest_names(key, keys);
+        std::string valid;
+        for (const auto& s : keys) valid += (valid.empty() ? "" : ", ") + s;
+        throw Error(deck_.where(node) + ": unknown section '" + key + "'" +
+                    (close.empty() ? "" : "; did you mean '" + close.front() + "'?") + " valid sections: " + valid);
+    }
+}
+
+void ModelReader::read_mesh() {
+    toml::table* t = table_at(deck_, root_, "mesh", "the deck");
+    if (!t) throw Error(deck_.file().string() + ": the deck has no [mesh] section (file = \"...\")");
+    ParamValues v = deck_.validate(*t, sections::mesh(), "[mesh]");
+    fs::path file = v.string("file");
+    if (file.is_relative()) file = deck_.dir() / file;
+    Mesh mesh = at_node(deck_, *t->get("file"), [&] { return read_gmsh(file, v.real("scale")); });
+    m_.system = std::make_unique<System>(std::move(mesh));
+}
+
+void ModelReader::read_settings() {
+    RunSettings& s = m_.settings;
+    if (toml::table* t = table_at(deck_, root_, "time", "the deck")) {
+        ParamValues v = deck_.validate(*t, sections::time(), "[time]");
+        s.dt = v.real("dt");
+        s.t_end = v.real("t_end");
+        s.dynamic = s.t_end > 0;
+    }
+    ParamValues v = deck_.validate(section(deck_, root_, "newmark"), sections::newmark(), "[newmark]");
+    s.gamma = v.real("gamma"), s.beta = v.real("beta");
+    v = deck_.validate(section(deck_, root_, "newton"), sections::newton(), "[newton]");
+    s.newton.abs_tol = v.real("abs_tol");
+    s.newton.rel_tol = v.real("rel_tol");
+    s.newton.max_iterations = static_cast<int>(v.integer("max_iterations"));
+    s.newton.divergence_window = static_cast<int>(v.integer("divergence_window"));
+    s.newton.reuse_jacobian = v.string("jacobian") == "reuse";
+    s.newton.refresh_ratio = v.real("refresh_ratio");
+    v = deck_.validate(section(deck_, root_, "static"), sections::statics(), "[static]");
+    s.load_steps = static_cast<int>(v.integer("load_steps"));
+    v = deck_.validate(section(deck_, root_, "failure"), sections::failure(), "[failure]");
+    s.cut_step = v.string("policy") == "cut_step";
+    s.max_cuts = static_cast<int>(v.integer("max_cuts"));
+    v = deck_.validate(section(deck_, root_, "model"), sections::model(), "[model]");
+    reference_density_ = v.string("density") == "reference";
+}
+
+void ModelReader::read_output() {
+    toml::table& ot = section(deck_, root_, "output");
+    ParamValues v = deck_.validate(ot, sections::output(), "[output]");
+    m_.settings.fields_every = static_cast<int>(v.integer("fields_every"));
+    std::stringstream ss(v.string("probes"));
+    std::string name;
+    const Mesh& msh = m_.system->mesh();
+    while (std::getline(ss, name, ',')) {
+        name.erase(0, name.find_first_not_of(' '));
+        name.erase(name.find_last_not_of(' ') + 1);
+        if (name.empty()) continue;
+        auto pts = at_node(deck_, *ot.get("probes"), [&] { return msh.nodes_of(name, 0); });
+        if (pts.size() != 1)
+            throw Error(deck_.where(*ot.get("probes")) + ": probe group '" + name + "' must hold exactly one point");
+        m_.probes.push_back({name, pts.front()});
+    }
+}
+
+void ModelReader::read_regions() {
+    auto regions = tables_at(deck_, root_, "region");
+    if (regions.empty()) throw Error(deck_.file().string() + ": the deck has no [[region]] (cells + material)");
+    for (size_t i = 0; i < regions.size(); ++i) {
+        toml::table& t = *regions[i];
+        const std::string ctx = "[[region]] #" + std::to_string(i + 1);
+        ParamValues v = deck_.validate(t, sections::region(), ctx, {"material", "viscosity"});
+        Region r;
+        r.name = v.string("cells");
+        r.cells = at_node(deck_, *t.get("cells"), [&] { return m_.system->mesh().cells_of(r.name); });
+        toml::table* mt = table_at(deck_, t, "material", ctx);
+        if (!mt) throw Error(deck_.where(t) + ": " + ctx + " needs a material = { type = \"...\", ... }");
+        r.material = make_plugin<Material>(deck_, reg_, *mt, ctx + " material");
+        if (toml::table* vt = table_at(deck_, t, "viscosity", ctx))
+            r.viscosity = make_plugin<Viscosity>(deck_, reg_, *vt, ctx + " viscosity");
+        r.density = reference_density_ ? r.material->reference_density() : r.material->current_density();
+        m_.system->add_region(std::move(r));
+    }
+}
+
+void ModelReader::read_dirichlet() {
+    auto dirichlet = tables_at(deck_, root_, "dirichlet");
+    const Mesh& msh = m_.system->mesh();
+    for (size_t i = 0; i < dirichlet.size(); ++i) {
+        toml::table& t = *dirichlet[i];
+        const std::string ctx = "[[dirichlet]] #" + std::to_string(i + 1);
+        ParamValues v = deck_.validate(t, sections::dirichlet(), ctx);
+        const std::string& comp = v.string("components");
+        std::array<bool, 2> c{comp.find('x') != std::string::npos, comp.find('y') != std::string::npos};
+        if (v.string("facets").empty() == v.string("points").empty())
+            throw Error(deck_.where(t) + ": " + ctx + " needs exactly one of 'facets' or 'points'");
+        const bool facets = !v.string("facets").empty();
+        const std::string group = facets ? v.string("facets") : v.string("points");
+        m_.system->constrain(
+            at_node(deck_, *t.get(facets ? "facets" : "points"), [&] { return msh.nodes_of(group, facets ? 1 : 0); }), c);
+    }
+}
+
+void ModelReader::read_surfaces() {
+    auto surfaces = tables_at(deck_, root_, "surface");
+    for (size_t i = 0; i < surfaces.size(); ++i) {
+        toml::table& t = *surfaces[i];
+        const std::string ctx = "[[surface]] #" + std::to_string(i + 1);
+        ParamValues v = deck_.validate(t, sections::surface(), ctx, {"law"});
+        SurfaceTerm s;
+        s.name = v.string("facets");
+        s.facets = at_node(deck_, *t.get("facets"), [&] { return m_.system->facet_group(s.name); });
+        toml::table* lt = table_at(deck_, t, "law", ctx);
+        if (!lt) throw Error(deck_.where(t) + ": " + ctx + " needs a law = { type = \"...\", ... }");
+        s.law = make_plugin<SurfaceLaw>(deck_, reg_, *lt, ctx + " law");
+        m_.system->add_surface(std::move(s));
+    }
+}
+
+void ModelReader::read_tractions() {
+    auto tractions = tables_at(deck_, root_, "traction");
+    System& sys = *m_.system;
+    for (size_t i = 0; i < tractions.size(); ++i) {
+        toml::table& t = *tractions[i];
+        const std::string ctx = "[[traction]] #" + std::to_string(i + 1);
+        ParamValues v = deck_.validate(t, sections::traction(), ctx);
+        const auto& val = v.real_list("value");
+        if (val.size() != 2) throw Error(deck_.where(*t.get("value")) + ": 'value' in " + ctx + " needs 2 entries [t_x, t_y]");
+        TractionTerm tt;
+        tt.name = v.string("facets");
+        tt.facets = at_node(deck_, *t.get("facets"), [&] { return sys.facet_group(tt.name); });
+        tt.nodal_traction.assign(sys.mesh().nodes.size(), Vec2::Zero());
+        for (int n : sys.mesh().nodes_of(tt.name, 1)) tt.nodal_traction[n] = Vec2(val[0], val[1]);
+        m_.traction_phases.push_back({static_cast<int>(sys.tractions().size()), v.string("active")});
+        sys.add_traction(std::move(tt));
+    }
+}
+
+std::string ModelReader::facets_key(toml::table& t, const std::string& ctx) const {
+    toml::node* n = t.get("facets");
+    if (!n || !n->value<std::string>()) throw Error(deck_.where(t) + ": " + ctx + " needs facets = \"<facet group>\"");
+    return *n->value<std::string>();
+}
+
+void ModelReader::read_couplings() {
+    auto flows = tables_at(deck_, root_, "flow");
+    System& sys = *m_.system;
+    for (size_t i = 0; i < flows.size(); ++i) {
+        toml::table& t = *flows[i];
+        const std::string ctx = flows.size() == 1 ? "[flow]" : "[[flow]] #" + std::to_string(i + 1);
+        CouplingBlock b;
+        b.group = facets_key(t, ctx);
+        b.law = make_plugin<Coupling>(deck_, reg_, t, ctx, {"facets"});
+        b.context = ctx + " (" + t.get("type")->value<std::string>().value_or("") + ")";
+        b.facets = at_node(deck_, *t.get("facets"), [&] { return sys.facet_group(b.group); });
+        if (b.law->loads_surface()) {
+            PressureTerm pt;
+            pt.name = b.group;
+            pt.facets = b.facets;
+            b.pressure_term = static_cast<int>(sys.pressures().size());
+            sys.add_pressure(std::move(pt));
+        }
+        at_node(deck_, *t.get("facets"), [&] {
+            m_.couplings.add(sys, std::move(b), m_.signals, m_.constants);
+            return 0;
+        });
+    }
+}
+
+void ModelReader::read_contacts() {
+    auto contacts = tables_at(deck_, root_, "contact");
+    System& sys = *m_.system;
+    for (size_t i = 0; i < contacts.size(); ++i) {
+        toml::table& t = *contacts[i];
+        const std::string ctx = contacts.size() == 1 ? "[contact]" : "[[contact]] #" + std::to_string(i + 1);
+        const bool has_plane_at = t.get("plane_at") != nullptr;
+        const TypeEntry& e = plugin_entry(deck_, reg_, t, Kind::contact, ctx);
+        // The block's own keys and the law's are validated separately: each set names its context.
+        ParamList kernel_keys = sections::contact();
+        std::vector<std::string> law_keys = {"type"};
+        for (const ParamSpec& p : e.params.specs()) law_keys.push_back(p.name);
+        ParamValues v = deck_.validate(t, kernel_keys, ctx, law_keys);
+        ContactBlock b;
+        b.name = v.string("name");
+        b.context = ctx + " (" + e.name + ")";
+        b.plane_from = v.string("plane_from");
+        b.plane_at = v.real("plane_at");
+        if (b.plane_from.empty() == !has_plane_at)
+            throw Error(deck_.where(t) + ": " + ctx + " needs exactly one of plane_at = <position in m> or "
+                        "plane_from = \"<constant of another block>\" (e.g. a flow's \"y_contact_m\")");
+        const auto& nv = v.real_list("normal");
+        Vec2 normal = nv.size() >= 2 ? Vec2(nv[0], nv[1]) : Vec2::Zero();
+        if (nv.size() != 2 || !(std::abs(normal.norm() - 1.0) < 1e-12))
+            throw Error(deck_.where(*t.get("normal")) + ": 'normal' in " + ctx +
+                        " must be a unit vector [n_x, n_y] of this 2D mesh");
+        std::vector<std::string> block_keys;
+        for (const ParamSpec& p : kernel_keys.specs()) block_keys.push_back(p.name);
+        ContactTerm ct;
+        ct.name = facets_key(t, ctx);
+        ct.law = make_plugin<Contact>(deck_, reg_, t, ctx, block_keys);
+        ct.facets = at_node(deck_, *t.get("facets"), [&] { return sys.facet_group(ct.name); });
+        ct.normal = normal;
+        b.term = static_cast<int>(sys.contacts().size());
+        sys.add_contact(std::move(ct));
+        at_node(deck_, t, [&] {
+            m_.contacts.add(std::move(b), m_.signals);
+            return 0;
+        });
+    }
+}
+
+/// What a postprocessor may resolve when it is set up: the model's signals and contact blocks.
+class ModelSetup final : public RunSetup {
+public:
+    ModelSetup(const Model& m, std::string who) : m_(m), who_(std::move(who)) {}
+    int signal(const std::string& name) const override { return m_.signals.resolve(name, who_); }
+    int contact(const std::string& name) const override {
+        try {
+            return m_.contacts.index(name);
+        } catch (const Error& e) {
+            throw Error(who_ + ": " + e.what());
+        }
+    }
+
+private:
+    const Model& m_;
+    std::string who_;
+};
+
+void ModelReader::read_postprocessors() {
+    auto post = tables_at(deck_, root_, "postprocess");
+    for (size_t i = 0; i < post.size(); ++i) {
+        const std::string ctx = "[[postprocess]] #" + std::to_string(i + 1);
+        auto p = make_plugin<Postprocessor>(deck_, reg_, *post[i], ctx);
+        const std::string who = ctx + " (" + post[i]->get("type")->value<std::string>().value_or("") + ")";
+        at_node(deck_, *post[i], [&] {
+            p->setup(ModelSetup(m_, who));
+            return 0;
+        });
+        m_.post.push_back(std::move(p));
+    }
+}
+
+void ModelReader::check_time_grid() const {
+    const RunSettings& s = m_.settings;
+    if (!s.dynamic) return;
+    if (s.t_end < s.dt)
+        throw Error(deck_.where(*root_.get("time")) + ": [time] t_end = " + fmt(s.t_end) + " s is shorter than dt = " +
+                    fmt(s.dt) + " s");
+    // The step counter is an int: refuse a grid it cannot count rather than wrap to 0 steps.
+    if (std::round(s.t_end / s.dt) > static_cast<double>(std::numeric_limits<int>::max()))
+        throw Error(deck_.where(*root_.get("time")) + ": [time] t_end / dt = " + fmt(s.t_end / s.dt) +
+                    " steps is more than the " + std::to_string(std::numeric_limits<int>::max()) +
+                    " a run can take; raise dt or shorten t_end");
+}
+
+}  // namespace
+
+Model build_model(const Registry& reg, Deck& deck) { return ModelReader(reg, deck).read(); }
+
+}  // namespace vfsim

@@ -1,0 +1,69 @@
+#pragma once
+// The model of one run, built from a validated deck (this is `vfsim check`): the System with
+// its plugin laws (regions, surfaces, tractions, Dirichlet constraints), the couplings and
+// contact blocks with their signals, the probes and postprocessors, and the settings of the
+// drivers. Building it validates the whole deck against the kernel's section declarations
+// (run/kernel_sections.hpp) and the plugins' own; every error names file:line:col.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <vfsim/postprocessor.hpp>
+
+#include "fem/system.hpp"
+#include "input/deck.hpp"
+#include "plugins/loader.hpp"
+#include "run/contacts.hpp"
+#include "run/couplings.hpp"
+#include "run/signal_bus.hpp"
+#include "solve/newton.hpp"
+
+namespace vfsim {
+
+/// Driver settings, each read from its deck section (the defaults live in kernel_sections).
+struct RunSettings {
+    bool dynamic = false;  ///< [time] t_end > 0
+    double dt = 0, t_end = 0;
+    int steps = 0;         ///< round(t_end / dt)
+    double gamma = 0, beta = 0;
+    NewtonSettings newton;
+    int load_steps = 0;
+    bool cut_step = false;  ///< [failure] policy = "cut_step"
+    int max_cuts = 0;
+    int fields_every = 0;
+};
+
+/// A mesh point whose displacement is a timeseries column.
+struct Probe {
+    std::string name;
+    int node = -1;
+};
+
+/// A dead load that acts in the static phase, the dynamic phase or both.
+struct TractionPhase {
+    int term = -1;
+    std::string active;  ///< "always", "static", "dynamic"
+};
+
+struct Model {
+    RunSettings settings;
+    std::unique_ptr<System> system;
+    SignalBus signals{"signal"};
+    SignalBus constants{"constant"};
+    Couplings couplings;
+    ContactBlocks contacts;
+    std::vector<Probe> probes;
+    std::vector<TractionPhase> traction_phases;
+    std::vector<std::shared_ptr<Postprocessor>> post;
+
+    /// Switch the dead loads to the static (false) or the dynamic (true) phase.
+    void set_traction_phase(bool dynamic_phase);
+};
+
+/// Read `[plugins]` of a deck and load what it names (before the deck can be validated).
+void load_deck_plugins(PluginManager& pm, Deck& deck);
+
+/// Validate the deck and build the model; throws vfsim::Error with file:line:col.
+Model build_model(const Registry& reg, Deck& deck);
+
+}  // namespace vfsim

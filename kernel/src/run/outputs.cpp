@@ -1,0 +1,126 @@
+#include "run/outputs.hpp"
+
+#include <iostream>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+
+namespace vfsim {
+
+namespace fs = std::filesystem;
+
+RunLog::RunLog(const fs::path& file, bool append) : out_(file, append ? std::ios::app : std::ios::trunc) {}
+
+void RunLog::line(const std::string& s) {
+    std::cerr << s << "\n";
+    out_ << s << "\n";
+    out_.flush();
+}
+
+void remove_previous_results(const fs::path& out_dir) {
+    std::error_code ec;
+    for (const char* f : {"summary.json", "timing.json", "timeseries.csv", "timeseries.csv.partial",
+                          "static_surface.csv", "averages.vtu", "fields.pvd", "checkpoint.bin", "checkpoint.bin.partial"})
+        fs::remove(out_dir / f, ec);
+    const fs::path fields = out_dir / "fields";
+    if (!fs::is_directory(fields, ec)) return;
+    std::vector<fs::path> old;
+    for (const auto& e : fs::directory_iterator(fields, ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("step_", 0) == 0 && e.path().extension() == ".vtu") old.push_back(e.path());
+    }
+    for (const fs::path& f : old) fs::remove(f, ec);
+}
+
+FieldWriter::FieldWriter(const fs::path& out_dir, const Mesh& mesh, const std::vector<VtuSeries::Entry>* prior)
+    : mesh_(mesh),
+      series_(prior ? VtuSeries(out_dir, *prior) : VtuSeries(out_dir)),
+      disp_(mesh.nodes.size()),
+      vel_(mesh.nodes.size()) {}
+
+void FieldWriter::write(int step, double t, const Vector& u, const Vector* v) {
+    for (size_t n = 0; n < mesh_.nodes.size(); ++n) {
+        disp_[n] = Vec2(u[2 * n], u[2 * n + 1]);
+        vel_[n] = v ? Vec2((*v)[2 * n], (*v)[2 * n + 1]) : Vec2::Zero();
+    }
+    FieldData fd;
+    fd.point_vectors = {{"displacement_m", &disp_}, {"velocity_m_s", &vel_}};
+    series_.write(step, t, mesh_, fd);
+}
+
+LevelRecorder::LevelRecorder(Model& m, SystemStepView& view) : m_(m), view_(view) {
+    columns_ = {"t_s", "newton_iterations"};
+    for (int k = 0; k < m.signals.size(); ++k) columns_.push_back(m.signals.spec(k).name);
+    for (const Probe& p : m.probes) columns_.insert(columns_.end(), {"u_x_" + p.name + "_m", "u_y_" + p.name + "_m"});
+    for (const auto& p : m.post) {
+        const auto c = p->columns();
+        post_columns_.push_back(c.size());
+        columns_.insert(columns_.end(), c.begin(), c.end());
+    }
+    row_.assign(columns_.size(), 0.0);
+}
+
+void LevelRecorder::open(const fs::path& file, const std::string* prefix, std::size_t rows) {
+    if (prefix)
+        series_.emplace(file, columns_, *prefix, rows);
+    else
+        series_.emplace(file, columns_);
+}
+
+void LevelRecorder::record(const DynamicState& s, int iterations) {
+    m_.contacts.measure(*m_.system, s.u, m_.signals);
+    size_t k = 0;
+    row_[k++] = s.t;
+    row_[k++] = iterations;
+    for (double x : m_.signals.values()) row_[k++] = x;
+    for (const Probe& p : m_.probes) {
+        row_[k++] = s.u[2 * p.node];
+        row_[k++] = s.u[2 * p.node + 1];
+    }
+    view_.set_level(s.step, s.t, s.u, s.v);
+    double* pp = row_.data() + k;
+    for (size_t i = 0; i < m_.post.size(); ++i) {
+        m_.post[i]->observe(view_, pp);
+        pp += post_columns_[i];
+    }
+    series_->append(row_.data());
+}
+
+void LevelRecorder::observe_static(const Vector& u) {
+    const Vector zero = Vector::Zero(u.size());
+    m_.contacts.measure(*m_.system, u, m_.signals);
+    view_.set_level(0, 0.0, u, zero);
+    std::vector<double> scratch;
+    for (auto& p : m_.post) {
+        scratch.assign(p->columns().size(), 0.0);
+        p->observe(view_, scratch.data());
+    }
+}
+
+void finish_postprocessors(Model& m, Summary& summary, const fs::path& out_dir) {
+    RunResults results(summary);
+    for (auto& p : m.post) p->finish(results);
+    if (results.fields().empty()) return;
+    FieldData fd;
+    for (const auto& [name, values] : results.fields()) fd.cell_scalars.emplace_back(name, &values);
+    write_vtu(out_dir / "averages.vtu", m.settings.t_end, m.system->mesh(), fd);
+}
+
+void write_static_surface(const fs::path& out_dir, const Model& m, const Vector& u) {
+    for (const CouplingBlock& b : m.couplings.blocks()) {
+        if (b.pressure_term < 0) continue;
+        const Mesh& msh = m.system->mesh();
+        std::ostringstream sc;
+        sc.precision(12);
+        sc << "index,X_m,Y_m,x_static_m,y_static_m\n";
+        for (size_t i = 0; i < b.surface.nodes.size(); ++i) {
+            const int nd = b.surface.nodes[i];
+            sc << i << ',' << msh.nodes[nd].x() << ',' << msh.nodes[nd].y() << ',' << msh.nodes[nd].x() + u[2 * nd]
+               << ',' << msh.nodes[nd].y() + u[2 * nd + 1] << '\n';
+        }
+        write_file_atomic(out_dir / "static_surface.csv", sc.str());
+        return;
+    }
+}
+
+}  // namespace vfsim

@@ -1,0 +1,145 @@
+#include "run/time_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "run/deck_tables.hpp"
+
+namespace vfsim {
+
+namespace {
+
+std::string residual_history(const NewtonRecord& r) {
+    if (r.residuals.empty()) return "none (the first evaluation failed)";
+    std::string s;
+    for (size_t k = 0; k < r.residuals.size(); ++k) s += (k ? ", " : "") + fmt(r.residuals[k], 4);
+    return s;
+}
+
+}  // namespace
+
+TimeLoop::TimeLoop(Model& m, SparseMatrix& J, KluSolver& solver, NewtonCache& cache)
+    : m_(m), J_(J), solver_(solver), cache_(cache), newmark_(m.settings.gamma, m.settings.beta), solve_h_(m.settings.dt) {
+    request_.load = 1.0;  // full eigenstrain and dead loads
+    assemble_ = [this](const Vector& u, const Vector& v, const Vector& a, double c_v, double c_a, Vector& R,
+                       SparseMatrix* Jp) {
+        request_.u = &u, request_.v = &v, request_.a = &a, request_.c_v = c_v, request_.c_a = c_a;
+        AssemblyStatus as = m_.system->assemble(request_, R, Jp);
+        return as.ok() ? std::string() : as.where;
+    };
+}
+
+// One Newton solve over h. The integrator's coefficients in the Jacobian depend on h, so a
+// reused factorisation is refreshed whenever h differs from the last solve's; after a failure
+// the factorisation is of a rejected iterate and is refreshed too.
+NewtonRecord TimeLoop::solve(DynamicState& s, double h) {
+    if (h != solve_h_) {
+        cache_.refresh = true;
+        solve_h_ = h;
+    }
+    NewtonRecord r = newmark_.step(assemble_, s, h, J_, solver_, m_.settings.newton, &cache_);
+    step_iterations_ += r.iterations;
+    total_iterations += r.iterations;
+    if (!r.converged) cache_.refresh = true;
+    return r;
+}
+
+bool TimeLoop::advance_halves(DynamicState& s, double h, int depth) {
+    step_depth_ = std::max(step_depth_, depth);
+    for (int half = 0; half < 2; ++half) {
+        const double t_start = s.t;
+        NewtonRecord r = solve(s, h);
+        if (r.converged) continue;
+        if (depth >= m_.settings.max_cuts) {
+            failed_ = {std::move(r), h, t_start, depth};
+            return false;
+        }
+        if (!advance_halves(s, h / 2, depth + 1)) return false;
+    }
+    return true;
+}
+
+std::string TimeLoop::newton_failure(int step, const DynamicState& level_n) const {
+    const RunSettings& rs = m_.settings;
+    std::string why = failed_.r.failure;
+    if (rs.cut_step)
+        why += " (after " + std::to_string(failed_.depth) + (failed_.depth == 1 ? " step cut" : " step cuts") +
+               ", in the sub-step of " + fmt(failed_.h) + " s from t = " + fmt(failed_.t) + " s)";
+    return "Newton failed in step " + std::to_string(step) + " (t = " + fmt(step * rs.dt) + " s): " + why +
+           "; residual history (N/m): " + residual_history(failed_.r) + ". Results up to t = " + fmt(level_n.t) +
+           " s are written.";
+}
+
+bool TimeLoop::solid_step(DynamicState& s, bool cut_now, StepOutcome& out) {
+    const RunSettings& rs = m_.settings;
+    const DynamicState level_n = s;
+    bool ok = false;
+    if (!cut_now) {
+        NewtonRecord r = solve(s, rs.dt);
+        ok = r.converged;
+        if (!ok) {
+            failed_ = {r, rs.dt, s.t, 0};  // copied: r's failure is logged if a cut rescues the step
+            out.cut_reason = r.failure;
+        }
+        if (ok || !rs.cut_step) {
+            if (!ok) out.failure = newton_failure(level_n.step + 1, level_n), out.newton_failed = true;
+            return ok;
+        }
+    }
+    ok = advance_halves(s, rs.dt / 2, 1);
+    if (!ok) {
+        s = level_n;
+        out.failure = newton_failure(level_n.step + 1, level_n);
+        out.newton_failed = true;
+        return false;
+    }
+    // The stored level is t_{n+1} of the nominal grid, bit for bit as without a cut.
+    s.t = level_n.t + rs.dt;
+    s.step = level_n.step + 1;
+    cache_.refresh = true, solve_h_ = rs.dt;  // next step: nominal Δt, fresh Jacobian
+    out.cut_depth = step_depth_;
+    return true;
+}
+
+bool TimeLoop::evaluate_couplings(const DynamicState& s, std::string& why) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = m_.couplings.evaluate(*m_.system, s.u, s.step, s.t, m_.settings.dt, m_.signals, why);
+    coupling_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return ok;
+}
+
+StepOutcome TimeLoop::advance(DynamicState& s) {
+    const RunSettings& rs = m_.settings;
+    StepOutcome out;
+    step_iterations_ = 0, step_depth_ = 0;
+    const DynamicState level_n = s;
+    bool ok = solid_step(s, false, out);
+    std::string why;
+    if (ok && !evaluate_couplings(s, why)) {
+        // Every trial of the level is discarded: redo the step in halves (the couplings'
+        // loads are those of level n throughout) and evaluate them once more.
+        const std::string coupling_failure = "a coupling failed after step " + std::to_string(level_n.step + 1) +
+                                             " (t = " + fmt(s.t) + " s): " + why;
+        ok = false;
+        if (rs.cut_step && out.cut_depth == 0) {
+            s = level_n;
+            out.cut_reason = coupling_failure;
+            ok = solid_step(s, true, out) && evaluate_couplings(s, why);
+            if (!ok && out.failure.empty())
+                out.failure = "a coupling failed after step " + std::to_string(level_n.step + 1) + " (t = " +
+                              fmt(s.t) + " s), also after the step was cut: " + why;
+        } else {
+            out.failure = coupling_failure;
+        }
+        if (!ok) s = level_n;
+    }
+    out.ok = ok;
+    out.iterations = step_iterations_;
+    if (!ok) return out;
+    m_.couplings.commit(*m_.system);
+    if (out.cut_depth > 0) ++cut_steps;
+    return out;
+}
+
+}  // namespace vfsim

@@ -1,0 +1,37 @@
+#pragma once
+/// @file material.hpp
+/// Hyperelastic constitutive law of a region (total-Lagrangian).
+///
+/// The kernel evaluates the law once per triangle (P1: F is constant per cell) with the
+/// deformation gradient embedded in 3×3 for plane strain, F = [[F2, 0], [0, 1]].
+/// The law returns the second Piola–Kirchhoff stress S (Pa) and, on request, the material
+/// tangent C = ∂S/∂E (Pa) with E = ½(FᵀF − I) the Green strain.
+///
+/// `eigen_load` ∈ [0, 1] scales a law's eigenstrain (swelling) for the static load stepping of
+/// the kernel: 0 = no eigenstrain, 1 = the full value from the deck. Laws without an
+/// eigenstrain ignore it.
+#include <vfsim/types.hpp>
+
+namespace vfsim {
+
+struct StressPoint {
+    Mat3 F = Mat3::Identity();  ///< deformation gradient (1)
+    double eigen_load = 1.0;    ///< load-stepping factor of the eigenstrain (1)
+};
+
+class Material {
+public:
+    virtual ~Material();
+
+    /// S (Pa) and optionally C = ∂S/∂E (Pa, with minor symmetries). Must be reentrant.
+    /// Returns Status::inadmissible for det F ≤ 0 or non-finite input, never throws.
+    virtual Status stress(const StressPoint& p, Mat3& S, Tensor4* C) const noexcept = 0;
+
+    /// Mass density of the undeformed, unswollen tissue ρ0 (kg/m³).
+    virtual double reference_density() const = 0;
+    /// Mass density of the material as the deck describes it, e.g. ρ0 + (v − 1)ρ_v for a
+    /// swelling law (kg/m³, per reference volume). Defaults to reference_density().
+    virtual double current_density() const { return reference_density(); }
+};
+
+}  // namespace vfsim
