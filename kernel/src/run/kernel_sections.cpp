@@ -86,7 +86,9 @@ ParamList traction() {
 
 ParamList flow() {
     ParamList p;
-    p.string("facets", "facet group the coupling lives on (and loads with its pressure)");
+    p.string("facets", "facet group the coupling lives on (and loads with its pressure); needed by a coupling "
+                       "that loads a surface, optional for one that does not (a vocal tract)")
+        .fallback(std::string());
     return p;
 }
 

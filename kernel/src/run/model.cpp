@@ -53,6 +53,13 @@ void load_deck_plugins(PluginManager& pm, Deck& deck) {
 
 namespace {
 
+/// The keys a plugin table holds besides the kernel's: "type" and the plugin's parameters.
+std::vector<std::string> plugin_keys(const TypeEntry& e) {
+    std::vector<std::string> keys = {"type"};
+    for (const ParamSpec& p : e.params.specs()) keys.push_back(p.name);
+    return keys;
+}
+
 /// Builds a Model from a deck, one member function per section.
 class ModelReader {
 public:
@@ -253,11 +260,15 @@ void ModelReader::read_couplings() {
     for (size_t i = 0; i < flows.size(); ++i) {
         toml::table& t = *flows[i];
         const std::string ctx = flows.size() == 1 ? "[flow]" : "[[flow]] #" + std::to_string(i + 1);
+        const TypeEntry& e = plugin_entry(deck_, reg_, t, Kind::coupling, ctx);
         CouplingBlock b;
-        b.group = facets_key(t, ctx);
+        b.context = ctx + " (" + e.name + ")";
         b.law = make_plugin<Coupling>(deck_, reg_, t, ctx, {"facets"});
-        b.context = ctx + " (" + t.get("type")->value<std::string>().value_or("") + ")";
-        b.facets = at_node(deck_, *t.get("facets"), [&] { return sys.facet_group(b.group); });
+        ParamValues v = deck_.validate(t, sections::flow(), ctx, plugin_keys(e));
+        b.group = v.string("facets");
+        if (b.group.empty() && b.law->loads_surface())
+            throw Error(deck_.where(t) + ": " + b.context + " loads a surface and needs facets = \"<facet group>\"");
+        if (!b.group.empty()) b.facets = at_node(deck_, *t.get("facets"), [&] { return sys.facet_group(b.group); });
         if (b.law->loads_surface()) {
             PressureTerm pt;
             pt.name = b.group;
@@ -265,7 +276,8 @@ void ModelReader::read_couplings() {
             b.pressure_term = static_cast<int>(sys.pressures().size());
             sys.add_pressure(std::move(pt));
         }
-        at_node(deck_, *t.get("facets"), [&] {
+        const toml::node& where = t.get("facets") ? *t.get("facets") : static_cast<const toml::node&>(t);
+        at_node(deck_, where, [&] {
             m_.couplings.add(sys, std::move(b), m_.signals, m_.constants);
             return 0;
         });
@@ -282,9 +294,7 @@ void ModelReader::read_contacts() {
         const TypeEntry& e = plugin_entry(deck_, reg_, t, Kind::contact, ctx);
         // The block's own keys and the law's are validated separately: each set names its context.
         ParamList kernel_keys = sections::contact();
-        std::vector<std::string> law_keys = {"type"};
-        for (const ParamSpec& p : e.params.specs()) law_keys.push_back(p.name);
-        ParamValues v = deck_.validate(t, kernel_keys, ctx, law_keys);
+        ParamValues v = deck_.validate(t, kernel_keys, ctx, plugin_keys(e));
         ContactBlock b;
         b.name = v.string("name");
         b.context = ctx + " (" + e.name + ")";
