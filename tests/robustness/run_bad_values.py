@@ -296,6 +296,28 @@ def build_cases():
              [AT_MESH_FILE + r": {mesh}:18: duplicate node id 6 in \$Nodes \(first defined at line 17\)"],
              mesh=strip_mesh(nodes=dup)))
 
+    # --- signals and constants: a name no plugin publishes is refused, listing the published --
+    published = r"published signals: glottal_width_m, flow_rate_m2_s, contact_force_n_per_m, contact_length_m"
+    add(Case("postprocessor reads an unpublished signal", edit(m5_deck, "[contact]", '[[postprocess]]\ntype = '
+             '"glottal_width"\nsignal = "glottal_widht_m"\n\n[contact]'), EXIT_INPUT,
+             [r"\[\[postprocess\]\] #1 \(glottal_width\) reads the signal 'glottal_widht_m', which no plugin "
+              r"publishes; did you mean 'glottal_width_m'\? " + published], command="check"))
+    add(Case("flow's p_sup from an unpublished signal", edit(m5_deck, "r_sep = 1.2\n", 'r_sep = 1.2\n'
+             'p_sup_from = "tract_pressure_pa"\n'), EXIT_INPUT,
+             [r"\[flow\] \(bernoulli_separation\) reads the signal 'tract_pressure_pa', which no plugin publishes"],
+             command="check"))
+    add(Case("contact plane from an unpublished constant", edit(m5_deck, 'plane_from = "y_contact_m"',
+             'plane_from = "y_contct_m"'), EXIT_INPUT,
+             [r"\[contact\] \(cubic_penalty\) plane_from reads the constant 'y_contct_m', which no plugin "
+              r"publishes; did you mean 'y_contact_m'\? published constants: y_mid_m, y_contact_m, area_lower_bound_m"],
+             command="check"))
+    add(Case("contact without a plane", edit(m5_deck, 'plane_from = "y_contact_m"\n', ''), EXIT_INPUT,
+             [r"\[contact\] needs exactly one of plane_at = <position in m> or plane_from"], command="check"))
+    add(Case("collision of a contact block that does not exist", edit(m5_deck, "[contact]", '[[postprocess]]\n'
+             'type = "collision"\ncontact = "left"\n\n[contact]'), EXIT_INPUT,
+             [r"\[\[postprocess\]\] #1 \(collision\): there is no contact block named 'left'; contact blocks of "
+              r"the deck: contact"], command="check"))
+
 
 # ---------------------------------------------------------------------------------------------
 # Running

@@ -12,6 +12,13 @@ WORK_DIR     one output folder per case is (re)created here: <case> for the stat
              transient: the full 0.5 s run per case (10 000 steps); glottal width and flow
                         rate series vs *_series.csv (reported), f0 and amplitude (checked)
 --case       only this case of cases.json (default: all)
+--record-baseline FILE
+             write every numeric summary.json value (and the static surface) of the runs into
+             FILE (merged with what it holds), instead of the checks against it
+Besides the reference, every run is compared with tests/validation/kernel1_baseline.json: the
+values vfsim gave on the same runs at the start of the kernel-2 issue (commit 69aab3f,
+recorded with --record-baseline). A redesign must not move them: every numeric summary key
+and static surface coordinate within 1e-10 relative (exactly where the value is 0).
 
 The reference data are located as $VFSIM_SHARED_DIR or SOURCE_DIR/../shared. If they are
 absent the script prints why and exits 77 (CTest: skipped), or 1 when CI=true.
@@ -22,6 +29,7 @@ Rows marked gate = info are printed for information (the issue note) and do not 
 Python 3 standard library only.
 """
 import argparse
+import json
 import math
 import os
 import sys
@@ -89,6 +97,53 @@ class Table:
             print()
 
 
+BASELINE_REL = 1e-10
+
+
+def baseline_file(source_dir: str) -> str:
+    return os.path.join(source_dir, "tests", "validation", "kernel1_baseline.json")
+
+
+def numeric(summary: dict) -> dict:
+    return {k: v for k, v in summary.items() if isinstance(v, (int, float)) and not isinstance(v, bool)}
+
+
+def against_baseline(table: Table, args, key: str, values: dict) -> None:
+    """Record `values` under `key`, or compare them with the recorded ones (1e-10 relative)."""
+    path = args.record_baseline or baseline_file(args.source_dir)
+    if args.record_baseline:
+        data = post.read_json(path) if os.path.exists(path) else {}
+        data[key] = values
+        with open(path, "w") as f:
+            json.dump(data, f, indent=1, sort_keys=True)
+            f.write("\n")
+        return
+    base = post.read_json(path).get(key)
+    if base is None:
+        table.fail(f"baseline {key}", f"not recorded in {path}")
+        return
+    worst_key, worst = "", 0.0
+    for k, ref in base.items():
+        ours = values.get(k)
+        if ours is None:
+            table.fail(f"baseline {k}", "missing from this run")
+            continue
+        refs = ref if isinstance(ref, list) else [ref]
+        got = ours if isinstance(ours, list) else [ours]
+        if len(refs) != len(got):
+            table.fail(f"baseline {k}", f"{len(got)} values, recorded {len(refs)}")
+            continue
+        for r, o in zip(refs, got):
+            both_nan = isinstance(r, float) and isinstance(o, float) and math.isnan(r) and math.isnan(o)
+            rel = 0.0 if both_nan or o == r else (abs(o - r) / abs(r) if r != 0 else math.inf)
+            if rel > worst:
+                worst_key, worst = k, rel
+    table.rows.append((f"baseline: {len(base)} values vs 69aab3f", "", f"worst {worst:.2e} ({worst_key or '-'})",
+                       "", f"{BASELINE_REL:g} rel", "yes", worst <= BASELINE_REL))
+    if worst > BASELINE_REL:
+        table.ok = False
+
+
 def reference_deck(source_dir: str) -> str:
     return os.path.join(source_dir, "tests", "validation", "reference_nu045.toml")
 
@@ -129,6 +184,8 @@ def check_static(name: str, case: dict, args, shared: str) -> bool:
         table.compare(key, case[key], summary[key])
 
     surf = post.read_csv_columns(os.path.join(out, "static_surface.csv"))
+    against_baseline(table, args, f"{name}/static",
+                     dict(numeric(summary), **{c: surf[c] for c in ("X_m", "Y_m", "x_static_m", "y_static_m")}))
     for key, xcol, ycol in (("surface_xy_ref_m", "X_m", "Y_m"),
                             ("surface_xy_swollen_m", "x_static_m", "y_static_m")):
         ref_xy = case[key]
@@ -186,6 +243,7 @@ def check_transient(name: str, case: dict, args, shared: str) -> bool:
         return False
     summary = post.read_json(os.path.join(out, "summary.json"))
     ours = post.read_csv_columns(os.path.join(out, "timeseries.csv"))
+    against_baseline(table, args, f"{name}/transient", numeric(summary))
     ref = post.read_csv_columns(os.path.join(shared, "reference", f"{name}_series.csv"))
     n = len(ref["t_s"])
     if summary.get("status") != "completed" or summary.get("steps") != steps_expected:
@@ -236,6 +294,7 @@ def main() -> int:
     ap.add_argument("work_dir")
     ap.add_argument("--part", choices=("static", "transient"), required=True)
     ap.add_argument("--case", help="only this case of cases.json")
+    ap.add_argument("--record-baseline", metavar="FILE", help="record the runs' values into FILE")
     args = ap.parse_args()
 
     shared = post.locate_shared(args.source_dir)
