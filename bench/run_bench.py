@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Time per step of the default deck on the three M5 meshes, with the breakdown by phase.
 
-usage: bench/run_bench.py [--vfsim build/bin/vfsim] [--vs OTHER_VFSIM] [--t-end 0.05]
+usage: bench/run_bench.py [--vfsim build/bin/vfsim] [--vs OTHER_VFSIM [--vs-deck DECK]] [--t-end 0.05]
                           [--jacobian exact|reuse] [--repeat 3]
 
 For each mesh (clscale 1.0, 0.5, 0.25) it runs inputs/decks/m5_swelling.toml for t_end
@@ -32,8 +32,11 @@ def unknowns(mesh):
     return 2 * int(text.split("$Nodes")[1].split()[0])
 
 
-def run_once(vfsim, mesh, t_end, jacobian, out):
-    cmd = ["/usr/bin/time", "-v", vfsim, "run", os.path.join(ROOT, "inputs", "decks", "m5_swelling.toml"),
+DEFAULT_DECK = os.path.join(ROOT, "inputs", "decks", "m5_swelling.toml")
+
+
+def run_once(vfsim, mesh, t_end, jacobian, out, deck=DEFAULT_DECK):
+    cmd = ["/usr/bin/time", "-v", vfsim, "run", deck,
            "-o", out, "-q", "--set", f"mesh.file=\"../m5/{mesh}\"", "--set", f"time.t_end={t_end}",
            "--set", f"newton.jacobian=\"{jacobian}\"", "--set", "output.fields_every=0"]
     p = subprocess.run(cmd, capture_output=True, text=True)
@@ -72,11 +75,13 @@ def main():
     ap.add_argument("--vfsim", default=os.path.join(ROOT, "build", "bin", "vfsim"))
     ap.add_argument("--vs", metavar="OTHER_VFSIM", help="a second build (e.g. of an older commit), run in turn "
                     "with --vfsim, run for run, and compared by the ratio of the medians")
+    ap.add_argument("--vs-deck", metavar="DECK", help="the deck the --vs build runs (an older build may need the "
+                    "deck of its own commit); default: this tree's inputs/decks/m5_swelling.toml")
     ap.add_argument("--t-end", type=float, default=0.05)
     ap.add_argument("--jacobian", default="reuse", choices=["exact", "reuse"])
     ap.add_argument("--repeat", type=int, default=3)
     a = ap.parse_args()
-    builds = [("", a.vfsim)] + ([("vs: ", a.vs)] if a.vs else [])
+    builds = [("", a.vfsim, DEFAULT_DECK)] + ([("vs: ", a.vs, a.vs_deck or DEFAULT_DECK)] if a.vs else [])
     print(f"default deck, dt = 1.25e-5 s, t_end = {a.t_end} s, newton.jacobian = {a.jacobian}, "
           f"median of {a.repeat} runs" + (f"; rows 'vs:' are {a.vs}, rows without are {a.vfsim}" if a.vs else ""))
     print("| mesh | unknowns | ms/step | vs reference 22.3 ms | Newton it/step | factorisations | "
@@ -85,12 +90,12 @@ def main():
     ratios = []
     with tempfile.TemporaryDirectory() as tmp:
         for mesh in MESHES:
-            runs = {label: [] for label, _ in builds}
+            runs = {label: [] for label, _, _ in builds}
             for k in range(a.repeat):  # alternate the builds so a drift of the machine hits both
-                for label, exe in builds:
-                    runs[label].append(run_once(exe, mesh, a.t_end, a.jacobian, os.path.join(tmp, f"{mesh}-{k}")))
+                for label, exe, deck in builds:
+                    runs[label].append(run_once(exe, mesh, a.t_end, a.jacobian, os.path.join(tmp, f"{mesh}-{k}"), deck))
             med = {label: {key: statistics.median(r[key] for r in rs) for key in rs[0]} for label, rs in runs.items()}
-            for label, _ in builds:
+            for label, _, _ in builds:
                 print_row(label, mesh, med[label])
             if a.vs:
                 ratios.append((mesh, med["vs: "]["ms_per_step"] / med[""]["ms_per_step"]))
