@@ -8,6 +8,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)  # compile_commands.json for clangd and clang-tidy
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 # Everything lands in build/{bin,lib}: the executable finds the plugins at ../lib/vfsim/plugins,
@@ -30,7 +31,11 @@ include(CTest)
 include(VfsimTesting)
 include(VfsimFuzz)  # option VFSIM_FUZZ: libFuzzer targets of tests/fuzz (clang only)
 
+# The layers, bottom up: the kernel library (FE core, plugin system, deck, writers, the run of
+# one simulation), the tools on top of it (tools/), the vfsim executable (app/), the plugins.
 add_subdirectory(kernel)
+add_subdirectory(tools)
+add_subdirectory(app)
 add_library(vfsim_catch_main STATIC tests/support/catch_main.cpp)
 target_link_libraries(vfsim_catch_main PUBLIC Catch2::Catch2)
 add_subdirectory(materials)

@@ -1,9 +1,9 @@
-# The conformance suite (`vfsim conform`, kernel/src/conform/) on every shipped plugin, and on
+# The conformance suite (`vfsim conform`, tools/conform/) on every shipped plugin, and on
 # deliberately broken plugins that it must fail, naming the check.
 #   ctest -L conformance --output-on-failure        (a few seconds)
 
 # The machinery itself (instantiation from examples, FD study, exponent fit, reentrancy).
-vfsim_add_test(test_conform SOURCES test_conform.cpp LIBS vfsim_kernel_internal LABELS "conformance;unit")
+vfsim_add_test(test_conform SOURCES test_conform.cpp LIBS vfsim::conform LABELS "conformance;unit")
 
 # Each shipped law library, one test each (the same function an out-of-tree project uses).
 foreach(lib vfsim_linear_elastic vfsim_swelling_svk vfsim_swelling_neohookean vfsim_kelvin_voigt

@@ -1,4 +1,4 @@
-// Unit tests of the conformance machinery (kernel/src/conform/) and of the example values of
+// Unit tests of the conformance machinery (tools/conform/) and of the example values of
 // the registry (TypeEntry::example): instantiation from defaults + examples with the deck's
 // rules, the finite-difference study and its order test, the exponent fit, the reentrancy row,
 // and a clean law and a broken law through check_type().

@@ -1,4 +1,4 @@
-// vfsim — the command line. Thin: parse the arguments and call the kernel library.
+// vfsim — the command line. Thin: parse the arguments and call the kernel library or a tool.
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -7,14 +7,16 @@
 
 #include <vfsim/error.hpp>
 
-#include "conform/conform.hpp"
+// The kernel (vfsim::kernel_internal) ...
 #include "input/deck.hpp"
 #include "plugins/loader.hpp"
-#include "run/describe.hpp"
 #include "run/kernel_sections.hpp"
-#include "run/plot.hpp"
-#include "run/schema.hpp"
 #include "run/simulation.hpp"
+// ... and the tools on top of it (tools/).
+#include "conform/conform.hpp"
+#include "docs/describe.hpp"
+#include "docs/schema.hpp"
+#include "plot/plot.hpp"
 #include "sweep/sweep.hpp"
 
 namespace {

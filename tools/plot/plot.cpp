@@ -1,4 +1,4 @@
-#include "run/plot.hpp"
+#include "plot/plot.hpp"
 
 #include <cerrno>
 #include <cstring>

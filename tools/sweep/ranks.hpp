@@ -1,7 +1,7 @@
 #pragma once
 // The processes one sweep is spread over: this process alone, or the ranks of an MPI job
 // (`mpirun -np N vfsim sweep STUDY.toml`). The MPI side lives in libvfsim_mpi.so
-// (kernel/mpi/), loaded only by a sweep that an MPI launcher started, so `vfsim run` and
+// (tools/sweep/mpi/), loaded only by a sweep that an MPI launcher started, so `vfsim run` and
 // the SDK never depend on an MPI library.
 #include <memory>
 #include <string>

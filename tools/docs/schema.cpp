@@ -1,5 +1,5 @@
 // JSON Schema of the deck from the parameter declarations (see schema.hpp).
-#include "run/schema.hpp"
+#include "docs/schema.hpp"
 
 #include <charconv>
 #include <cstdint>

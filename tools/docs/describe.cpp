@@ -1,4 +1,4 @@
-#include "run/describe.hpp"
+#include "docs/describe.hpp"
 
 #include <sstream>
 
