@@ -9,8 +9,8 @@
 
 // The kernel (vfsim::kernel_internal) ...
 #include "input/deck.hpp"
+#include "input/sections.hpp"
 #include "plugins/loader.hpp"
-#include "run/kernel_sections.hpp"
 #include "run/simulation.hpp"
 // ... and the tools on top of it (tools/).
 #include "conform/conform.hpp"
@@ -33,8 +33,9 @@ commands:
   check DECK [--set key=value]...
                       load the plugins and validate the whole deck, then stop
   plugins             list the loaded plugin libraries and their types
-  describe TYPE       print the parameters of a plugin type (or a kernel section such as
-                      "[mesh]") as Markdown; without TYPE, every plugin type
+  describe NAME       print the parameters of a plugin type or a kernel section (such as
+                      "mesh" or "[[region]]") as Markdown; without NAME, every section and
+                      every plugin type
   conform LIB.so [--type NAME]
                       run the conformance checks on the types of a plugin library (exit 5
                       when a check fails)
@@ -119,31 +120,24 @@ int cmd_plugins(vfsim::PluginManager& pm) {
     return 0;
 }
 
-int cmd_describe(vfsim::PluginManager& pm, const std::string& name) {
-    namespace sec = vfsim::sections;
-    const std::vector<std::pair<std::string, vfsim::ParamList (*)()>> kernel = {
-        {"[mesh]", sec::mesh},         {"[time]", sec::time},         {"[newmark]", sec::newmark},
-        {"[newton]", sec::newton},     {"[static]", sec::statics},    {"[[dirichlet]]", sec::dirichlet},
-        {"[[region]]", sec::region},   {"[[surface]]", sec::surface}, {"[[traction]]", sec::traction},
-        {"[glottis]", sec::glottis},   {"[model]", sec::model},       {"[output]", sec::output},
-        {"[failure]", sec::failure}};
-    bool found = false;
-    for (const auto& [n, fn] : kernel)
-        if (n == name || n == "[" + name + "]" || n == "[[" + name + "]]") {
-            std::cout << "## `" << n << "` (kernel section)\n\n" << vfsim::params_markdown(fn());
-            found = true;
+/// The usage text with the deck's sections, from the section table. Appended piecewise: joined
+/// with operator+ the strings trip GCC 12's bogus -Wrestrict at -O3.
+std::string usage_text() {
+    std::string u = usage;
+    u += "\ndeck sections (vfsim describe NAME):";
+    std::size_t width = 36;
+    for (const vfsim::Section& s : vfsim::deck_sections()) {
+        const std::string h = s.heading();
+        if (width + 1 + h.size() > 94) {
+            u += "\n ";
+            width = 1;
         }
-    for (const vfsim::TypeEntry* e : pm.registry().entries())
-        if (name.empty() || e->name == name) {
-            std::cout << vfsim::describe_markdown(*e) << "\n";
-            found = true;
-        }
-    if (!found) {
-        std::string valid;
-        for (const vfsim::TypeEntry* e : pm.registry().entries()) valid += (valid.empty() ? "" : ", ") + e->name;
-        throw vfsim::Error("unknown type '" + name + "'; known types: " + valid);
+        u += ' ';
+        u += h;
+        width += 1 + h.size();
     }
-    return 0;
+    u += '\n';
+    return u;
 }
 
 }  // namespace
@@ -157,18 +151,18 @@ int main(int argc, char** argv) {
     try {
         args = parse(argc, argv);
     } catch (const std::invalid_argument& e) {
-        std::cerr << "vfsim: " << e.what() << "\n\n" << usage;
+        std::cerr << "vfsim: " << e.what() << "\n\n" << usage_text();
         return vfsim::exit_usage;
     }
     if (args.command == "help" || args.command == "--help" || args.command == "-h") {
-        std::cout << usage;
+        std::cout << usage_text();
         return 0;
     }
     try {
         vfsim::PluginManager pm;
         pm.load_default_folders();
         if (args.command == "plugins") return cmd_plugins(pm);
-        if (args.command == "describe") return cmd_describe(pm, args.target);
+        if (args.command == "describe") return vfsim::describe_command(pm, args.target);
         if (args.command == "run" || args.command == "check") {
             if (args.target.empty()) throw std::invalid_argument(args.command + " needs a deck file");
             vfsim::Deck deck = vfsim::Deck::load(args.target, args.overrides);
@@ -191,7 +185,7 @@ int main(int argc, char** argv) {
         }
         throw std::invalid_argument("unknown command '" + args.command + "'");
     } catch (const std::invalid_argument& e) {
-        std::cerr << "vfsim: " << e.what() << "\n\n" << usage;
+        std::cerr << "vfsim: " << e.what() << "\n\n" << usage_text();
         return vfsim::exit_usage;
     } catch (const vfsim::Error& e) {
         std::cerr << "vfsim: error: " << e.what() << "\n";

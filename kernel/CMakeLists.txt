@@ -1,5 +1,5 @@
 # libvfsim_kernel: the FE core (mesh, dofs, assembly, Newton, linear solver, drivers), the
-# plugin system (registry, loader, parameters), the deck, the writers and
+# plugin system (registry, loader, parameters), the deck and its section table, the writers and
 # the run of one simulation. It knows no constitutive law by name (every law is a plugin loaded
 # at run time) and none of the tools built on it (tools/: sweep, conform, docs, plot); an
 # out-of-tree plugin links this library alone.
@@ -19,7 +19,7 @@ set_target_properties(vfsim_kernel PROPERTIES EXPORT_NAME kernel)
 vfsim_warnings(vfsim_kernel)
 
 # vfsim::kernel_internal: the kernel's internal headers (kernel/src: Deck, PluginManager,
-# Simulation, the kernel sections, the writers) for what is built on the kernel inside this tree
+# Simulation, the section table, the writers) for what is built on the kernel inside this tree
 # — the tools, the app and the kernel's own tests. Not installed: the SDK is include/vfsim.
 add_library(vfsim_kernel_internal INTERFACE)
 add_library(vfsim::kernel_internal ALIAS vfsim_kernel_internal)

@@ -26,7 +26,7 @@ if(VFSIM_FUZZ)
   add_library(vfsim_fuzz_readers STATIC harness.cpp
     ${kernel}/mesh/gmsh_reader.cpp ${kernel}/mesh/mesh.cpp
     ${kernel}/input/deck.cpp ${kernel}/input/suggest.cpp
-    ${kernel}/plugins/params.cpp ${kernel}/plugins/interfaces.cpp ${kernel}/run/kernel_sections.cpp)
+    ${kernel}/plugins/params.cpp ${kernel}/plugins/interfaces.cpp ${kernel}/input/sections.cpp)
   target_include_directories(vfsim_fuzz_readers PUBLIC ${CMAKE_SOURCE_DIR}/kernel/include ${kernel})
   target_link_libraries(vfsim_fuzz_readers PUBLIC Eigen3::Eigen Boost::headers tomlplusplus::tomlplusplus)
   # UBSan must not recover: undefined behaviour has to end the run for libFuzzer to keep the input.

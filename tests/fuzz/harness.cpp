@@ -12,7 +12,7 @@
 
 #include "input/deck.hpp"
 #include "mesh/gmsh_reader.hpp"
-#include "run/kernel_sections.hpp"
+#include "input/sections.hpp"
 
 namespace vfsim::fuzz {
 
@@ -82,20 +82,14 @@ void try_validate(const Deck& d, toml::node* n, const ParamList& spec, const std
 void walk(Deck& d) {
     toml::table& root = d.root();
     const ParamList plugin = plugin_like_spec();
-    try_validate(d, root.get("mesh"), sections::mesh(), "[mesh]");
-    try_validate(d, root.get("time"), sections::time(), "[time]");
-    try_validate(d, root.get("newmark"), sections::newmark(), "[newmark]");
-    try_validate(d, root.get("newton"), sections::newton(), "[newton]");
-    try_validate(d, root.get("static"), sections::statics(), "[static]");
-    try_validate(d, root.get("glottis"), sections::glottis(), "[glottis]");
-    try_validate(d, root.get("model"), sections::model(), "[model]");
-    try_validate(d, root.get("output"), sections::output(), "[output]");
-    try_validate(d, root.get("dirichlet"), sections::dirichlet(), "[[dirichlet]]");
-    try_validate(d, root.get("surface"), sections::surface(), "[[surface]]", {"law"});
-    try_validate(d, root.get("traction"), sections::traction(), "[[traction]]");
-    try_validate(d, root.get("region"), sections::region(), "[[region]]", {"material", "viscosity"});
-    try_validate(d, root.get("flow"), plugin, "[flow]", {"type", "facets"});
-    try_validate(d, root.get("contact"), plugin, "[contact]", {"type", "facets"});
+    // Every kernel section of the table with its own keys; a plugin section's plugin keys are
+    // stood in for by the plugin-like spec.
+    for (const Section& sec : deck_sections()) {
+        if (sec.content == SectionContent::keys)
+            try_validate(d, root.get(sec.name), sec.params, sec.heading(), sec.own_keys());
+        else if (sec.content == SectionContent::plugin)
+            try_validate(d, root.get(sec.name), plugin, sec.heading(), sec.own_keys());
+    }
     if (auto* regions = root["region"].as_array())
         for (toml::node& r : *regions)
             if (auto* t = r.as_table()) try_validate(d, t->get("material"), plugin, "material", {"type"});

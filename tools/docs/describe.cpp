@@ -1,6 +1,10 @@
+// Markdown from the parameter declarations and the section table (see describe.hpp).
 #include "docs/describe.hpp"
 
+#include <iostream>
 #include <sstream>
+
+#include <vfsim/error.hpp>
 
 namespace vfsim {
 
@@ -24,9 +28,12 @@ static std::string value_text(const ParamValue& v) {
     return s.str();
 }
 
-std::string params_markdown(const ParamList& p) {
+namespace {
+const char* const table_head = "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
+
+/// The rows of the declared parameters (without the table head).
+std::string param_rows(const ParamList& p) {
     std::ostringstream s;
-    s << "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
     for (const ParamSpec& ps : p.specs()) {
         std::string allowed = ps.range_text();
         for (size_t i = 0; i < ps.choices.size(); ++i) allowed += (i ? ", " : "") + ("\"" + ps.choices[i] + "\"");
@@ -34,6 +41,37 @@ std::string params_markdown(const ParamList& p) {
           << (ps.required() ? "required" : value_text(*ps.default_value)) << " | " << (allowed.empty() ? "any" : allowed)
           << " | " << ps.doc << " |\n";
     }
+    return s.str();
+}
+
+std::string type_names(const Registry& r, Kind k) {
+    std::string names;
+    for (const std::string& n : r.names(k)) names += (names.empty() ? "\"" : ", \"") + n + "\"";
+    return names.empty() ? "none is loaded" : names;
+}
+}  // namespace
+
+std::string params_markdown(const ParamList& p) { return table_head + param_rows(p); }
+
+std::string section_markdown(const Section& sec, const Registry& registry) {
+    std::ostringstream s;
+    s << "## `" << sec.heading() << "` (kernel section)\n\n" << sec.doc;
+    if (sec.required) s << " (required)";
+    s << "\n\n";
+    if (sec.content == SectionContent::values) {
+        s << "Any key: a named value (number, string, boolean or array), referenced as \"${name}\".\n";
+        return s.str();
+    }
+    s << table_head;
+    if (sec.content == SectionContent::plugin)
+        s << "| `type` | string | – | required | " << type_names(registry, *sec.plugin_kind) << " | the "
+          << to_string(*sec.plugin_kind) << " plugin; its own keys follow (`vfsim describe TYPE`) |\n";
+    s << param_rows(sec.params);
+    for (const SubTable& t : sec.sub_tables)
+        s << "| `" << t.key << "` | " << to_string(t.kind) << " table | – | " << (t.required ? "required" : "–")
+          << " | `type` = " << type_names(registry, t.kind) << " | " << t.doc << " |\n";
+    for (const StringListKey& l : sec.string_lists)
+        s << "| `" << l.name << "` | list of strings | – | – | any | " << l.doc << " |\n";
     return s.str();
 }
 
@@ -47,6 +85,28 @@ std::string describe_markdown(const TypeEntry& e) {
         s << "\n";
     }
     return s.str();
+}
+
+int describe_command(const PluginManager& plugins, const std::string& name) {
+    const Registry& registry = plugins.registry();
+    bool found = false;
+    for (const Section& sec : deck_sections())
+        if (name.empty() || find_section(name) == &sec) {
+            std::cout << section_markdown(sec, registry) << "\n";
+            found = true;
+        }
+    for (const TypeEntry* e : registry.entries())
+        if (name.empty() || e->name == name) {
+            std::cout << describe_markdown(*e) << "\n";
+            found = true;
+        }
+    if (!found) {
+        std::string types, sections;
+        for (const TypeEntry* e : registry.entries()) types += (types.empty() ? "" : ", ") + e->name;
+        for (const Section& sec : deck_sections()) sections += (sections.empty() ? "" : ", ") + sec.name;
+        throw Error("unknown type '" + name + "'; known types: " + types + "; kernel sections: " + sections);
+    }
+    return 0;
 }
 
 }  // namespace vfsim

@@ -15,7 +15,7 @@
 
 #include "io/atomic_file.hpp"
 #include "plugins/loader.hpp"
-#include "run/kernel_sections.hpp"
+#include "input/sections.hpp"
 
 namespace vfsim {
 
@@ -224,7 +224,6 @@ Json string_array(const std::string& desc) {
 }  // namespace
 
 std::string deck_schema_json(const Registry& registry) {
-    namespace sec = sections;
     JsonObject defs;
     defs.emplace_back("param_reference", string_schema("a reference \"${name}\" to a value of [params]")
                                              .set("pattern", ref_pattern));
@@ -240,12 +239,15 @@ std::string deck_schema_json(const Registry& registry) {
     for (Kind k : {Kind::material, Kind::viscosity, Kind::surface_law, Kind::flow, Kind::contact, Kind::postprocessor})
         kind_list(k);
     for (const TypeEntry* e : registry.entries()) {
+        // A plugin section's own keys (the [flow]'s `facets`) join every type of its kind.
         JsonObject extra;
         std::vector<std::string> extra_required;
-        if (e->kind == Kind::flow || e->kind == Kind::contact) {
-            extra.emplace_back("facets", string_schema("line group of the fluid-facing surface"));
-            extra_required.push_back("facets");
-        }
+        for (const Section& sec : deck_sections())
+            if (sec.content == SectionContent::plugin && sec.plugin_kind == e->kind)
+                for (const ParamSpec& ps : sec.params.specs()) {
+                    extra.emplace_back(ps.name, param_schema(ps));
+                    if (ps.required()) extra_required.push_back(ps.name);
+                }
         JsonObject leading;
         leading.emplace_back("type", object().set("const", e->name).set("description", e->summary));
         const std::string def = slug(e->kind) + "." + e->name;
@@ -263,55 +265,45 @@ std::string deck_schema_json(const Registry& registry) {
             defs.emplace_back(slug(k), object().set("description", desc).set("oneOf", Json(std::move(refs))));
     }
 
-    // Kernel sections.
-    const std::vector<std::pair<std::string, ParamList (*)()>> single = {
-        {"mesh", sec::mesh},     {"time", sec::time},       {"newmark", sec::newmark}, {"newton", sec::newton},
-        {"static", sec::statics}, {"glottis", sec::glottis}, {"model", sec::model},     {"output", sec::output}};
+    // Kernel sections, from the section table.
     JsonObject props;
-    for (const std::string& key : sec::top_level_keys()) {
+    JsonArray required_sections;
+    for (const Section& sec : deck_sections()) {
+        const std::string desc = sec.heading() + ": " + sec.doc;
         Json s;
-        bool known = true;
-        if (key == "params") {
-            s = object()
-                    .set("type", "object")
-                    .set("description", "named values, referenced elsewhere as \"${name}\" and set with --set params.name=...")
-                    .set("propertyNames", object().set("pattern", "^[A-Za-z_][A-Za-z0-9_]*$"))
-                    .set("additionalProperties",
-                         object().set("type", JsonArray{"number", "string", "boolean", "array"}));
-        } else if (key == "plugins") {
-            s = object()
-                    .set("type", "object")
-                    .set("description", "plugin libraries to load before the deck is validated")
-                    .set("properties", Json(JsonObject{{"paths", string_array("folders whose libvfsim_*.so are loaded, relative to the deck")},
-                                                       {"load", string_array("single libraries by path, relative to the deck")}}))
-                    .set("additionalProperties", false);
-        } else if (key == "dirichlet") {
-            s = one_or_many(object_schema(sec::dirichlet(), "[[dirichlet]]: u = 0 on a line or point group"));
-        } else if (key == "traction") {
-            s = one_or_many(object_schema(sec::traction(), "[[traction]]: a dead traction on a line group"));
-        } else if (key == "region") {
-            s = one_or_many(object_schema(sec::region(), "[[region]]: a triangle group with its material (and viscosity)",
-                                          {{"material", def_ref(slug(Kind::material))}, {"viscosity", def_ref(slug(Kind::viscosity))}},
-                                          {"material"}));
-        } else if (key == "surface") {
-            s = one_or_many(object_schema(sec::surface(), "[[surface]]: a surface law on a line group",
-                                          {{"law", def_ref(slug(Kind::surface_law))}}, {"law"}));
-        } else if (key == "flow") {
-            s = def_ref(slug(Kind::flow));
-        } else if (key == "contact") {
-            s = def_ref(slug(Kind::contact));
-        } else if (key == "postprocess") {
-            s = one_or_many(def_ref(slug(Kind::postprocessor)));
-        } else {
-            known = false;
-            for (const auto& [name, fn] : single)
-                if (name == key) {
-                    s = object_schema(fn(), "[" + key + "]");
-                    known = true;
+        switch (sec.content) {
+            case SectionContent::values:
+                s = object()
+                        .set("type", "object")
+                        .set("description", desc)
+                        .set("propertyNames", object().set("pattern", "^[A-Za-z_][A-Za-z0-9_]*$"))
+                        .set("additionalProperties", object().set("type", JsonArray{"number", "string", "boolean", "array"}));
+                break;
+            case SectionContent::libraries: {
+                JsonObject lists;
+                for (const StringListKey& l : sec.string_lists) lists.emplace_back(l.name, string_array(l.doc));
+                s = object()
+                        .set("type", "object")
+                        .set("description", desc)
+                        .set("properties", Json(std::move(lists)))
+                        .set("additionalProperties", false);
+                break;
+            }
+            case SectionContent::plugin: s = def_ref(slug(*sec.plugin_kind)); break;
+            case SectionContent::keys: {
+                JsonObject subs;
+                std::vector<std::string> required_subs;
+                for (const SubTable& t : sec.sub_tables) {
+                    subs.emplace_back(t.key, def_ref(slug(t.kind)));
+                    if (t.required) required_subs.push_back(t.key);
                 }
+                s = object_schema(sec.params, desc, std::move(subs), std::move(required_subs));
+                break;
+            }
         }
-        if (!known) s = object().set("description", "[" + key + "] (not described by this schema)");
-        props.emplace_back(key, std::move(s));
+        if (sec.shape == SectionShape::array) s = one_or_many(std::move(s));
+        if (sec.required) required_sections.emplace_back(sec.name);
+        props.emplace_back(sec.name, std::move(s));
     }
 
     Json root = object()
@@ -322,7 +314,7 @@ std::string deck_schema_json(const Registry& registry) {
                          "parameter declarations of the kernel and of the loaded plugins.")
                     .set("type", "object")
                     .set("properties", Json(std::move(props)))
-                    .set("required", JsonArray{"mesh", "region"})
+                    .set("required", Json(std::move(required_sections)))
                     .set("additionalProperties", false)
                     .set("$defs", Json(std::move(defs)));
     std::ostringstream o;

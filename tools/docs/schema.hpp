@@ -1,7 +1,7 @@
 #pragma once
 // `vfsim schema [-o FILE]`: a JSON Schema (draft 2020-12) of the input deck, generated from the
-// same declarations that validate decks (design.md §5): the top-level sections, the kernel
-// sections of kernel_sections.hpp, and for every plugin table a oneOf over the registered types
+// same declarations that validate decks (design.md §5): every section of the kernel's section
+// table (kernel/src/input/sections.hpp), and for every plugin table a oneOf over the registered types
 // of its kind, discriminated by `type` (a const), with the declared parameters as properties
 // (number/integer with minimum, maximum and their exclusive forms, boolean, string with enum,
 // array of numbers), the required keys and additionalProperties false. A "${name}" reference

@@ -15,6 +15,7 @@
 #include <vfsim/error.hpp>
 
 #include "drivers/static_solve.hpp"
+#include "input/sections.hpp"
 #include "input/suggest.hpp"
 #include "io/atomic_file.hpp"
 #include "io/summary.hpp"
@@ -23,7 +24,6 @@
 #include "mesh/gmsh_reader.hpp"
 #include "run/checkpoint.hpp"
 #include "run/interrupt.hpp"
-#include "run/kernel_sections.hpp"
 #include "run/step_view.hpp"
 #include "run/surface_chain.hpp"
 
@@ -110,12 +110,17 @@ std::string fmt(double x, int digits = 6) {
 void load_deck_plugins(PluginManager& pm, Deck& deck) {
     toml::table* t = table_at(deck, deck.root(), "plugins", "the deck");
     if (!t) return;
+    std::vector<std::string> valid;
+    for (const StringListKey& l : deck_section("plugins").string_lists) valid.push_back(l.name);
+    std::sort(valid.begin(), valid.end());
     for (auto& [k, node] : *t) {
         const std::string key(k.str());
-        if (key != "paths" && key != "load") {
-            auto close = closest_names(key, {"paths", "load"});
+        if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
+            auto close = closest_names(key, valid);
+            std::string list;
+            for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
             throw Error(deck.where(node) + ": unknown key '" + key + "' in [plugins]" +
-                        (close.empty() ? "" : "; did you mean '" + close.front() + "'?") + " valid keys: load, paths");
+                        (close.empty() ? "" : "; did you mean '" + close.front() + "'?") + " valid keys: " + list);
         }
         toml::array* arr = node.as_array();
         if (!arr) throw Error(deck.where(node) + ": [plugins] " + key + " must be an array of strings");
@@ -144,20 +149,22 @@ struct Probe {
 };
 
 struct Simulation::Impl {
-    // settings
-    bool dynamic = false;
-    double dt = 0, t_end = 0;
-    double gamma = 0.5, beta = 0.25;
-    NewtonSettings newton;
-    bool cut_step = false;  ///< [failure] policy = "cut_step"
-    int max_cuts = 4;       ///< [failure] max_cuts
-    int load_steps = 1;
-    int fields_every = 0;
+    // Settings. Their defaults are declared once, in the section table (input/sections.cpp);
+    // every one is set from the validated values in the constructor ({} only keeps an unset
+    // member from being indeterminate).
+    bool dynamic = false;     ///< a deck without [time] solves the static state only
+    double dt = 0, t_end = 0;  ///< [time] (0: no [time] section)
+    double gamma{}, beta{};    ///< [newmark]
+    NewtonSettings newton;    ///< [newton], every field set from the deck
+    bool cut_step{};          ///< [failure] policy = "cut_step"
+    int max_cuts{};           ///< [failure] max_cuts
+    int load_steps{};         ///< [static]
+    int fields_every{};       ///< [output]
     std::vector<Probe> probes;
     // glottis
     bool has_glottis = false;
-    double half_gap = 3e-4, contact_offset = 3e-5;
-    bool y_max_swollen = false;
+    double half_gap{}, contact_offset{};  ///< [glottis], read when has_glottis
+    bool y_max_swollen{};
     double y_mid = NAN, y_contact = NAN;
     // flow
     std::shared_ptr<Flow> flow;
@@ -181,7 +188,7 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
 
     for (auto& [k, node] : root) {
         const std::string key(k.str());
-        const auto& keys = sections::top_level_keys();
+        const std::vector<std::string> keys = section_names();
         if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
             auto close = closest_names(key, keys);
             std::string valid;
@@ -194,7 +201,7 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
     // [mesh]
     toml::table* mesh_t = table_at(deck_, root, "mesh", "the deck");
     if (!mesh_t) throw Error(deck_.file().string() + ": the deck has no [mesh] section (file = \"...\")");
-    ParamValues mv = deck_.validate(*mesh_t, sections::mesh(), "[mesh]");
+    ParamValues mv = deck_.validate(*mesh_t, deck_section("mesh").params, "[mesh]");
     fs::path mesh_file = mv.string("file");
     if (mesh_file.is_relative()) mesh_file = deck_.dir() / mesh_file;
     Mesh mesh;
@@ -216,34 +223,34 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
 
     // [time], [newmark], [newton], [static], [model], [output]
     if (toml::table* t = table_at(deck_, root, "time", "the deck")) {
-        ParamValues v = deck_.validate(*t, sections::time(), "[time]");
+        ParamValues v = deck_.validate(*t, deck_section("time").params, "[time]");
         m.dt = v.real("dt");
         m.t_end = v.real("t_end");
         m.dynamic = m.t_end > 0;
     }
     {
-        ParamValues v = deck_.validate(section(deck_, root, "newmark"), sections::newmark(), "[newmark]");
+        ParamValues v = deck_.validate(section(deck_, root, "newmark"), deck_section("newmark").params, "[newmark]");
         m.gamma = v.real("gamma"), m.beta = v.real("beta");
-        v = deck_.validate(section(deck_, root, "newton"), sections::newton(), "[newton]");
+        v = deck_.validate(section(deck_, root, "newton"), deck_section("newton").params, "[newton]");
         m.newton.abs_tol = v.real("abs_tol");
         m.newton.rel_tol = v.real("rel_tol");
         m.newton.max_iterations = static_cast<int>(v.integer("max_iterations"));
         m.newton.divergence_window = static_cast<int>(v.integer("divergence_window"));
         m.newton.reuse_jacobian = v.string("jacobian") == "reuse";
         m.newton.refresh_ratio = v.real("refresh_ratio");
-        v = deck_.validate(section(deck_, root, "static"), sections::statics(), "[static]");
+        v = deck_.validate(section(deck_, root, "static"), deck_section("static").params, "[static]");
         m.load_steps = static_cast<int>(v.integer("load_steps"));
     }
     {
-        ParamValues v = deck_.validate(section(deck_, root, "failure"), sections::failure(), "[failure]");
+        ParamValues v = deck_.validate(section(deck_, root, "failure"), deck_section("failure").params, "[failure]");
         m.cut_step = v.string("policy") == "cut_step";
         m.max_cuts = static_cast<int>(v.integer("max_cuts"));
     }
     const bool reference_density =
-        deck_.validate(section(deck_, root, "model"), sections::model(), "[model]").string("density") == "reference";
+        deck_.validate(section(deck_, root, "model"), deck_section("model").params, "[model]").string("density") == "reference";
     {
         toml::table& ot = section(deck_, root, "output");
-        ParamValues v = deck_.validate(ot, sections::output(), "[output]");
+        ParamValues v = deck_.validate(ot, deck_section("output").params, "[output]");
         m.fields_every = static_cast<int>(v.integer("fields_every"));
         std::stringstream ss(v.string("probes"));
         std::string name;
@@ -264,7 +271,8 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
     for (size_t i = 0; i < regions.size(); ++i) {
         toml::table& t = *regions[i];
         const std::string ctx = "[[region]] #" + std::to_string(i + 1);
-        ParamValues v = deck_.validate(t, sections::region(), ctx, {"material", "viscosity"});
+        const Section& sec = deck_section("region");
+        ParamValues v = deck_.validate(t, sec.params, ctx, sec.own_keys());
         Region r;
         r.name = v.string("cells");
         r.cells = in_deck(*t.get("cells"), [&] { return msh.cells_of(r.name); });
@@ -282,7 +290,7 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
     for (size_t i = 0; i < dirichlet.size(); ++i) {
         toml::table& t = *dirichlet[i];
         const std::string ctx = "[[dirichlet]] #" + std::to_string(i + 1);
-        ParamValues v = deck_.validate(t, sections::dirichlet(), ctx);
+        ParamValues v = deck_.validate(t, deck_section("dirichlet").params, ctx);
         const std::string& comp = v.string("components");
         std::array<bool, 2> c{comp.find('x') != std::string::npos, comp.find('y') != std::string::npos};
         if (v.string("facets").empty() == v.string("points").empty())
@@ -298,7 +306,8 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
     for (size_t i = 0; i < surfaces.size(); ++i) {
         toml::table& t = *surfaces[i];
         const std::string ctx = "[[surface]] #" + std::to_string(i + 1);
-        ParamValues v = deck_.validate(t, sections::surface(), ctx, {"law"});
+        const Section& sec = deck_section("surface");
+        ParamValues v = deck_.validate(t, sec.params, ctx, sec.own_keys());
         SurfaceTerm s;
         s.name = v.string("facets");
         s.facets = in_deck(*t.get("facets"), [&] { return sys.facet_group(s.name); });
@@ -313,7 +322,7 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
     for (size_t i = 0; i < tractions.size(); ++i) {
         toml::table& t = *tractions[i];
         const std::string ctx = "[[traction]] #" + std::to_string(i + 1);
-        ParamValues v = deck_.validate(t, sections::traction(), ctx);
+        ParamValues v = deck_.validate(t, deck_section("traction").params, ctx);
         const auto& val = v.real_list("value");
         if (val.size() != 2) throw Error(deck_.where(*t.get("value")) + ": 'value' in " + ctx + " needs 2 entries [t_x, t_y]");
         TractionTerm tt;
@@ -330,7 +339,7 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
     toml::table* contact_t = table_at(deck_, root, "contact", "the deck");
     m.has_glottis = flow_t || contact_t;
     if (m.has_glottis) {
-        ParamValues v = deck_.validate(section(deck_, root, "glottis"), sections::glottis(), "[glottis]");
+        ParamValues v = deck_.validate(section(deck_, root, "glottis"), deck_section("glottis").params, "[glottis]");
         m.half_gap = v.real("half_gap");
         m.contact_offset = v.real("contact_offset");
         m.y_max_swollen = v.string("y_max_from") == "swollen";
@@ -348,7 +357,7 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
         const auto facets_of_flow = facets_key(*flow_t, "[flow]");
         const std::string group = facets_of_flow.first;
         toml::node* const node = facets_of_flow.second;
-        m.flow = make_plugin<Flow>(deck_, reg, *flow_t, "[flow]", {"facets"});
+        m.flow = make_plugin<Flow>(deck_, reg, *flow_t, "[flow]", deck_section("flow").own_keys());
         std::vector<int> facets = in_deck(*node, [&] { return sys.facet_group(group); });
         m.chain = in_deck(*node, [&] { return order_surface_chain(msh, sys.facets(), facets, group); });
         for (const auto& g : msh.groups)
@@ -369,7 +378,7 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
         toml::node* const node = facets_of_contact.second;
         ContactTerm ct;
         ct.name = group;
-        ct.law = make_plugin<Contact>(deck_, reg, *contact_t, "[contact]", {"facets"});
+        ct.law = make_plugin<Contact>(deck_, reg, *contact_t, "[contact]", deck_section("contact").own_keys());
         ct.facets = in_deck(*node, [&] { return sys.facet_group(group); });
         if (m.chain.empty())
             m.chain = in_deck(*node, [&] { return order_surface_chain(msh, sys.facets(), ct.facets, group); });
@@ -379,7 +388,8 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
     // [[postprocess]]: measures observed at every stored level
     auto post = tables_at(deck_, root, "postprocess");
     for (size_t i = 0; i < post.size(); ++i)
-        m.post.push_back(make_plugin<Postprocessor>(deck_, reg, *post[i], "[[postprocess]] #" + std::to_string(i + 1)));
+        m.post.push_back(make_plugin<Postprocessor>(deck_, reg, *post[i], "[[postprocess]] #" + std::to_string(i + 1),
+                                                   deck_section("postprocess").own_keys()));
 
     if (m.dynamic && m.t_end < m.dt)
         throw Error(deck_.where(*root.get("time")) + ": [time] t_end = " + fmt(m.t_end) + " s is shorter than dt = " +

@@ -1,0 +1,227 @@
+// The deck's section table (see sections.hpp). Each section's keys are declared in one function
+// below; deck_sections() puts them together with the rest of each section's description.
+#include "input/sections.hpp"
+
+#include <limits>
+
+#include <vfsim/error.hpp>
+
+namespace vfsim {
+
+namespace {
+// The kernel keeps counts as int: a larger deck value would wrap (load_steps = 2^32 became 0
+// load levels and a "converged" static state that was never solved), so it is out of range.
+constexpr double int_max = std::numeric_limits<int>::max();
+
+// --- the keys of each section ---
+
+ParamList mesh_keys() {
+    ParamList p;
+    p.string("file", "Gmsh mesh file (MSH 2.2 or 4.1 ASCII), relative to the deck's folder");
+    p.real("scale", "m", "length of one mesh unit in metres (0.01 for a mesh drawn in cm)").fallback(1.0).positive();
+    return p;
+}
+
+ParamList time_keys() {
+    ParamList p;
+    p.real("dt", "s", "time step Δt").positive();
+    p.real("t_end", "s", "final time; 0 solves the static state only").non_negative();
+    return p;
+}
+
+ParamList newmark_keys() {
+    ParamList p;
+    p.real("gamma", "1", "Newmark γ (½ = no numerical damping)").fallback(0.5).positive();
+    p.real("beta", "1", "Newmark β (¼ = average acceleration)").fallback(0.25).positive();
+    return p;
+}
+
+ParamList newton_keys() {
+    ParamList p;
+    p.real("abs_tol", "N/m", "converged when ‖R‖ ≤ abs_tol (residual per unit depth)").fallback(1e-11).positive();
+    p.real("rel_tol", "1", "converged when ‖R‖ ≤ rel_tol ‖R₀‖").fallback(1e-10).positive();
+    p.integer("max_iterations", "1", "iteration limit per solve").fallback(std::int64_t{50}).range(1, int_max);
+    p.integer("divergence_window", "1", "fail when ‖R_k‖ > ‖R_{k−window}‖")
+        .fallback(std::int64_t{4})
+        .range(1, int_max);
+    p.string("jacobian", "time steps: a fresh exact Jacobian every iteration, or reuse the last factorisation")
+        .fallback(std::string("exact"))
+        .one_of({"exact", "reuse"});
+    p.real("refresh_ratio", "1", "with jacobian = \"reuse\": refresh when an iteration reduces ‖R‖ by less")
+        .fallback(0.03)
+        .range(0.0, 1.0, /*hi_open=*/true, /*lo_open=*/true);
+    return p;
+}
+
+ParamList statics_keys() {
+    ParamList p;
+    p.integer("load_steps", "1", "load levels of the static solve (ramp of dead loads and swelling)")
+        .fallback(std::int64_t{1})
+        .range(1, int_max);
+    return p;
+}
+
+ParamList dirichlet_keys() {
+    ParamList p;
+    p.string("facets", "line group whose nodes are fixed").fallback(std::string());
+    p.string("points", "point group whose nodes are fixed").fallback(std::string());
+    p.string("components", "fixed displacement components (u = 0)").fallback(std::string("xy")).one_of({"x", "y", "xy"});
+    return p;
+}
+
+ParamList region_keys() {
+    ParamList p;
+    p.string("cells", "triangle group of the region; its name prefixes the region's summary keys");
+    return p;
+}
+
+ParamList surface_keys() {
+    ParamList p;
+    p.string("facets", "line group the surface law acts on");
+    return p;
+}
+
+ParamList traction_keys() {
+    ParamList p;
+    p.string("facets", "line group loaded by a dead traction");
+    p.real_list("value", "Pa", "traction vector [t_x, t_y] (force per reference area)");
+    p.string("active", "when the load acts").fallback(std::string("always")).one_of({"always", "static", "dynamic"});
+    return p;
+}
+
+ParamList glottis_keys() {
+    ParamList p;
+    p.real("half_gap", "m", "symmetry plane above the highest node: Y_mid = y_max + half_gap").fallback(3e-4).positive();
+    p.real("contact_offset", "m", "contact plane below the symmetry plane: Y_c = Y_mid − offset; A_lb = 2·offset")
+        .fallback(3e-5)
+        .positive();
+    p.string("y_max_from", "configuration whose highest node sets Y_mid (swollen = constant prephonatory gap)")
+        .fallback(std::string("reference"))
+        .one_of({"reference", "swollen"});
+    return p;
+}
+
+ParamList model_keys() {
+    ParamList p;
+    p.string("density", "mass density in the inertia: the law's current (e.g. swollen) or reference value")
+        .fallback(std::string("current"))
+        .one_of({"current", "reference"});
+    return p;
+}
+
+ParamList output_keys() {
+    ParamList p;
+    p.integer("fields_every", "1", "write ParaView fields every N steps (0: static state and last step only)")
+        .fallback(std::int64_t{0})
+        .range(0, int_max);
+    p.string("probes", "comma-separated point groups whose displacement goes to timeseries.csv")
+        .fallback(std::string());
+    return p;
+}
+
+ParamList failure_keys() {
+    ParamList p;
+    p.string("policy",
+             "on a failed time step (Newton failure, a non-finite residual or J <= 0 in a cell): stop with the "
+             "results so far, or redo the step as two half steps, recursively")
+        .fallback(std::string("stop"))
+        .one_of({"stop", "cut_step"});
+    p.integer("max_cuts", "1", "with policy = \"cut_step\": how many times a step may be halved (Δt / 2^max_cuts)")
+        .fallback(std::int64_t{4})
+        .range(1, int_max);
+    return p;
+}
+
+ParamList facets_keys(const std::string& doc) {
+    ParamList p;
+    p.string("facets", doc);
+    return p;
+}
+
+Section make(std::string name, SectionShape shape, SectionContent content, std::string doc, ParamList params = {}) {
+    Section s;
+    s.name = std::move(name);
+    s.shape = shape;
+    s.content = content;
+    s.doc = std::move(doc);
+    s.params = std::move(params);
+    return s;
+}
+
+std::vector<Section> build_table() {
+    using enum SectionShape;
+    using C = SectionContent;
+    std::vector<Section> t;
+    t.push_back(make("params", table, C::values,
+                     "named values, referenced elsewhere as \"${name}\" and set with --set params.name=..."));
+    t.push_back(make("plugins", table, C::libraries, "plugin libraries to load before the deck is validated"));
+    t.back().string_lists = {{"paths", "folders whose libvfsim_*.so are loaded, relative to the deck"},
+                             {"load", "single libraries by path, relative to the deck"}};
+    t.push_back(make("mesh", table, C::keys, "the Gmsh mesh and its length unit", mesh_keys()));
+    t.back().required = true;
+    t.push_back(make("time", table, C::keys, "the time grid of the Newmark steps (no [time]: the static state only)",
+                     time_keys()));
+    t.push_back(make("newmark", table, C::keys, "the Newmark parameters of the time integration", newmark_keys()));
+    t.push_back(make("newton", table, C::keys, "Newton's method: tolerances, limits, Jacobian reuse", newton_keys()));
+    t.push_back(make("static", table, C::keys, "the static solve before the time steps", statics_keys()));
+    t.push_back(make("dirichlet", array, C::keys, "u = 0 on a line or point group", dirichlet_keys()));
+    t.push_back(make("region", array, C::keys, "a triangle group with its material (and viscosity)", region_keys()));
+    t.back().required = true;
+    t.back().sub_tables = {{"material", Kind::material, true, "the hyperelastic law of the region's cells"},
+                           {"viscosity", Kind::viscosity, false, "a viscous stress added to the material's"}};
+    t.push_back(make("surface", array, C::keys, "a surface law on a line group", surface_keys()));
+    t.back().sub_tables = {{"law", Kind::surface_law, true, "the surface law (e.g. a membrane)"}};
+    t.push_back(make("traction", array, C::keys, "a dead traction on a line group", traction_keys()));
+    t.push_back(make("flow", table, C::plugin, "the flow model loading the fluid-facing surface",
+                     facets_keys("line group of the fluid-facing surface")));
+    t.back().plugin_kind = Kind::flow;
+    t.push_back(make("contact", table, C::plugin, "the contact law against the contact plane",
+                     facets_keys("line group of the fluid-facing surface")));
+    t.back().plugin_kind = Kind::contact;
+    t.push_back(make("glottis", table, C::keys, "the symmetry and contact planes (with a [flow] or a [contact])",
+                     glottis_keys()));
+    t.push_back(make("model", table, C::keys, "model-wide choices", model_keys()));
+    t.push_back(make("output", table, C::keys, "what is written besides summary.json and timeseries.csv", output_keys()));
+    t.push_back(make("postprocess", array, C::plugin, "a postprocessor observing the static state and every step"));
+    t.back().plugin_kind = Kind::postprocessor;
+    t.push_back(make("failure", table, C::keys, "what a failed time step does", failure_keys()));
+    return t;
+}
+
+}  // namespace
+
+std::string Section::heading() const { return shape == SectionShape::array ? "[[" + name + "]]" : "[" + name + "]"; }
+
+std::vector<std::string> Section::own_keys() const {
+    std::vector<std::string> k;
+    if (content == SectionContent::plugin) k.push_back("type");
+    for (const ParamSpec& s : params.specs()) k.push_back(s.name);
+    for (const SubTable& s : sub_tables) k.push_back(s.key);
+    for (const StringListKey& s : string_lists) k.push_back(s.name);
+    return k;
+}
+
+const std::vector<Section>& deck_sections() {
+    static const std::vector<Section> table = build_table();
+    return table;
+}
+
+const Section* find_section(std::string_view name) {
+    for (const Section& s : deck_sections())
+        if (name == s.name || name == s.heading() || name == "[" + s.name + "]") return &s;
+    return nullptr;
+}
+
+const Section& deck_section(std::string_view name) {
+    for (const Section& s : deck_sections())
+        if (name == s.name) return s;
+    throw Error("internal: the deck section table has no section '" + std::string(name) + "'");
+}
+
+std::vector<std::string> section_names() {
+    std::vector<std::string> names;
+    for (const Section& s : deck_sections()) names.push_back(s.name);
+    return names;
+}
+
+}  // namespace vfsim
