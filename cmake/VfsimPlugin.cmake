@@ -10,8 +10,11 @@
 #
 # This file serves the vfsim tree itself and, installed with the CMake package, out-of-tree
 # plugin projects. From the installed package vfsim_add_plugin refuses at configure time a
-# build that the kernel would refuse at load time: another Release/Debug mode (NDEBUG), another
-# compiler or compiler major version, another Eigen version.
+# build that the kernel would refuse at load time (the fingerprint of plugin.hpp): another
+# Release/Debug mode (NDEBUG), another compiler or compiler major version (CMake's GNU 12 is the
+# fingerprint's "gcc-12", Clang 14 its "clang-14"), another Eigen version, libstdc++'s debug mode
+# (-D_GLIBCXX_DEBUG) on one side only. The string ABI (_GLIBCXX_USE_CXX11_ABI) is left to the
+# load-time check.
 set(VFSIM_CMAKE_DIR ${CMAKE_CURRENT_LIST_DIR})
 if(NOT DEFINED VFSIM_PLUGIN_SUBDIR)
   set(VFSIM_PLUGIN_SUBDIR lib/vfsim/plugins)
@@ -27,6 +30,17 @@ function(_vfsim_build_mode build_type out)
     set(${out} release PARENT_SCOPE)
   else()
     set(${out} debug PARENT_SCOPE)
+  endif()
+endfunction()
+
+# ON when the C++ flags of this build (CMAKE_CXX_FLAGS and those of its build type) define
+# _GLIBCXX_DEBUG, else OFF.
+function(_vfsim_glibcxx_debug out)
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" bt)
+  if("${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${bt}}" MATCHES "-D_GLIBCXX_DEBUG([ =]|$)")
+    set(${out} ON PARENT_SCOPE)
+  else()
+    set(${out} OFF PARENT_SCOPE)
   endif()
 endfunction()
 
@@ -56,6 +70,13 @@ function(_vfsim_check_against_kernel name)
       "vfsim_add_plugin(${name}): the compiler is ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, "
       "but the vfsim kernel was built with ${VFSIM_KERNEL_CXX_COMPILER_ID} "
       "${VFSIM_KERNEL_CXX_COMPILER_VERSION}; the compiler and its major version must match.")
+  endif()
+  _vfsim_glibcxx_debug(plugin_debug)
+  if(DEFINED VFSIM_KERNEL_GLIBCXX_DEBUG AND NOT plugin_debug STREQUAL VFSIM_KERNEL_GLIBCXX_DEBUG)
+    message(FATAL_ERROR
+      "vfsim_add_plugin(${name}): libstdc++'s debug mode (-D_GLIBCXX_DEBUG) is ${plugin_debug} in this "
+      "project's CMAKE_CXX_FLAGS but ${VFSIM_KERNEL_GLIBCXX_DEBUG} in the vfsim kernel's; it changes the "
+      "layout of the std containers the plugin interfaces pass, so it must match.")
   endif()
   if(VFSIM_KERNEL_EIGEN_VERSION AND Eigen3_VERSION AND NOT Eigen3_VERSION VERSION_EQUAL VFSIM_KERNEL_EIGEN_VERSION)
     message(FATAL_ERROR

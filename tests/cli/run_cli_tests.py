@@ -272,7 +272,8 @@ def abi_fingerprint():
     return Case("[plugins] load: other build fingerprint", RUN, EXIT_INPUT,
                 deck=with_plugins("libvfsim_abi_fingerprint.so"),
                 stderr=[r"{line:load = }: plugin library '" + re.escape(lib) + r"' \(abi_fingerprint\)",
-                        r"built with 'gcc-0;other-mode;eigen-0\.0\.0;index-0' but the kernel with 'gcc-\d+;"])
+                        r"built with 'gcc-0;other-mode;eigen-0\.0\.0;index-0' but the kernel with "
+                        r"'(gcc|clang)-\d+;(release|debug);eigen-[\d.]+;index-\d+(;glibcxx-debug)?(;cxx11-abi-[01])?'"])
 
 
 @case

@@ -3,7 +3,8 @@
 /// The plugin ABI. Every plugin library exports exactly one symbol, `vfsim_plugin_v1`
 /// (through BOOST_DLL_ALIAS), a function returning a PluginInfo. The kernel accepts a library
 /// when its ABI major equals the kernel's, its minor is ≤ the kernel's, and its build
-/// fingerprint (compiler, NDEBUG, Eigen version, index width) equals the kernel's.
+/// fingerprint (compiler and major version, NDEBUG, Eigen version, index width, libstdc++'s
+/// debug mode and string ABI) equals the kernel's.
 ///
 /// A plugin source ends with
 ///
@@ -23,10 +24,34 @@
 #else
 #define VFSIM_BUILD_MODE "debug"
 #endif
-/// Build fingerprint; must be identical in the kernel and in every plugin it loads.
-#define VFSIM_BUILD_FINGERPRINT                                                            \
-    "gcc-" VFSIM_STR(__GNUC__) ";" VFSIM_BUILD_MODE ";eigen-" VFSIM_STR(EIGEN_WORLD_VERSION) "." \
-    VFSIM_STR(EIGEN_MAJOR_VERSION) "." VFSIM_STR(EIGEN_MINOR_VERSION) ";index-" VFSIM_STR(__SIZEOF_PTRDIFF_T__)
+// The compiler and its major version. clang first: it defines __GNUC__ = 4 too, which read as
+// "gcc-4" and let a clang plugin pass for a GCC 4 build.
+#if defined(__clang__)
+#define VFSIM_BUILD_COMPILER "clang-" VFSIM_STR(__clang_major__)
+#elif defined(__GNUC__)
+#define VFSIM_BUILD_COMPILER "gcc-" VFSIM_STR(__GNUC__)
+#else
+#define VFSIM_BUILD_COMPILER "unknown-compiler"
+#endif
+// libstdc++ settings that change the layout of std types across the boundary: the debug mode
+// (_GLIBCXX_DEBUG: other std::vector, std::map, ...) and the std::string/std::list ABI
+// (_GLIBCXX_USE_CXX11_ABI, set by <bits/c++config.h>, which the includes above bring in).
+#if defined(_GLIBCXX_DEBUG)
+#define VFSIM_BUILD_GLIBCXX_DEBUG ";glibcxx-debug"
+#else
+#define VFSIM_BUILD_GLIBCXX_DEBUG ""
+#endif
+#if defined(_GLIBCXX_USE_CXX11_ABI)
+#define VFSIM_BUILD_CXX11_ABI ";cxx11-abi-" VFSIM_STR(_GLIBCXX_USE_CXX11_ABI)
+#else
+#define VFSIM_BUILD_CXX11_ABI ""
+#endif
+/// Build fingerprint, e.g. "gcc-12;release;eigen-3.4.0;index-8;cxx11-abi-1"; must be identical
+/// in the kernel and in every plugin it loads.
+#define VFSIM_BUILD_FINGERPRINT                                                                     \
+    VFSIM_BUILD_COMPILER ";" VFSIM_BUILD_MODE ";eigen-" VFSIM_STR(EIGEN_WORLD_VERSION) "."          \
+    VFSIM_STR(EIGEN_MAJOR_VERSION) "." VFSIM_STR(EIGEN_MINOR_VERSION) ";index-" VFSIM_STR(          \
+        __SIZEOF_PTRDIFF_T__) VFSIM_BUILD_GLIBCXX_DEBUG VFSIM_BUILD_CXX11_ABI
 
 namespace vfsim {
 

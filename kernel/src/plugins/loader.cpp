@@ -79,7 +79,8 @@ void PluginManager::load_library(const fs::path& file) {
     if (std::string(info->fingerprint) != kernel_fingerprint())
         throw Error("plugin library '" + canon.string() + "' (" + info->name + ") was built with '" +
                     info->fingerprint + "' but the kernel with '" + kernel_fingerprint() +
-                    "' (compiler, NDEBUG, Eigen version and index width must match); rebuild the plugin");
+                    "' (compiler and its major version, NDEBUG, Eigen version, index width, libstdc++ debug mode "
+                    "and string ABI must match); rebuild the plugin");
     registry_->set_current_library(canon.string());
     try {
         info->register_all(*registry_);

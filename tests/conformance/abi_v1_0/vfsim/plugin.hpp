@@ -26,9 +26,31 @@
 #define VFSIM_BUILD_MODE "debug"
 #endif
 /// Build fingerprint; must be identical in the kernel and in every plugin it loads.
-#define VFSIM_BUILD_FINGERPRINT                                                            \
-    "gcc-" VFSIM_STR(__GNUC__) ";" VFSIM_BUILD_MODE ";eigen-" VFSIM_STR(EIGEN_WORLD_VERSION) "." \
-    VFSIM_STR(EIGEN_MAJOR_VERSION) "." VFSIM_STR(EIGEN_MINOR_VERSION) ";index-" VFSIM_STR(__SIZEOF_PTRDIFF_T__)
+// Not frozen: the fingerprint names the build (compiler, modes), not the 1.0 layout this copy
+// keeps, and it follows the kernel's definition in kernel/include/vfsim/plugin.hpp so that this
+// plugin, built by the same compiler, is refused for nothing but its layout. (Before it named
+// clang as "gcc-4".)
+#if defined(__clang__)
+#define VFSIM_BUILD_COMPILER "clang-" VFSIM_STR(__clang_major__)
+#elif defined(__GNUC__)
+#define VFSIM_BUILD_COMPILER "gcc-" VFSIM_STR(__GNUC__)
+#else
+#define VFSIM_BUILD_COMPILER "unknown-compiler"
+#endif
+#if defined(_GLIBCXX_DEBUG)
+#define VFSIM_BUILD_GLIBCXX_DEBUG ";glibcxx-debug"
+#else
+#define VFSIM_BUILD_GLIBCXX_DEBUG ""
+#endif
+#if defined(_GLIBCXX_USE_CXX11_ABI)
+#define VFSIM_BUILD_CXX11_ABI ";cxx11-abi-" VFSIM_STR(_GLIBCXX_USE_CXX11_ABI)
+#else
+#define VFSIM_BUILD_CXX11_ABI ""
+#endif
+#define VFSIM_BUILD_FINGERPRINT                                                                     \
+    VFSIM_BUILD_COMPILER ";" VFSIM_BUILD_MODE ";eigen-" VFSIM_STR(EIGEN_WORLD_VERSION) "."          \
+    VFSIM_STR(EIGEN_MAJOR_VERSION) "." VFSIM_STR(EIGEN_MINOR_VERSION) ";index-" VFSIM_STR(          \
+        __SIZEOF_PTRDIFF_T__) VFSIM_BUILD_GLIBCXX_DEBUG VFSIM_BUILD_CXX11_ABI
 
 namespace vfsim {
 
