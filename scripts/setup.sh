@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   cmake g++ make pkg-config            # toolchain
+  clang                                # the second compiler (clang 14): scripts/test-clang.sh
   libeigen3-dev                        # dense small tensors, sparse matrices
   libsuitesparse-dev                   # KLU sparse direct LU
   libboost-dev libboost-filesystem-dev # Boost.DLL plugin loading (needs Boost.Filesystem)
