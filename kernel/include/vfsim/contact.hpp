@@ -4,8 +4,8 @@
 ///
 /// A `[contact]` block of the deck (one or several `[[contact]]`) puts a rigid plane
 /// {x : x·n = c} against a facet group: the unit normal n (`normal`, pointing from the solid
-/// towards the plane) and the position c (m) are parameters of the block, c either a number
-/// (`plane_at`) or a constant another plugin publishes (`plane_from`, e.g. a flow's channel).
+/// towards the plane) and the position c (m) are parameters of the block: a constant another
+/// plugin publishes (`plane_from`, e.g. a flow's channel), or else the number `plane_at`.
 /// The kernel computes, per surface node, the penetration δ = x·n − c (m; δ > 0 means the
 /// node is beyond the plane, with the current position x) and asks the law for the contact
 /// pressure p_c(δ) ≥ 0 (Pa) and dp_c/dδ (Pa/m). It interpolates the nodal pressures linearly

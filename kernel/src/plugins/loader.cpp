@@ -81,7 +81,8 @@ void check_library(const fs::path& canon) {
     if (std::string(info->fingerprint) != kernel_fingerprint())
         throw Error("plugin library '" + canon.string() + "' (" + info->name + ") was built with '" +
                     info->fingerprint + "' but the kernel with '" + kernel_fingerprint() +
-                    "' (compiler, NDEBUG, Eigen version and index width must match); rebuild the plugin");
+                    "' (compiler and its major version, NDEBUG, Eigen version, index width, libstdc++ debug mode "
+                    "and string ABI must match); rebuild the plugin");
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include "input/suggest.hpp"
 #include "mesh/gmsh_reader.hpp"
 #include "run/deck_tables.hpp"
-#include "run/kernel_sections.hpp"
+#include "input/sections.hpp"
 
 namespace vfsim {
 
@@ -26,12 +26,17 @@ void Model::set_traction_phase(bool dynamic_phase) {
 void load_deck_plugins(PluginManager& pm, Deck& deck) {
     toml::table* t = table_at(deck, deck.root(), "plugins", "the deck");
     if (!t) return;
+    std::vector<std::string> valid;
+    for (const StringListKey& l : deck_section("plugins").string_lists) valid.push_back(l.name);
+    std::sort(valid.begin(), valid.end());
     for (auto& [k, node] : *t) {
         const std::string key(k.str());
-        if (key != "paths" && key != "load") {
-            auto close = closest_names(key, {"paths", "load"});
+        if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
+            auto close = closest_names(key, valid);
+            std::string list;
+            for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
             throw Error(deck.where(node) + ": unknown key '" + key + "' in [plugins]" +
-                        (close.empty() ? "" : "; did you mean '" + close.front() + "'?") + " valid keys: load, paths");
+                        (close.empty() ? "" : "; did you mean '" + close.front() + "'?") + " valid keys: " + list);
         }
         toml::array* arr = node.as_array();
         if (!arr) throw Error(deck.where(node) + ": [plugins] " + key + " must be an array of strings");
@@ -109,7 +114,7 @@ Model ModelReader::read() {
 }
 
 void ModelReader::check_sections() const {
-    const auto& keys = sections::top_level_keys();
+    const std::vector<std::string> keys = section_names();
     for (auto& [k, node] : root_) {
         const std::string key(k.str());
         if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
@@ -124,7 +129,7 @@ void ModelReader::check_sections() const {
 void ModelReader::read_mesh() {
     toml::table* t = table_at(deck_, root_, "mesh", "the deck");
     if (!t) throw Error(deck_.file().string() + ": the deck has no [mesh] section (file = \"...\")");
-    ParamValues v = deck_.validate(*t, sections::mesh(), "[mesh]");
+    ParamValues v = deck_.validate(*t, deck_section("mesh").params, "[mesh]");
     fs::path file = v.string("file");
     if (file.is_relative()) file = deck_.dir() / file;
     Mesh mesh = at_node(deck_, *t->get("file"), [&] { return read_gmsh(file, v.real("scale")); });
@@ -134,32 +139,32 @@ void ModelReader::read_mesh() {
 void ModelReader::read_settings() {
     RunSettings& s = m_.settings;
     if (toml::table* t = table_at(deck_, root_, "time", "the deck")) {
-        ParamValues v = deck_.validate(*t, sections::time(), "[time]");
+        ParamValues v = deck_.validate(*t, deck_section("time").params, "[time]");
         s.dt = v.real("dt");
         s.t_end = v.real("t_end");
         s.dynamic = s.t_end > 0;
     }
-    ParamValues v = deck_.validate(section(deck_, root_, "newmark"), sections::newmark(), "[newmark]");
+    ParamValues v = deck_.validate(section(deck_, root_, "newmark"), deck_section("newmark").params, "[newmark]");
     s.gamma = v.real("gamma"), s.beta = v.real("beta");
-    v = deck_.validate(section(deck_, root_, "newton"), sections::newton(), "[newton]");
+    v = deck_.validate(section(deck_, root_, "newton"), deck_section("newton").params, "[newton]");
     s.newton.abs_tol = v.real("abs_tol");
     s.newton.rel_tol = v.real("rel_tol");
     s.newton.max_iterations = static_cast<int>(v.integer("max_iterations"));
     s.newton.divergence_window = static_cast<int>(v.integer("divergence_window"));
     s.newton.reuse_jacobian = v.string("jacobian") == "reuse";
     s.newton.refresh_ratio = v.real("refresh_ratio");
-    v = deck_.validate(section(deck_, root_, "static"), sections::statics(), "[static]");
+    v = deck_.validate(section(deck_, root_, "static"), deck_section("static").params, "[static]");
     s.load_steps = static_cast<int>(v.integer("load_steps"));
-    v = deck_.validate(section(deck_, root_, "failure"), sections::failure(), "[failure]");
+    v = deck_.validate(section(deck_, root_, "failure"), deck_section("failure").params, "[failure]");
     s.cut_step = v.string("policy") == "cut_step";
     s.max_cuts = static_cast<int>(v.integer("max_cuts"));
-    v = deck_.validate(section(deck_, root_, "model"), sections::model(), "[model]");
+    v = deck_.validate(section(deck_, root_, "model"), deck_section("model").params, "[model]");
     reference_density_ = v.string("density") == "reference";
 }
 
 void ModelReader::read_output() {
     toml::table& ot = section(deck_, root_, "output");
-    ParamValues v = deck_.validate(ot, sections::output(), "[output]");
+    ParamValues v = deck_.validate(ot, deck_section("output").params, "[output]");
     m_.settings.fields_every = static_cast<int>(v.integer("fields_every"));
     std::stringstream ss(v.string("probes"));
     std::string name;
@@ -181,7 +186,8 @@ void ModelReader::read_regions() {
     for (size_t i = 0; i < regions.size(); ++i) {
         toml::table& t = *regions[i];
         const std::string ctx = "[[region]] #" + std::to_string(i + 1);
-        ParamValues v = deck_.validate(t, sections::region(), ctx, {"material", "viscosity"});
+        const Section& sec = deck_section("region");
+        ParamValues v = deck_.validate(t, sec.params, ctx, sec.own_keys());
         Region r;
         r.name = v.string("cells");
         r.cells = at_node(deck_, *t.get("cells"), [&] { return m_.system->mesh().cells_of(r.name); });
@@ -201,7 +207,7 @@ void ModelReader::read_dirichlet() {
     for (size_t i = 0; i < dirichlet.size(); ++i) {
         toml::table& t = *dirichlet[i];
         const std::string ctx = "[[dirichlet]] #" + std::to_string(i + 1);
-        ParamValues v = deck_.validate(t, sections::dirichlet(), ctx);
+        ParamValues v = deck_.validate(t, deck_section("dirichlet").params, ctx);
         const std::string& comp = v.string("components");
         std::array<bool, 2> c{comp.find('x') != std::string::npos, comp.find('y') != std::string::npos};
         if (v.string("facets").empty() == v.string("points").empty())
@@ -218,7 +224,8 @@ void ModelReader::read_surfaces() {
     for (size_t i = 0; i < surfaces.size(); ++i) {
         toml::table& t = *surfaces[i];
         const std::string ctx = "[[surface]] #" + std::to_string(i + 1);
-        ParamValues v = deck_.validate(t, sections::surface(), ctx, {"law"});
+        const Section& sec = deck_section("surface");
+        ParamValues v = deck_.validate(t, sec.params, ctx, sec.own_keys());
         SurfaceTerm s;
         s.name = v.string("facets");
         s.facets = at_node(deck_, *t.get("facets"), [&] { return m_.system->facet_group(s.name); });
@@ -235,7 +242,7 @@ void ModelReader::read_tractions() {
     for (size_t i = 0; i < tractions.size(); ++i) {
         toml::table& t = *tractions[i];
         const std::string ctx = "[[traction]] #" + std::to_string(i + 1);
-        ParamValues v = deck_.validate(t, sections::traction(), ctx);
+        ParamValues v = deck_.validate(t, deck_section("traction").params, ctx);
         const auto& val = v.real_list("value");
         if (val.size() != 2) throw Error(deck_.where(*t.get("value")) + ": 'value' in " + ctx + " needs 2 entries [t_x, t_y]");
         TractionTerm tt;
@@ -263,8 +270,8 @@ void ModelReader::read_couplings() {
         const TypeEntry& e = plugin_entry(deck_, reg_, t, Kind::coupling, ctx);
         CouplingBlock b;
         b.context = ctx + " (" + e.name + ")";
-        b.law = make_plugin<Coupling>(deck_, reg_, t, ctx, {"facets"});
-        ParamValues v = deck_.validate(t, sections::flow(), ctx, plugin_keys(e));
+        b.law = make_plugin<Coupling>(deck_, reg_, t, ctx, deck_section("flow").own_keys());
+        ParamValues v = deck_.validate(t, deck_section("flow").params, ctx, plugin_keys(e));
         b.group = v.string("facets");
         if (b.group.empty() && b.law->loads_surface())
             throw Error(deck_.where(t) + ": " + b.context + " loads a surface and needs facets = \"<facet group>\"");
@@ -290,19 +297,15 @@ void ModelReader::read_contacts() {
     for (size_t i = 0; i < contacts.size(); ++i) {
         toml::table& t = *contacts[i];
         const std::string ctx = contacts.size() == 1 ? "[contact]" : "[[contact]] #" + std::to_string(i + 1);
-        const bool has_plane_at = t.get("plane_at") != nullptr;
         const TypeEntry& e = plugin_entry(deck_, reg_, t, Kind::contact, ctx);
         // The block's own keys and the law's are validated separately: each set names its context.
-        ParamList kernel_keys = sections::contact();
+        ParamList kernel_keys = deck_section("contact").params;
         ParamValues v = deck_.validate(t, kernel_keys, ctx, plugin_keys(e));
         ContactBlock b;
         b.name = v.string("name");
         b.context = ctx + " (" + e.name + ")";
         b.plane_from = v.string("plane_from");
         b.plane_at = v.real("plane_at");
-        if (b.plane_from.empty() == !has_plane_at)
-            throw Error(deck_.where(t) + ": " + ctx + " needs exactly one of plane_at = <position in m> or "
-                        "plane_from = \"<constant of another block>\" (e.g. a flow's \"y_contact_m\")");
         const auto& nv = v.real_list("normal");
         Vec2 normal = nv.size() >= 2 ? Vec2(nv[0], nv[1]) : Vec2::Zero();
         if (nv.size() != 2 || !(std::abs(normal.norm() - 1.0) < 1e-12))
@@ -346,7 +349,7 @@ void ModelReader::read_postprocessors() {
     auto post = tables_at(deck_, root_, "postprocess");
     for (size_t i = 0; i < post.size(); ++i) {
         const std::string ctx = "[[postprocess]] #" + std::to_string(i + 1);
-        auto p = make_plugin<Postprocessor>(deck_, reg_, *post[i], ctx);
+        auto p = make_plugin<Postprocessor>(deck_, reg_, *post[i], ctx, deck_section("postprocess").own_keys());
         const std::string who = ctx + " (" + post[i]->get("type")->value<std::string>().value_or("") + ")";
         at_node(deck_, *post[i], [&] {
             p->setup(ModelSetup(m_, who));

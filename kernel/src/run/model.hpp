@@ -3,7 +3,7 @@
 // its plugin laws (regions, surfaces, tractions, Dirichlet constraints), the couplings and
 // contact blocks with their signals, the probes and postprocessors, and the settings of the
 // drivers. Building it validates the whole deck against the kernel's section declarations
-// (run/kernel_sections.hpp) and the plugins' own; every error names file:line:col.
+// (input/sections.hpp) and the plugins' own; every error names file:line:col.
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,7 +20,7 @@
 
 namespace vfsim {
 
-/// Driver settings, each read from its deck section (the defaults live in kernel_sections).
+/// Driver settings, each read from its deck section (the defaults live in input/sections.cpp).
 struct RunSettings {
     bool dynamic = false;  ///< [time] t_end > 0
     double dt = 0, t_end = 0;
