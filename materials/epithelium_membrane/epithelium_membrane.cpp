@@ -20,27 +20,30 @@ EpitheliumMembrane::EpitheliumMembrane(double E, double nu, double thickness)
     if (!why.str().empty()) throw Error("epithelium_membrane: " + why.str());
 }
 
-Status EpitheliumMembrane::facet_force(const Facet& f, const Vec2& ua, const Vec2& ub, Vec4& r,
-                                       Mat4* K) const noexcept {
-    if (!f.Xa.allFinite() || !f.Xb.allFinite() || !ua.allFinite() || !ub.allFinite())
+Status EpitheliumMembrane::facet_force(const Facet& f, const FacetVector& u, FacetVector& r,
+                                       FacetMatrix* K) const noexcept {
+    if (f.dim != 2) return Status::failed;  // a line facet of a plane-strain model only
+    const Vec2 Xa = f.X[0].head<2>(), Xb = f.X[1].head<2>();
+    const Vec2 ua = u.segment<2>(0), ub = u.segment<2>(2);
+    if (!Xa.allFinite() || !Xb.allFinite() || !ua.allFinite() || !ub.allFinite())
         return Status::inadmissible;
-    const Vec2 edge = f.Xb - f.Xa;
+    const Vec2 edge = Xb - Xa;
     const double L = edge.norm();
     if (!(L > 0)) return Status::failed;  // degenerate facet: no tangent
     const Vec2 t = edge / L;
 
     const double eps_tt = t.dot(ub - ua) / L;
     const double N = axial_stiffness_ * eps_tt;
-    r.head<2>() = -N * t;
-    r.tail<2>() = N * t;
+    r.segment<2>(0) = -N * t;
+    r.segment<2>(2) = N * t;
 
     if (K) {
         const Mat2 tt = t * t.transpose();  // evaluated first: K is symmetric bit for bit
         const Mat2 ktt = (axial_stiffness_ / L) * tt;
-        K->topLeftCorner<2, 2>() = ktt;
-        K->topRightCorner<2, 2>() = -ktt;
-        K->bottomLeftCorner<2, 2>() = -ktt;
-        K->bottomRightCorner<2, 2>() = ktt;
+        K->block<2, 2>(0, 0) = ktt;
+        K->block<2, 2>(0, 2) = -ktt;
+        K->block<2, 2>(2, 0) = -ktt;
+        K->block<2, 2>(2, 2) = ktt;
     }
     return Status::ok;
 }

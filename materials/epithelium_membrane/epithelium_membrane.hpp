@@ -16,6 +16,9 @@
 ///
 /// Symbols: E Young's modulus (Pa), ν Poisson ratio (1), d thickness (m) of the epithelium.
 /// Check: E = 50 kPa, ν = 0.4, d = 50 µm give E* d = 2.97619 N/m (2976.19 dyn/cm).
+///
+/// 2D only: the membrane of a 3D surface (triangles) is a later law; handles_dimension(3) is
+/// false, so the kernel refuses it on a 3D mesh.
 #include <vfsim/surface_law.hpp>
 
 namespace vfsim::laws {
@@ -27,8 +30,10 @@ class EpitheliumMembrane final : public SurfaceLaw {
 public:
     /// Throws vfsim::Error unless E > 0, ν ∈ (−1, ½) and d > 0 (all finite).
     EpitheliumMembrane(double E, double nu, double thickness);
-    Status facet_force(const Facet& f, const Vec2& ua, const Vec2& ub, Vec4& r,
-                       Mat4* K) const noexcept override;
+    /// r = [r_a, r_b] (N/m) and K (N/m²) in the leading 4 entries / 4×4 block; a facet with
+    /// dim ≠ 2 gets Status::failed.
+    Status facet_force(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept override;
+    bool handles_dimension(int dim) const noexcept override { return dim == 2; }
 
     /// Membrane stiffness E* d (N/m).
     double axial_stiffness() const { return axial_stiffness_; }

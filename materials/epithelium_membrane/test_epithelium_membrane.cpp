@@ -18,12 +18,15 @@
 #include "epithelium_membrane.hpp"
 
 using vfsim::Facet;
+using vfsim::FacetMatrix;
+using vfsim::FacetVector;
 using vfsim::Mat2;
-using vfsim::Mat4;
 using vfsim::Status;
 using vfsim::Vec2;
-using vfsim::Vec4;
+using vfsim::Vec3;
 using vfsim::laws::EpitheliumMembrane;
+using Vec4 = Eigen::Matrix<double, 4, 1>;  // [a_x, a_y, b_x, b_y]: the part of a 2D facet in use
+using Mat4 = Eigen::Matrix<double, 4, 4>;
 
 namespace {
 
@@ -35,16 +38,35 @@ EpitheliumMembrane epithelium() { return EpitheliumMembrane(50e3, 0.4, 50e-6); }
 /// A facet of length L (m) at angle θ to the x axis, starting at a point on the M5 surface.
 Facet facet(double L, double theta) {
     Facet f;
-    f.Xa = Vec2(1.2e-3, 4.1e-3);
-    f.Xb = f.Xa + L * Vec2(std::cos(theta), std::sin(theta));
-    f.normal = Vec2(std::sin(theta), -std::cos(theta));
+    f.dim = 2;
+    f.X[0] = Vec3(1.2e-3, 4.1e-3, 0.0);
+    f.X[1] = f.X[0] + L * Vec3(std::cos(theta), std::sin(theta), 0.0);
+    f.normal = Vec3(std::sin(theta), -std::cos(theta), 0.0);
     return f;
+}
+
+/// X_b − X_a in the plane (m).
+Vec2 edge(const Facet& f) { return (f.X[1] - f.X[0]).head<2>(); }
+
+FacetVector nodal(const Vec2& ua, const Vec2& ub) {
+    FacetVector u = FacetVector::Zero();
+    u.head<4>() << ua, ub;
+    return u;
+}
+
+Status evaluate(const EpitheliumMembrane& m, const Facet& f, const Vec2& ua, const Vec2& ub, Vec4& r, Mat4* K) {
+    FacetVector rf = FacetVector::Constant(NAN);
+    FacetMatrix Kf = FacetMatrix::Constant(NAN);
+    const Status s = m.facet_force(f, nodal(ua, ub), rf, K ? &Kf : nullptr);
+    r = rf.head<4>();
+    if (K) *K = Kf.topLeftCorner<4, 4>();
+    return s;
 }
 
 Vec4 force(const EpitheliumMembrane& m, const Facet& f, const Vec2& ua, const Vec2& ub,
            Mat4* K = nullptr) {
-    Vec4 r = Vec4::Constant(NAN);
-    REQUIRE(m.facet_force(f, ua, ub, r, K) == Status::ok);
+    Vec4 r;
+    REQUIRE(evaluate(m, f, ua, ub, r, K) == Status::ok);
     return r;
 }
 
@@ -64,7 +86,7 @@ TEST_CASE("epithelium_membrane: bar stiffness, stretch along t gives E* d delta 
         for (const double L : {2e-4, 1e-5}) {
             CAPTURE(theta, L);
             const Facet f = facet(L, theta);
-            const Vec2 t = (f.Xb - f.Xa) / L;
+            const Vec2 t = edge(f) / L;
             const double delta = 1e-3 * L;  // stretch of the facet (m)
             const Vec2 ua(3e-6, -1e-6);     // plus an arbitrary common translation
             const Vec4 r = force(m, f, ua, ua + delta * t);
@@ -88,7 +110,7 @@ TEST_CASE("epithelium_membrane: a transverse displacement gives no first-order f
           "[epithelium_membrane]") {
     const EpitheliumMembrane m = epithelium();
     const Facet f = facet(2e-4, 0.7);
-    const Vec2 t = (f.Xb - f.Xa) / 2e-4;
+    const Vec2 t = edge(f) / 2e-4;
     const Vec2 n(-t.y(), t.x());
     const Vec4 r = force(m, f, Vec2::Zero(), 1e-5 * n);
     CHECK(r.norm() <= 100 * eps * epithelium().axial_stiffness() * (1e-5 / 2e-4));
@@ -110,16 +132,17 @@ TEST_CASE("epithelium_membrane: small rigid rotation gives a second-order force"
     const EpitheliumMembrane m = epithelium();
     const Facet f = facet(2e-4, 0.4);
     const Vec2 X0(0.5e-3, 2.0e-3);
-    const Vec2 t = (f.Xb - f.Xa).normalized();
+    const Vec2 t = edge(f).normalized();
     std::vector<double> thetas, forces;
     for (double theta = 1e-2; theta > 1e-4; theta *= 0.5) {
         CAPTURE(theta);
         const Mat2 Q = rotation(theta) - Mat2::Identity();
-        const Vec4 r = force(m, f, Q * (f.Xa - X0), Q * (f.Xb - X0));
+        const Vec2 Xa = f.X[0].head<2>(), Xb = f.X[1].head<2>();
+        const Vec4 r = force(m, f, Q * (Xa - X0), Q * (Xb - X0));
         const double N = r.tail<2>().dot(t);
         // exact value; round-off of ε_tt ≈ ε_mach |X − X0| θ / L relative to θ²/2
         const double expected = m.axial_stiffness() * (std::cos(theta) - 1.0);
-        const double roundoff = 100 * eps * m.axial_stiffness() * ((f.Xb - X0).norm() / 2e-4) * theta;
+        const double roundoff = 100 * eps * m.axial_stiffness() * ((Xb - X0).norm() / 2e-4) * theta;
         CHECK(std::abs(N - expected) <= roundoff);
         thetas.push_back(theta);
         forces.push_back(r.norm());
@@ -171,11 +194,23 @@ TEST_CASE("epithelium_membrane: bad input is refused", "[epithelium_membrane]") 
     Vec4 r;
     Mat4 K;
     Facet f = facet(1e-4, 0.3);
-    CHECK(m.facet_force(f, Vec2(NAN, 0), Vec2::Zero(), r, &K) == Status::inadmissible);
-    CHECK(m.facet_force(f, Vec2::Zero(), Vec2(0, INFINITY), r, &K) == Status::inadmissible);
-    f.Xb = f.Xa;  // zero length
-    CHECK(m.facet_force(f, Vec2::Zero(), Vec2::Zero(), r, &K) == Status::failed);
+    CHECK(evaluate(m, f, Vec2(NAN, 0), Vec2::Zero(), r, &K) == Status::inadmissible);
+    CHECK(evaluate(m, f, Vec2::Zero(), Vec2(0, INFINITY), r, &K) == Status::inadmissible);
+    f.X[1] = f.X[0];  // zero length
+    CHECK(evaluate(m, f, Vec2::Zero(), Vec2::Zero(), r, &K) == Status::failed);
     CHECK_THROWS_AS(EpitheliumMembrane(0.0, 0.4, 5e-5), vfsim::Error);
     CHECK_THROWS_AS(EpitheliumMembrane(5e4, 0.5, 5e-5), vfsim::Error);
     CHECK_THROWS_AS(EpitheliumMembrane(5e4, 0.4, 0.0), vfsim::Error);
+}
+
+TEST_CASE("epithelium_membrane: a 2D law, refused on 3D facets", "[epithelium_membrane]") {
+    const EpitheliumMembrane m = epithelium();
+    CHECK(m.handles_dimension(2));
+    CHECK_FALSE(m.handles_dimension(3));
+    Facet f;
+    f.dim = 3;
+    f.X = {Vec3(0, 0, 0), Vec3(1e-4, 0, 0), Vec3(0, 1e-4, 0)};
+    f.normal = Vec3(0, 0, -1);
+    FacetVector r;
+    CHECK(m.facet_force(f, FacetVector::Zero(), r, nullptr) == Status::failed);
 }

@@ -27,21 +27,23 @@ void require(bool ok, const std::string& what) {
 void check_mesh(const Mesh& m) {
     const auto n = static_cast<int>(m.nodes.size());
     const auto valid = [n](int i) { return i >= 0 && i < n; };
-    require(m.triangles.size() == m.triangle_tag.size(), "one tag per triangle");
-    require(m.lines.size() == m.line_tag.size(), "one tag per line");
+    require(m.dim == 2 || m.dim == 3, "mesh dimension 2 or 3");
+    require(m.cells.size() == m.cell_tag.size(), "one tag per cell");
+    require(m.facets.size() == m.facet_tag.size(), "one tag per facet");
     require(m.points.size() == m.point_tag.size(), "one tag per point");
-    for (const Vec2& p : m.nodes) require(p.allFinite(), "finite node coordinates");
-    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-        for (int v : m.triangles[t]) require(valid(v), "triangle node index in range");
-        // orient_triangles promises counter-clockwise, non-degenerate triangles.
-        require(m.triangle_area(static_cast<int>(t)) > 0, "positive triangle area after orientation");
+    for (const Vec3& p : m.nodes) require(p.allFinite(), "finite node coordinates");
+    for (const Vec3& p : m.nodes) require(m.dim == 3 || p.z() == 0, "z = 0 on a 2D mesh");
+    for (std::size_t t = 0; t < m.cells.size(); ++t) {
+        for (int k = 0; k < m.nodes_per_cell(); ++k) require(valid(m.cells[t][k]), "cell node index in range");
+        // orient_cells promises positively oriented, non-degenerate cells.
+        require(m.cell_measure(static_cast<int>(t)) > 0, "positive cell measure after orientation");
     }
-    for (const auto& l : m.lines)
-        for (int v : l) require(valid(v), "line node index in range");
+    for (const auto& l : m.facets)
+        for (int k = 0; k < m.nodes_per_facet(); ++k) require(valid(l[k]), "facet node index in range");
     for (int v : m.points) require(valid(v), "point node index in range");
     // Every group the reader kept must be found again by name (the reader refuses clashes).
     for (const PhysicalGroup& g : m.groups) {
-        require(g.dim >= 0 && g.dim <= 2, "group dimension 0..2");
+        require(g.dim >= 0 && g.dim <= m.dim && (m.dim == 2 || g.dim != 1), "group dimension of a kept element");
         for (int v : m.nodes_of(g.name, g.dim)) require(valid(v), "group node index in range");
     }
 }

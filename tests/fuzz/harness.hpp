@@ -12,7 +12,7 @@
 namespace vfsim::fuzz {
 
 /// parse_gmsh of the bytes with scale 1; a mesh it accepts is checked for consistency
-/// (indices in range, counter-clockwise non-degenerate triangles, groups resolvable).
+/// (indices in range, positively oriented non-degenerate cells, groups resolvable).
 void mesh_input(const std::uint8_t* data, std::size_t size);
 
 /// Deck::parse of the bytes as text without overrides, with two fixed overrides, and with the

@@ -137,11 +137,11 @@ TEST_CASE("a damaged or foreign checkpoint is refused with a message") {
 
 TEST_CASE("the mesh hash sees every part of the mesh") {
     Mesh m;
-    m.nodes = {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)};
-    m.triangles = {{0, 1, 2}};
-    m.triangle_tag = {1};
-    m.lines = {{0, 1}};
-    m.line_tag = {2};
+    m.nodes = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+    m.cells = {{0, 1, 2, -1}};
+    m.cell_tag = {1};
+    m.facets = {{0, 1, -1}};
+    m.facet_tag = {2};
     m.groups = {{"body", 2, 1}, {"fixed", 1, 2}};
     const auto h = mesh_hash(m);
     Mesh n = m;
@@ -149,9 +149,9 @@ TEST_CASE("the mesh hash sees every part of the mesh") {
     CHECK(mesh_hash(n) == h);
     n = m, n.nodes[2].x() = 1e-300;
     CHECK(mesh_hash(n) != h);
-    n = m, n.triangles[0] = {0, 2, 1};
+    n = m, n.cells[0] = {0, 2, 1, -1};
     CHECK(mesh_hash(n) != h);
-    n = m, n.line_tag[0] = 3;
+    n = m, n.facet_tag[0] = 3;
     CHECK(mesh_hash(n) != h);
     n = m, n.groups[1].name = "fixe";
     CHECK(mesh_hash(n) != h);

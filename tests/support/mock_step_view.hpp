@@ -19,7 +19,7 @@ namespace vfsim::testing {
 
 /// One cell of the mock: every quantity a StepView reports per cell, set directly.
 struct MockCell {
-    std::array<int, 3> nodes{0, 0, 0};
+    std::array<int, 3> nodes{0, 0, 0};  ///< a triangle of a 2D model
     double area = 0;                    ///< reference area A_c (m²)
     std::string region = "cover";
     Mat3 F = Mat3::Identity();          ///< deformation gradient (1)
@@ -36,7 +36,7 @@ public:
     int total_ = 0;       ///< total_steps(): N_t = total_ + 1 samples
     double t_ = 0;        ///< s
     double dt_ = 1e-3;    ///< s
-    std::vector<Vec2> ref, disp, vel;  ///< per node (m, m, m/s)
+    std::vector<Vec3> ref, disp, vel;  ///< per node (m, m, m/s); z = 0 (a 2D model)
     std::vector<MockCell> cells;
     bool glottis = true;
     double width = 0;     ///< glottal width (m)
@@ -49,11 +49,17 @@ public:
     double dt() const override { return dt_; }
     int num_nodes() const override { return static_cast<int>(ref.size()); }
     int num_cells() const override { return static_cast<int>(cells.size()); }
-    Vec2 reference_position(int n) const override { return ref.at(n); }
-    Vec2 displacement(int n) const override { return disp.empty() ? Vec2::Zero().eval() : disp.at(n); }
-    Vec2 velocity(int n) const override { return vel.empty() ? Vec2::Zero().eval() : vel.at(n); }
-    std::array<int, 3> cell_nodes(int c) const override { return cells.at(c).nodes; }
-    double cell_area(int c) const override { return cells.at(c).area; }
+    int dim() const override { return 2; }
+    Vec3 reference_position(int n) const override { return ref.at(n); }
+    Vec3 displacement(int n) const override { return disp.empty() ? Vec3::Zero().eval() : disp.at(n); }
+    Vec3 velocity(int n) const override { return vel.empty() ? Vec3::Zero().eval() : vel.at(n); }
+    CellNodes cell_nodes(int c) const override {
+        CellNodes cn;
+        cn.n = 3;
+        for (int k = 0; k < 3; ++k) cn.node[k] = cells.at(c).nodes[k];
+        return cn;
+    }
+    double cell_measure(int c) const override { return cells.at(c).area; }
     const std::string& cell_region(int c) const override { return cells.at(c).region; }
     Mat3 deformation_gradient(int c) const override { return cells.at(c).F; }
     Mat3 elastic_cauchy_stress(int c) const override { return cells.at(c).sigma_el; }

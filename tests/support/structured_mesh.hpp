@@ -23,34 +23,34 @@ inline Mesh structured_rectangle(double L, double H, int nx, int ny, double y0 =
         for (int i = 0; i <= nx; ++i) {
             double x = L * i / nx, y = y0 + H * j / ny;
             if (i > 0 && i < nx && j > 0 && j < ny) x += d(rng) * L / nx, y += d(rng) * H / ny;
-            m.nodes.emplace_back(x, y);
+            m.nodes.emplace_back(x, y, 0.0);
         }
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
             int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), e = id(i, j + 1);
             if ((i + j) % 2 == 0) {
-                m.triangles.push_back({a, b, c});
-                m.triangles.push_back({a, c, e});
+                m.cells.push_back({a, b, c, -1});
+                m.cells.push_back({a, c, e, -1});
             } else {
-                m.triangles.push_back({a, b, e});
-                m.triangles.push_back({b, c, e});
+                m.cells.push_back({a, b, e, -1});
+                m.cells.push_back({b, c, e, -1});
             }
-            m.triangle_tag.push_back(1);
-            m.triangle_tag.push_back(1);
+            m.cell_tag.push_back(1);
+            m.cell_tag.push_back(1);
         }
     for (int j = 0; j < ny; ++j) {
-        m.lines.push_back({id(0, j), id(0, j + 1)}), m.line_tag.push_back(2);
-        m.lines.push_back({id(nx, j), id(nx, j + 1)}), m.line_tag.push_back(3);
+        m.facets.push_back({id(0, j), id(0, j + 1), -1}), m.facet_tag.push_back(2);
+        m.facets.push_back({id(nx, j), id(nx, j + 1), -1}), m.facet_tag.push_back(3);
     }
     for (int i = 0; i < nx; ++i) {
-        m.lines.push_back({id(i, 0), id(i + 1, 0)}), m.line_tag.push_back(4);
-        m.lines.push_back({id(i, ny), id(i + 1, ny)}), m.line_tag.push_back(5);
+        m.facets.push_back({id(i, 0), id(i + 1, 0), -1}), m.facet_tag.push_back(4);
+        m.facets.push_back({id(i, ny), id(i + 1, ny), -1}), m.facet_tag.push_back(5);
     }
     m.points = {id(0, ny / 2), id(nx, ny / 2)};
     m.point_tag = {6, 7};
     m.groups = {{"solid", 2, 1}, {"left", 1, 2}, {"right", 1, 3}, {"bottom", 1, 4},
                 {"top", 1, 5},   {"origin", 0, 6}, {"tip", 0, 7}};
-    m.orient_triangles();
+    m.orient_cells();
     return m;
 }
 

@@ -166,10 +166,10 @@ const std::string gmsh_22 =
 
 void check_square(const Mesh& m, double scale) {
     REQUIRE(m.nodes.size() == 4);
-    REQUIRE(m.triangles.size() == 2);
-    REQUIRE(m.triangle_tag.size() == 2);
-    REQUIRE(m.lines.size() == 2);
-    REQUIRE(m.line_tag.size() == 2);
+    REQUIRE(m.cells.size() == 2);
+    REQUIRE(m.cell_tag.size() == 2);
+    REQUIRE(m.facets.size() == 2);
+    REQUIRE(m.facet_tag.size() == 2);
     REQUIRE(m.points.size() == 1);
     REQUIRE(m.point_tag.size() == 1);
     CHECK(m.source == "mem.msh");
@@ -186,8 +186,8 @@ void check_square(const Mesh& m, double scale) {
     CHECK(m.group("fixed", 1).tag == 2);
     CHECK(m.group("top", 1).tag == 3);
     CHECK(m.group("corner", 0).tag == 4);
-    CHECK(m.triangle_tag == std::vector<int>{1, 1});
-    CHECK(m.line_tag == std::vector<int>{2, 3});
+    CHECK(m.cell_tag == std::vector<int>{1, 1});
+    CHECK(m.facet_tag == std::vector<int>{2, 3});
     CHECK(m.point_tag == std::vector<int>{4});
 
     CHECK(m.cells_of("body") == std::vector<int>{0, 1});
@@ -200,9 +200,9 @@ void check_square(const Mesh& m, double scale) {
     CHECK(m.nodes_of("body", 2) == std::vector<int>{0, 1, 2, 3});
 
     // Both were clockwise, (0, 2, 1) and (0, 3, 2), and are flipped.
-    CHECK(m.triangles[0] == std::array<int, 3>{0, 1, 2});
-    CHECK(m.triangles[1] == std::array<int, 3>{0, 2, 3});
-    for (int t = 0; t < 2; ++t) CHECK(m.triangle_area(t) == Approx(0.5 * scale * scale));
+    CHECK(m.cells[0] == std::array<int, 4>{0, 1, 2, -1});
+    CHECK(m.cells[1] == std::array<int, 4>{0, 2, 3, -1});
+    for (int t = 0; t < 2; ++t) CHECK(m.cell_measure(t) == Approx(0.5 * scale * scale));
 }
 
 }  // namespace
@@ -218,7 +218,7 @@ TEST_CASE("MSH 2.2 unit square", "[gmsh]") {
     SECTION("elements without a physical tag are skipped") {
         Mesh m = parse(replaced(replaced(square_22, "$Elements\n5\n", "$Elements\n6\n"), "$EndElements",
                                 "6 1 2 0 4 9 1\n$EndElements"));
-        CHECK(m.lines.size() == 2);
+        CHECK(m.facets.size() == 2);
     }
 }
 
@@ -230,8 +230,8 @@ TEST_CASE("MSH 4.1 unit square", "[gmsh]") {
 TEST_CASE("real gmsh 4.1 output", "[gmsh]") {
     Mesh m = parse(gmsh_41);
     CHECK(m.nodes.size() == 4);
-    CHECK(m.triangles.size() == 2);
-    CHECK(m.lines.size() == 2);
+    CHECK(m.cells.size() == 2);
+    CHECK(m.facets.size() == 2);
     CHECK(m.points.size() == 1);
     CHECK(m.groups.size() == 5);
     CHECK(m.cells_of("body").size() == 2);
@@ -239,18 +239,18 @@ TEST_CASE("real gmsh 4.1 output", "[gmsh]") {
     CHECK(m.nodes_of("top", 1) == std::vector<int>{2, 3});
     CHECK(m.facets_of("lid").empty());  // second physical tag of curve 3: not filled
     CHECK(m.nodes_of("corner", 0) == std::vector<int>{2});
-    CHECK(m.triangle_area(0) + m.triangle_area(1) == Approx(1.0));
+    CHECK(m.cell_measure(0) + m.cell_measure(1) == Approx(1.0));
 }
 
 TEST_CASE("real gmsh 2.2 output", "[gmsh]") {
     Mesh m = parse(gmsh_22);
     CHECK(m.nodes.size() == 4);
-    CHECK(m.triangles.size() == 2);
-    CHECK(m.lines.size() == 3);  // the duplicated line of curve 3 is kept, once per group
+    CHECK(m.cells.size() == 2);
+    CHECK(m.facets.size() == 3);  // the duplicated line of curve 3 is kept, once per group
     CHECK(m.nodes_of("top", 1) == std::vector<int>{2, 3});
     CHECK(m.nodes_of("lid", 1) == std::vector<int>{2, 3});
     CHECK(m.nodes_of("corner", 0) == std::vector<int>{2});
-    for (int t = 0; t < 2; ++t) CHECK(m.triangle_area(t) > 0);
+    for (int t = 0; t < 2; ++t) CHECK(m.cell_measure(t) > 0);
 }
 
 TEST_CASE("a missing group lists the groups the file has", "[gmsh]") {
@@ -329,9 +329,10 @@ TEST_CASE("gmsh reader refusals", "[gmsh]") {
                             Contains("duplicate node id 7"));
     }
     SECTION("unsupported element types") {
-        std::string tet = replaced(replaced(square_22, "$Elements\n5\n", "$Elements\n6\n"), "$EndElements",
-                                   "6 4 2 1 1 1 2 7 9\n$EndElements");
-        REQUIRE_THROWS_WITH(parse(tet), Contains("mem.msh:25") && Contains("type 4") && Contains("tetrahedron") &&
+        // (Tetrahedra, type 4, are read since 3D meshes: a hexahedron stands in for a 3D type.)
+        std::string hex = replaced(replaced(square_22, "$Elements\n5\n", "$Elements\n6\n"), "$EndElements",
+                                   "6 5 2 1 1 1 2 7 9 1 2 7 9\n$EndElements");
+        REQUIRE_THROWS_WITH(parse(hex), Contains("mem.msh:25") && Contains("type 5") && Contains("hexahedron") &&
                                             Contains("only linear triangles"));
         REQUIRE_THROWS_WITH(parse(replaced(square_41, "2 1 2 2\n", "2 1 9 2\n")),
                             Contains("type 9") && Contains("6-node") && Contains("only linear triangles"));
@@ -399,7 +400,7 @@ TEST_CASE("shared vocal-fold mesh M5 (MSH 2.2, cm)", "[gmsh][shared]") {
     Mesh m = vfsim::read_gmsh(file, 1.0);
     CHECK(m.source == file.string());
     CHECK(m.nodes.size() == 296);
-    CHECK(m.triangles.size() == 521);
+    CHECK(m.cells.size() == 521);
     for (const char* g : {"cover", "body"}) CHECK_NOTHROW(m.group(g, 2));
     for (const char* g : {"pressure", "fixed"}) CHECK_NOTHROW(m.group(g, 1));
     CHECK(m.cells_of("cover").size() + m.cells_of("body").size() == 521);
@@ -409,6 +410,172 @@ TEST_CASE("shared vocal-fold mesh M5 (MSH 2.2, cm)", "[gmsh][shared]") {
     for (const auto& p : m.nodes) max_y = std::max(max_y, p.y());
     CHECK(max_y == Approx(0.5));
     bool all_ccw = true;
-    for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t) all_ccw = all_ccw && m.triangle_area(t) > 0;
+    for (int t = 0; t < static_cast<int>(m.cells.size()); ++t) all_ccw = all_ccw && m.cell_measure(t) > 0;
     CHECK(all_ccw);
+}
+
+// --- 3D meshes ------------------------------------------------------------------------------
+
+namespace {
+
+// The unit cube as 6 positively oriented tetrahedra (elements 5–10, the Kuhn split along the
+// diagonal from node 1 to node 7), its bottom face z = 0 as two triangles written with the
+// normal pointing into the cube, a line (dropped: a 3D mesh keeps no lines) and a point.
+const std::string cube_22 = R"($MeshFormat
+2.2 0 8
+$EndMeshFormat
+$PhysicalNames
+4
+0 5 "corner"
+1 3 "edge"
+2 2 "bottom"
+3 1 "body"
+$EndPhysicalNames
+$Nodes
+8
+1 0 0 0
+2 1 0 0
+3 1 1 0
+4 0 1 0
+5 0 0 1
+6 1 0 1
+7 1 1 1
+8 0 1 1
+$EndNodes
+$Elements
+10
+1 15 2 5 1 7
+2 1 2 3 1 1 2
+3 2 2 2 1 1 2 3
+4 2 2 2 1 1 3 4
+5 4 2 1 1 1 2 3 7
+6 4 2 1 1 1 6 2 7
+7 4 2 1 1 1 3 4 7
+8 4 2 1 1 1 4 8 7
+9 4 2 1 1 1 5 6 7
+10 4 2 1 1 1 8 5 7
+$EndElements
+)";
+
+// The same cube in MSH 4.1.
+const std::string cube_41 = R"($MeshFormat
+4.1 0 8
+$EndMeshFormat
+$PhysicalNames
+4
+0 5 "corner"
+1 3 "edge"
+2 2 "bottom"
+3 1 "body"
+$EndPhysicalNames
+$Entities
+1 1 1 1
+1 1 1 1 1 5
+1 0 0 0 1 0 0 1 3 0
+1 0 0 0 1 1 0 1 2 0
+1 0 0 0 1 1 1 1 1 0
+$EndEntities
+$Nodes
+1 8 1 8
+3 1 0 8
+1
+2
+3
+4
+5
+6
+7
+8
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+0 0 1
+1 0 1
+1 1 1
+0 1 1
+$EndNodes
+$Elements
+4 10 1 10
+0 1 15 1
+1 7
+1 1 1 1
+2 1 2
+2 1 2 2
+3 1 2 3
+4 1 3 4
+3 1 4 6
+5 1 2 3 7
+6 1 6 2 7
+7 1 3 4 7
+8 1 4 8 7
+9 1 5 6 7
+10 1 8 5 7
+$EndElements
+)";
+
+void check_cube(const Mesh& m, double scale) {
+    CHECK(m.dim == 3);
+    REQUIRE(m.nodes.size() == 8);
+    REQUIRE(m.cells.size() == 6);
+    REQUIRE(m.facets.size() == 2);
+    REQUIRE(m.points.size() == 1);
+    CHECK(m.nodes[6] == vfsim::Vec3(scale, scale, scale));  // z is kept
+    CHECK(m.cell_id == std::vector<long long>{5, 6, 7, 8, 9, 10});
+    CHECK(m.cell_tag == std::vector<int>(6, 1));
+    CHECK(m.facet_tag == std::vector<int>{2, 2});
+    // The line group names nothing a 3D mesh keeps: dropped with its line.
+    REQUIRE(m.groups.size() == 3);
+    CHECK_THROWS_WITH(m.group("edge", 1), Contains("no physical group 'edge' of lines"));
+    CHECK(m.cells_of("body").size() == 6);
+    CHECK(m.facets_of("bottom") == std::vector<int>{0, 1});
+    CHECK(m.nodes_of("bottom", 2) == std::vector<int>{0, 1, 2, 3});
+    CHECK(m.nodes_of("body", 3).size() == 8);
+    CHECK(m.nodes_of("corner", 0) == std::vector<int>{6});
+    double volume = 0;
+    for (int c = 0; c < 6; ++c) {
+        CHECK(m.cell_measure(c) > 0);
+        volume += m.cell_measure(c);
+    }
+    CHECK(volume == Approx(scale * scale * scale));
+    CHECK(m.facets[0] == std::array<int, 3>{0, 1, 2});
+    CHECK(m.cells[0] == std::array<int, 4>{0, 1, 2, 6});
+}
+
+}  // namespace
+
+TEST_CASE("MSH 2.2 and 4.1 unit cube of tetrahedra", "[gmsh][3d]") {
+    SECTION("2.2") { check_cube(parse(cube_22), 1.0); }
+    SECTION("2.2, scale 1e-3") { check_cube(parse(cube_22, 1e-3), 1e-3); }
+    SECTION("4.1") { check_cube(parse(cube_41), 1.0); }
+    SECTION("4.1, scale 0.01") { check_cube(parse(cube_41, 0.01), 0.01); }
+}
+
+TEST_CASE("orientation policy of tetrahedra", "[gmsh][3d]") {
+    SECTION("all negative volumes are reoriented") {
+        std::string flipped = cube_22;
+        for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+                 {"1 2 3 7\n", "2 1 3 7\n"}, {"1 6 2 7\n", "6 1 2 7\n"}, {"1 3 4 7\n", "3 1 4 7\n"},
+                 {"1 4 8 7\n", "4 1 8 7\n"}, {"1 5 6 7\n", "5 1 6 7\n"}, {"1 8 5 7\n", "8 1 5 7\n"}})
+            flipped = replaced(flipped, "1 1 " + from, "1 1 " + to);
+        const Mesh m = parse(flipped);
+        for (int c = 0; c < 6; ++c) CHECK(m.cell_measure(c) > 0);
+    }
+    SECTION("mixed orientations are refused, naming the file's ids") {
+        REQUIRE_THROWS_WITH(parse(replaced(cube_22, "6 4 2 1 1 1 6 2 7", "6 4 2 1 1 6 1 2 7")),
+                            Contains("mem.msh: tetrahedron 6 (nodes 6, 1, 2, 7) is inverted: it is of negative "
+                                     "volume while tetrahedron 5 (nodes 1, 2, 3, 7) and 4 others are of positive "
+                                     "volume (inverted: 1 of 6 tetrahedra)"));
+    }
+    SECTION("zero volume") {
+        REQUIRE_THROWS_WITH(parse(replaced(cube_22, "5 4 2 1 1 1 2 3 7", "5 4 2 1 1 1 2 3 4")),
+                            Contains("tetrahedron 5 (nodes 1, 2, 3, 4) has zero volume"));
+    }
+    SECTION("a 2D mesh still needs z = 0; a 3D one has no such limit") {
+        const std::string no_tets = replaced(replaced(cube_22, "$Elements\n10\n", "$Elements\n4\n"),
+                                             "5 4 2 1 1 1 2 3 7\n6 4 2 1 1 1 6 2 7\n7 4 2 1 1 1 3 4 7\n"
+                                             "8 4 2 1 1 1 4 8 7\n9 4 2 1 1 1 5 6 7\n10 4 2 1 1 1 8 5 7\n",
+                                             "");
+        REQUIRE_THROWS_WITH(parse(no_tets), Contains("mem.msh:17") && Contains("node 5") && Contains("not a 2D mesh"));
+    }
 }

@@ -106,9 +106,9 @@ bool contains(const std::string& s, const std::string& part) {
 Mesh two_triangles() {
     Mesh m;
     m.source = "two_triangles";
-    m.nodes = {Vec2(0, 0), Vec2(1e-3, 0), Vec2(1e-3, 1e-3), Vec2(0, 1e-3)};
-    m.triangles = {{0, 1, 2}, {0, 2, 3}};
-    m.triangle_tag = {7, 9};
+    m.nodes = {Vec3(0, 0, 0), Vec3(1e-3, 0, 0), Vec3(1e-3, 1e-3, 0), Vec3(0, 1e-3, 0)};
+    m.cells = {{0, 1, 2, -1}, {0, 2, 3, -1}};
+    m.cell_tag = {7, 9};
     return m;
 }
 
@@ -252,7 +252,7 @@ TEST_CASE("TimeseriesWriter: header, rows, .partial until commit", "[io]") {
 TEST_CASE("VtuSeries writes valid VTU files and a PVD listing every step", "[io]") {
     TempDir dir;
     Mesh mesh = two_triangles();
-    std::vector<Vec2> u = {Vec2(0, 0), Vec2(1e-5, 0), Vec2(1e-5, -2e-5), Vec2(0, 3e-5)};
+    std::vector<Vec3> u = {Vec3(0, 0, 0), Vec3(1e-5, 0, 0), Vec3(1e-5, -2e-5, 0), Vec3(0, 3e-5, 0)};
     std::vector<double> p = {1.0, 2.0, 3.0, 4.0};
     std::vector<double> j = {1.0, 0.5};
     FieldData f;
@@ -306,6 +306,31 @@ TEST_CASE("VtuSeries writes valid VTU files and a PVD listing every step", "[io]
         CHECK(python_parses(vtu_file));
         CHECK(python_parses(dir.path / "fields.pvd"));
     }
+}
+
+TEST_CASE("a VTU of a tetrahedron mesh has 3D points and VTK tetra cells", "[io][3d]") {
+    TempDir dir;
+    Mesh mesh;
+    mesh.source = "one_tet";
+    mesh.dim = 3;
+    mesh.nodes = {Vec3(0, 0, 0), Vec3(1e-3, 0, 0), Vec3(0, 1e-3, 0), Vec3(0, 0, 2e-3)};
+    mesh.cells = {{0, 1, 2, 3}};
+    mesh.cell_tag = {4};
+    std::vector<Vec3> u = {Vec3(0, 0, 0), Vec3(1e-5, 0, 0), Vec3(0, 0, 0), Vec3(0, 0, -3e-5)};
+    FieldData f;
+    f.point_vectors = {{"displacement_m", &u}};
+    const fs::path file = dir.path / "tet.vtu";
+    write_vtu(file, 0.0, mesh, f);
+    const std::string vtu = slurp(file);
+    INFO(vtu);
+    CHECK(xml_problem(vtu).empty());
+    CHECK(contains(vtu, "NumberOfPoints=\"4\" NumberOfCells=\"1\""));
+    CHECK(contains(vtu, "0.000000000e+00 0.000000000e+00 2.000000000e-03\n"));   // a point with its z
+    CHECK(contains(vtu, "0.000000000e+00 0.000000000e+00 -3.000000000e-05\n"));  // a displacement's z
+    CHECK(contains(vtu, "          0 1 2 3\n"));                                   // connectivity
+    CHECK(contains(vtu, "Name=\"offsets\" format=\"ascii\">\n          4\n"));
+    CHECK(contains(vtu, "Name=\"types\" format=\"ascii\">\n          10\n"));
+    if (have_python_xml()) CHECK(python_parses(file));
 }
 
 TEST_CASE("VtuSeries rejects arrays that do not fit the mesh", "[io]") {

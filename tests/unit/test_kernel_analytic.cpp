@@ -31,7 +31,7 @@ void load_right_face(System& sys, Fn traction) {
     TractionTerm t;
     t.name = "right";
     t.facets = sys.facet_group("right");
-    t.nodal_traction.assign(sys.mesh().nodes.size(), Vec2::Zero());
+    t.nodal_traction.assign(sys.mesh().nodes.size(), Vec3::Zero());
     for (int n : sys.mesh().nodes_of("right", 1)) t.nodal_traction[n] = traction(sys.mesh().nodes[n]);
     sys.add_traction(std::move(t));
 }
@@ -46,7 +46,7 @@ TEST_CASE("constant-strain patch test on a distorted mesh is exact to round-off"
     auto sys = make_system(testing::structured_rectangle(1.0, 1.0, 5, 4, 0.0, 0.3), E, nu);
     sys->constrain(sys->mesh().nodes_of("left", 1), {true, false});
     sys->constrain(sys->mesh().nodes_of("bottom", 1), {false, true});
-    load_right_face(*sys, [&](const Vec2&) { return Vec2(tx, 0.0); });
+    load_right_face(*sys, [&](const Vec3&) { return Vec3(tx, 0.0, 0.0); });
     sys->finalize();
 
     Vector u;
@@ -59,7 +59,7 @@ TEST_CASE("constant-strain patch test on a distorted mesh is exact to round-off"
 
     const Mat3 F0 = sys->deformation_gradient(0, u);
     laws::LinearElastic law(E, nu, 1000.0);
-    for (int c = 0; c < static_cast<int>(sys->mesh().triangles.size()); ++c) {
+    for (int c = 0; c < sys->mesh().num_cells(); ++c) {
         const Mat3 F = sys->deformation_gradient(c, u);
         CHECK((F - F0).norm() < 1e-12);
         Mat3 S;
@@ -87,7 +87,7 @@ TEST_CASE("pure bending of a plane-strain beam converges to the closed form at O
         auto sys = make_system(testing::structured_rectangle(L, H, nx, ny, -H / 2), E, nu);
         sys->constrain(sys->mesh().nodes_of("left", 1), {true, false});
         sys->constrain(sys->mesh().nodes_of("origin", 0), {false, true});
-        load_right_face(*sys, [&](const Vec2& X) { return Vec2(-M * X.y() / I, 0.0); });
+        load_right_face(*sys, [&](const Vec3& X) { return Vec3(-M * X.y() / I, 0.0, 0.0); });
         sys->finalize();
         Vector u;
         SparseMatrix J = sys->pattern();
@@ -101,9 +101,10 @@ TEST_CASE("pure bending of a plane-strain beam converges to the closed form at O
         INFO("Newton: " << res.levels.back().failure << ", residuals " << res.levels.back().residuals.size() << " history " << [&]{ std::string h; for (double x : res.levels.back().residuals) h += Catch::StringMaker<double>::convert(x) + " "; return h; }());
         REQUIRE(res.converged);
         const int tip = sys->mesh().nodes_of("tip", 0).front();
-        err.push_back(std::abs(u[2 * tip + 1] - exact) / exact);
-        INFO("ny = " << ny << ": u_y(L,0) = " << u[2 * tip + 1] << ", exact " << exact << ", rel. error " << err.back());
-        CHECK(u[2 * tip + 1] > 0);
+        const double uy = u[sys->dofs().dof(tip, 1)];
+        err.push_back(std::abs(uy - exact) / exact);
+        INFO("ny = " << ny << ": u_y(L,0) = " << uy << ", exact " << exact << ", rel. error " << err.back());
+        CHECK(uy > 0);
     }
     // Error falls by ≈ 4 per halving of h (second order; the coarsest pair is pre-asymptotic,
     // ratio 2.9) and is small on the finest mesh.

@@ -66,7 +66,7 @@ TEST_CASE("a laterally free plane-strain block swells to S_xx = S_yy = 0", "[mod
     const double stretch = std::sqrt(s);
     INFO("in-plane stretch " << stretch);
     CHECK(stretch > 1.0);
-    for (int c = 0; c < static_cast<int>(sys->mesh().triangles.size()); ++c) {
+    for (int c = 0; c < sys->mesh().num_cells(); ++c) {
         const Mat3 F = sys->deformation_gradient(c, u);
         CHECK(F(0, 0) == Approx(stretch).epsilon(1e-10));
         CHECK(F(1, 1) == Approx(stretch).epsilon(1e-10));
@@ -94,7 +94,7 @@ TEST_CASE("global Jacobian of the M5 model matches finite differences", "[model]
     // Contact plane below the highest swollen node; Bernoulli-like suction/pressure on the surface.
     double y_max = 0;
     for (int n = 0; n < static_cast<int>(sys.mesh().nodes.size()); ++n)
-        y_max = std::max(y_max, sys.mesh().nodes[n].y() + u[2 * n + 1]);
+        y_max = std::max(y_max, sys.mesh().nodes[n].y() + u[sys.dofs().dof(n, 1)]);
     sys.contacts().front().plane = y_max - 5e-6;
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> d(-1, 1);

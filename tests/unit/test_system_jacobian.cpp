@@ -32,20 +32,20 @@ struct TestViscosity final : Viscosity {
     }
 };
 struct TestBar final : SurfaceLaw {
-    Status facet_force(const Facet& f, const Vec2& ua, const Vec2& ub, Vec4& r, Mat4* K) const noexcept override {
-        const Vec2 d = f.Xb - f.Xa;
+    Status facet_force(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept override {
+        const Vec2 d = (f.X[1] - f.X[0]).head<2>();
         const double L = d.norm();
         const Vec2 t = d / L;
-        const double N = 50.0 * t.dot(ub - ua) / L;
-        r << -N * t, N * t;
+        const double N = 50.0 * t.dot(u.segment<2>(2) - u.segment<2>(0)) / L;
+        r.head<4>() << -N * t, N * t;
         if (K) {
             const Mat2 tt = 50.0 / L * t * t.transpose();
             K->block<2, 2>(0, 0) = tt, K->block<2, 2>(2, 2) = tt, K->block<2, 2>(0, 2) = -tt, K->block<2, 2>(2, 0) = -tt;
         }
         return Status::ok;
     }
+    bool handles_dimension(int dim) const noexcept override { return dim == 2; }
 };
-
 }  // namespace
 
 TEST_CASE("assembled Jacobian matches central differences of the residual", "[kernel][jacobian]") {
@@ -83,7 +83,7 @@ TEST_CASE("assembled Jacobian matches central differences of the residual", "[ke
     const int nd = sys->num_dofs();
     Vector u(nd), v(nd), a(nd);
     for (int i = 0; i < nd; ++i) u[i] = 0.03 * d(rng), v[i] = d(rng), a[i] = d(rng);
-    for (int n : sys->mesh().nodes_of("top", 1)) u[2 * n + 1] = 0.01 + 0.01 * std::abs(d(rng));
+    for (int n : sys->mesh().nodes_of("top", 1)) u[sys->dofs().dof(n, 1)] = 0.01 + 0.01 * std::abs(d(rng));
     for (int i = 0; i < nd; ++i)
         if (sys->constrained()[i]) u[i] = v[i] = 0;
 
@@ -109,3 +109,4 @@ TEST_CASE("assembled Jacobian matches central differences of the residual", "[ke
     // The follower load makes the tangent non-symmetric: this is not a symmetric test case.
     CHECK((Jd - Jd.transpose()).norm() > 1e-6 * Jd.norm());
 }
+

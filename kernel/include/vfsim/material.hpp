@@ -2,8 +2,9 @@
 /// @file material.hpp
 /// Hyperelastic constitutive law of a region (total-Lagrangian).
 ///
-/// The kernel evaluates the law once per triangle (P1: F is constant per cell) with the
-/// deformation gradient embedded in 3×3 for plane strain, F = [[F2, 0], [0, 1]].
+/// The kernel evaluates the law once per cell (P1: F is constant per cell): per tetrahedron of
+/// a 3D mesh with the full 3×3 F, per triangle of a 2D mesh with F embedded in 3×3 for plane
+/// strain, F = [[F2, 0], [0, 1]] (the kernel then uses the in-plane part of S and C).
 /// The law returns the second Piola–Kirchhoff stress S (Pa) and, on request, the material
 /// tangent C = ∂S/∂E (Pa) with E = ½(FᵀF − I) the Green strain.
 ///

@@ -15,6 +15,14 @@
 
 namespace vfsim {
 
+/// Nodes of one cell: n = 3 (a triangle, 2D) or 4 (a tetrahedron, 3D); node[n..3] unused.
+struct CellNodes {
+    int n = 0;
+    int node[4] = {-1, -1, -1, -1};
+    const int* begin() const { return node; }
+    const int* end() const { return node + n; }
+};
+
 /// A facet of the contact surface at one time level.
 struct ContactFacet {
     int a = -1, b = -1;       ///< node indices (streamwise a → b not guaranteed)
@@ -33,16 +41,19 @@ public:
     virtual double time() const = 0;      ///< s
     virtual double dt() const = 0;        ///< s
 
+    /// Space dimension of the model: 2 (plane strain, per unit depth) or 3.
+    virtual int dim() const = 0;
     virtual int num_nodes() const = 0;
     virtual int num_cells() const = 0;
-    virtual Vec2 reference_position(int node) const = 0;  ///< m
-    virtual Vec2 displacement(int node) const = 0;        ///< m
-    virtual Vec2 velocity(int node) const = 0;            ///< m/s
-    virtual std::array<int, 3> cell_nodes(int cell) const = 0;
-    virtual double cell_area(int cell) const = 0;               ///< reference area (m², per unit depth)
+    virtual Vec3 reference_position(int node) const = 0;  ///< m (z = 0 in 2D)
+    virtual Vec3 displacement(int node) const = 0;        ///< m (z = 0 in 2D)
+    virtual Vec3 velocity(int node) const = 0;            ///< m/s (z = 0 in 2D)
+    virtual CellNodes cell_nodes(int cell) const = 0;     ///< 3 (2D) or 4 (3D) node indices
+    /// Reference measure of a cell: area in 2D (m², per unit depth), volume in 3D (m³).
+    virtual double cell_measure(int cell) const = 0;
     virtual const std::string& cell_region(int cell) const = 0;  ///< name of the cell's region
 
-    virtual Mat3 deformation_gradient(int cell) const = 0;  ///< F (1), plane strain 3×3
+    virtual Mat3 deformation_gradient(int cell) const = 0;  ///< F (1), 3×3 (plane strain F_zz = 1 in 2D)
     virtual Mat3 elastic_cauchy_stress(int cell) const = 0; ///< σ_el = J⁻¹ F S Fᵀ (Pa), 3×3 incl. σ_zz
     virtual Mat3 viscous_stress(int cell) const = 0;        ///< σ_v (Pa); zero without viscosity
     virtual Mat3 strain_rate(int cell) const = 0;           ///< ε̇ = sym ∇u̇ (1/s)

@@ -2,26 +2,45 @@
 /// @file surface_law.hpp
 /// A law living on a facet group (e.g. an epithelium membrane on the fluid-facing surface).
 ///
-/// Called once per 2-node facet a→b with its reference geometry and nodal displacements.
-/// Returns the facet's contribution to the internal-force residual (N/m, per unit depth,
-/// ordered [a_x, a_y, b_x, b_y]) and optionally its 4×4 tangent (N/m²).
+/// Called once per boundary facet with its reference geometry and nodal displacements. A
+/// facet has `dim` nodes: a 2-node line a→b of a 2D (plane-strain) model, or a 3-node
+/// triangle a, b, c of a 3D model. Nodal vectors are stored node-major with `dim` components
+/// per node, [a_x, a_y, b_x, b_y] in 2D and [a_x, a_y, a_z, b_x, …, c_z] in 3D: n = dim·dim
+/// entries are used (4 or 9) of the fixed capacity of 9; the rest are ignored by the kernel.
+///
+/// The law returns the facet's contribution to the internal-force residual r (N/m per unit
+/// depth in 2D, N in 3D) and optionally its tangent K = ∂r/∂u (N/m² in 2D, N/m in 3D; only
+/// the leading n × n block is used).
+#include <array>
+
 #include <vfsim/types.hpp>
 
 namespace vfsim {
 
-struct Facet {
-    Vec2 Xa, Xb;  ///< reference coordinates of the two nodes (m)
-    Vec2 normal;  ///< reference unit outward normal (1)
-};
+/// Nodal values of one facet, node-major; FacetVector::size() is the capacity, Facet::size()
+/// the part in use. Unaligned (see types.hpp): these cross the plugin boundary.
+using FacetVector = Eigen::Matrix<double, 9, 1, Eigen::DontAlign>;
+using FacetMatrix = Eigen::Matrix<double, 9, 9, Eigen::DontAlign>;
 
-using Vec4 = Eigen::Matrix<double, 4, 1>;
-using Mat4 = Eigen::Matrix<double, 4, 4>;
+struct Facet {
+    int dim = 2;                ///< space dimension = nodes of the facet: 2 (line) or 3 (triangle)
+    std::array<Vec3, 3> X{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  ///< reference nodes (m); z = 0 in 2D; X[2] unused in 2D
+    Vec3 normal = Vec3::Zero(); ///< reference unit outward normal (1); z = 0 in 2D
+    int nodes() const { return dim; }
+    int size() const { return dim * dim; }  ///< entries of r and rows/columns of K in use
+};
 
 class SurfaceLaw {
 public:
     virtual ~SurfaceLaw();
-    virtual Status facet_force(const Facet& f, const Vec2& ua, const Vec2& ub, Vec4& r,
-                               Mat4* K) const noexcept = 0;
+    /// r (and K if non-null) for nodal displacements u (m, same layout as r). Must be
+    /// reentrant; returns Status::inadmissible for non-finite input, never throws. Entries of
+    /// r and K beyond Facet::size() may be left as they are.
+    virtual Status facet_force(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept = 0;
+    /// Whether the law is written for facets of a `dim`-dimensional model (2 or 3). The kernel
+    /// refuses a surface of any other dimension when the deck is read, and `vfsim conform`
+    /// checks the law in each dimension it handles.
+    virtual bool handles_dimension(int dim) const noexcept { return dim == 2 || dim == 3; }
 };
 
 }  // namespace vfsim

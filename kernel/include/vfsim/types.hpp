@@ -3,14 +3,22 @@
 /// Small fixed-size types shared by the kernel and every plugin.
 ///
 /// Units: vfsim works in SI throughout (m, kg, s, N, Pa). 2D quantities are per unit depth
-/// (plane strain): an "area" of the model is m², a facet "length" is m, a nodal force is N/m.
+/// (plane strain): an "area" of the model is m², a facet "length" is m, a nodal force is N/m;
+/// in 3D a cell measure is m³, a facet measure m², a nodal force N.
+///
+/// ABI: these types cross the plugin boundary, so none may depend on alignment or on the
+/// instruction set a library was built for. Fixed-size Eigen types whose size is a multiple
+/// of 16 bytes (2-vectors, 2×2 matrices, …) would be over-aligned, and a plugin built with
+/// -mavx2 would then disagree with a kernel built without about their layout: those are
+/// declared Eigen::DontAlign. Vec3, Mat3 and Tensor4 (24, 72, 648 bytes) are never over-aligned.
 #include <Eigen/Core>
 #include <Eigen/LU>  // determinant(), inverse() of the small fixed-size tensors
 
 namespace vfsim {
 
-using Vec2 = Eigen::Vector2d;
-using Mat2 = Eigen::Matrix2d;
+using Vec2 = Eigen::Matrix<double, 2, 1, Eigen::DontAlign>;
+using Mat2 = Eigen::Matrix<double, 2, 2, Eigen::DontAlign>;
+/// A point or a vector in space (m, m/s, …); a 2D model has z = 0.
 using Vec3 = Eigen::Vector3d;
 /// 3×3 tensor (plane strain embeds the 2×2 in-plane block with F_zz = 1).
 using Mat3 = Eigen::Matrix3d;

@@ -1,9 +1,14 @@
-// Conformance checks of a SurfaceLaw (per-facet internal force and tangent).
+// Conformance checks of a SurfaceLaw (per-facet internal force and tangent), in each space
+// dimension the law handles (SurfaceLaw::handles_dimension).
 //
-// Facets: 6 random straight facets of length L ∈ [0.1, 1] mm (the M5 surface has 0.12–0.45 mm
-// facets) at random orientations, with nodal displacements up to 5 % of L. Scale: K0 = max|K|
-// at u = 0 (N/m²), so forces compare to K0·L (N/m).
+// 2D facets: 6 random straight lines of length L ∈ [0.1, 1] mm (the M5 surface has 0.12–0.45 mm
+// facets) at random orientations. 3D facets: 6 random triangles with two edges of length
+// L ∈ [0.1, 1] mm, at random orientations and shapes. Nodal displacements up to 5 % of L.
+// Scale: K0 = max|K| at u = 0 (N/m² in 2D, N/m in 3D), so forces compare to K0·L. The rows of
+// the 3D checks start with "3D facets: ".
 #include "conform/checks.hpp"
+
+#include <Eigen/Geometry>
 
 namespace vfsim::conform {
 
@@ -11,10 +16,11 @@ namespace {
 
 struct Sample {
     Facet f;
-    Vec2 ua, ub;
+    FacetVector u = FacetVector::Zero();
+    double L = 0;  ///< size of the facet (m)
 };
 
-std::vector<Sample> samples() {
+std::vector<Sample> samples_2d() {
     auto g = sample_generator();
     g.discard(7000);
     std::uniform_real_distribution<double> u(-1.0, 1.0), len(1e-4, 1e-3);
@@ -22,14 +28,148 @@ std::vector<Sample> samples() {
     for (int k = 0; k < 6; ++k) {
         Sample s;
         const double L = len(g), a = 3.14159 * u(g);
-        s.f.Xa = Vec2(5e-3 * u(g), 5e-3 * u(g));
-        s.f.Xb = s.f.Xa + L * Vec2(std::cos(a), std::sin(a));
-        s.f.normal = Vec2(std::sin(a), -std::cos(a));
-        s.ua = 0.05 * L * Vec2(u(g), u(g));
-        s.ub = 0.05 * L * Vec2(u(g), u(g));
+        const Vec2 Xa = Vec2(5e-3 * u(g), 5e-3 * u(g));
+        const Vec2 Xb = Xa + L * Vec2(std::cos(a), std::sin(a));
+        s.f.dim = 2;
+        s.f.X[0] = Vec3(Xa.x(), Xa.y(), 0.0);
+        s.f.X[1] = Vec3(Xb.x(), Xb.y(), 0.0);
+        s.f.normal = Vec3(std::sin(a), -std::cos(a), 0.0);
+        const Vec2 ua = 0.05 * L * Vec2(u(g), u(g));
+        const Vec2 ub = 0.05 * L * Vec2(u(g), u(g));
+        s.u.head<4>() << ua, ub;
+        s.L = L;
         out.push_back(s);
     }
     return out;
+}
+
+std::vector<Sample> samples_3d() {
+    auto g = sample_generator();
+    g.discard(8000);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), len(1e-4, 1e-3), angle(0.5, 2.5);
+    std::vector<Sample> out;
+    for (int k = 0; k < 6; ++k) {
+        Sample s;
+        const double L = len(g), Lc = len(g), opening = angle(g);
+        // A random rotation of a triangle in the xy plane (edges L and Lc, angle `opening`).
+        Vec3 axis;
+        for (int i = 0; i < 3; ++i) axis[i] = u(g);
+        const Mat3 Q = Eigen::AngleAxisd(3.14159 * u(g), axis.normalized()).toRotationMatrix();
+        Vec3 X0;
+        for (int i = 0; i < 3; ++i) X0[i] = 5e-3 * u(g);
+        s.f.dim = 3;
+        s.f.X[0] = X0;
+        s.f.X[1] = X0 + Q * Vec3(L, 0, 0);
+        s.f.X[2] = X0 + Q * Vec3(Lc * std::cos(opening), Lc * std::sin(opening), 0);
+        s.f.normal = Q * Vec3(0, 0, 1);
+        for (int i = 0; i < 9; ++i) s.u[i] = 0.05 * L * u(g);
+        s.L = L;
+        out.push_back(s);
+    }
+    return out;
+}
+
+void check_dimension(const SurfaceLaw& m, const std::vector<Sample>& all, const std::string& prefix, TypeReport& r) {
+    auto& out = r.checks;
+    const int n = all[0].f.size();
+    const int nodes = all[0].f.nodes();
+    const int dim = all[0].f.dim;
+
+    FacetVector r0;
+    FacetMatrix K0 = FacetMatrix::Constant(NAN);
+    const Status s0 = m.facet_force(all[0].f, FacetVector::Zero(), r0, &K0);
+    double K = s0 == Status::ok ? K0.topLeftCorner(n, n).cwiseAbs().maxCoeff() : NAN;
+    if (!std::isfinite(K) || K < 0) {
+        out.push_back(row(prefix + "tangent at u = 0 (scale)", "finite", s0 == Status::ok ? sci(K) : status_name(s0),
+                          false));
+        return;
+    }
+    if (K == 0) K = 1.0;
+    const std::string scale = prefix.empty() ? "K0 = max|K(u = 0)| = " + sci(K) + " N/m^2, facets L = 0.1..1 mm"
+                                             : "3D: K0 = " + sci(K) + " N/m, triangles of sides 0.1..1 mm";
+    r.scale = r.scale.empty() ? scale : r.scale + "; " + scale;
+
+    FdSummary fd;
+    double translation = 0, invariance = 0, balance = 0;
+    int bad = 0;
+    auto g = sample_generator();
+    g.discard(dim == 2 ? 9000 : 10000);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (const Sample& s : all) {
+        const double L = s.L;
+        const double F = K * L;  // force scale (N/m in 2D, N in 3D)
+        FacetVector res;
+        FacetMatrix Kt;
+        if (m.facet_force(s.f, s.u, res, &Kt) != Status::ok) {
+            ++bad;
+            continue;
+        }
+        for (int d = 0; d < 2; ++d) {
+            FacetVector du = FacetVector::Zero();
+            for (int i = 0; i < n; ++i) du[i] = u(g);
+            du *= 0.05 * L / du.norm();
+            const auto f = [&](double h) -> Eigen::VectorXd {
+                FacetVector rh;
+                if (m.facet_force(s.f, s.u + h * du, rh, nullptr) != Status::ok)
+                    return Eigen::VectorXd::Constant(n, NAN);
+                return rh.head(n);
+            };
+            const Eigen::VectorXd Kdu = Kt.topLeftCorner(n, n) * du.head(n);
+            fd.add(central_study(f, Kdu, 1e-2, 1e-6), 1e-3 * K * 0.05 * L);
+        }
+        // rigid translation of every node: no force; and the force does not change under one
+        Vec3 c = Vec3::Zero();
+        for (int i = 0; i < dim; ++i) c[i] = 0.1 * L * u(g);
+        FacetVector shift = FacetVector::Zero();
+        for (int a = 0; a < nodes; ++a) shift.segment(dim * a, dim) = c.head(dim);
+        FacetVector rt, rs;
+        const Status st = m.facet_force(s.f, shift, rt, nullptr);
+        translation = std::max(translation, st == Status::ok ? rt.head(n).cwiseAbs().maxCoeff() / F : INFINITY);
+        const Status ss = m.facet_force(s.f, s.u + shift, rs, nullptr);
+        invariance =
+            std::max(invariance, ss == Status::ok ? (rs.head(n) - res.head(n)).cwiseAbs().maxCoeff() / F : INFINITY);
+        Eigen::VectorXd sum = Eigen::VectorXd::Zero(dim);
+        for (int a = 0; a < nodes; ++a) sum += res.segment(dim * a, dim);
+        balance = std::max(balance, sum.cwiseAbs().maxCoeff() / F);
+    }
+    const std::string all_nodes = dim == 2 ? "r_a + r_b = 0" : "r_a + r_b + r_c = 0";
+    if (bad)
+        out.push_back(row(prefix + "finite displacements evaluate", "Status::ok", std::to_string(bad) + " refused", false));
+    fd.rows(prefix + "tangent dr/du", out);
+    out.push_back(row(prefix + "rigid translation: zero force", "max|r| <= 1e-12 K0 L", sci(translation),
+                      translation <= 1e-12));
+    out.push_back(row(prefix + "force unchanged by a translation", "max|dr| <= 1e-10 K0 L", sci(invariance),
+                      invariance <= 1e-10));
+    out.push_back(row(prefix + "nodal forces balance (" + all_nodes + ")", "<= 1e-12 K0 L", sci(balance),
+                      balance <= 1e-12));
+
+    {
+        FacetVector res;
+        FacetMatrix Kt;
+        int ok = 0;
+        for (int a = 0; a < nodes; ++a) {
+            FacetVector bad_u = FacetVector::Zero();
+            bad_u[dim * a] = NAN;
+            ok += m.facet_force(all[0].f, bad_u, res, a == 0 ? &Kt : nullptr) == Status::inadmissible;
+        }
+        out.push_back(row(prefix + "NaN displacement -> Status::inadmissible", "all",
+                          std::to_string(ok) + "/" + std::to_string(nodes), ok == nodes));
+    }
+
+    CheckResult reentrant = reentrancy_row([&] {
+        std::vector<double> res;
+        for (const Sample& s : all) {
+            FacetVector rr = FacetVector::Constant(NAN);
+            FacetMatrix Kt = FacetMatrix::Constant(NAN);
+            res.push_back(static_cast<double>(m.facet_force(s.f, s.u, rr, &Kt)));
+            res.insert(res.end(), rr.data(), rr.data() + n);
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) res.push_back(Kt(i, j));
+        }
+        return res;
+    });
+    reentrant.name = prefix + reentrant.name;
+    out.push_back(reentrant);
 }
 
 }  // namespace
@@ -37,81 +177,13 @@ std::vector<Sample> samples() {
 void check_surface_law(const TypeEntry& entry, const ParamValues& v, TypeReport& r) {
     const auto law = make_instance<SurfaceLaw>(entry, v);
     const SurfaceLaw& m = *law;
-    auto& out = r.checks;
-    const std::vector<Sample> all = samples();
-
-    Vec4 r0;
-    Mat4 K0 = Mat4::Constant(NAN);
-    const Status s0 = m.facet_force(all[0].f, Vec2::Zero(), Vec2::Zero(), r0, &K0);
-    double K = s0 == Status::ok ? K0.cwiseAbs().maxCoeff() : NAN;
-    if (!std::isfinite(K) || K < 0) {
-        out.push_back(row("tangent at u = 0 (scale)", "finite", s0 == Status::ok ? sci(K) : status_name(s0), false));
+    const bool two = m.handles_dimension(2), three = m.handles_dimension(3);
+    if (!two && !three) {
+        r.checks.push_back(row("handles 2D or 3D facets", "handles_dimension(2) or (3)", "neither", false));
         return;
     }
-    if (K == 0) K = 1.0;
-    r.scale = "K0 = max|K(u = 0)| = " + sci(K) + " N/m^2, facets L = 0.1..1 mm";
-
-    FdSummary fd;
-    double translation = 0, invariance = 0, balance = 0;
-    int bad = 0;
-    auto g = sample_generator();
-    g.discard(9000);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (const Sample& s : all) {
-        const double L = (s.f.Xb - s.f.Xa).norm();
-        const double F = K * L;  // force scale (N/m)
-        Vec4 res;
-        Mat4 Kt;
-        if (m.facet_force(s.f, s.ua, s.ub, res, &Kt) != Status::ok) {
-            ++bad;
-            continue;
-        }
-        for (int d = 0; d < 2; ++d) {
-            Vec4 du(u(g), u(g), u(g), u(g));
-            du *= 0.05 * L / du.norm();
-            const auto f = [&](double h) -> Eigen::VectorXd {
-                Vec4 rh;
-                if (m.facet_force(s.f, s.ua + h * du.head<2>(), s.ub + h * du.tail<2>(), rh, nullptr) != Status::ok)
-                    return Eigen::VectorXd::Constant(4, NAN);
-                return rh;
-            };
-            fd.add(central_study(f, Kt * du, 1e-2, 1e-6), 1e-3 * K * 0.05 * L);
-        }
-        // rigid translation of both nodes: no force; and the force does not change under one
-        const Vec2 c = 0.1 * L * Vec2(u(g), u(g));
-        Vec4 rt, rs;
-        const Status st = m.facet_force(s.f, c, c, rt, nullptr);
-        translation = std::max(translation, st == Status::ok ? rt.cwiseAbs().maxCoeff() / F : INFINITY);
-        const Status ss = m.facet_force(s.f, s.ua + c, s.ub + c, rs, nullptr);
-        invariance = std::max(invariance, ss == Status::ok ? (rs - res).cwiseAbs().maxCoeff() / F : INFINITY);
-        balance = std::max(balance, (res.head<2>() + res.tail<2>()).cwiseAbs().maxCoeff() / F);
-    }
-    if (bad) out.push_back(row("finite displacements evaluate", "Status::ok", std::to_string(bad) + " refused", false));
-    fd.rows("tangent dr/du", out);
-    out.push_back(row("rigid translation: zero force", "max|r| <= 1e-12 K0 L", sci(translation), translation <= 1e-12));
-    out.push_back(row("force unchanged by a translation", "max|dr| <= 1e-10 K0 L", sci(invariance), invariance <= 1e-10));
-    out.push_back(row("nodal forces balance (r_a + r_b = 0)", "<= 1e-12 K0 L", sci(balance), balance <= 1e-12));
-
-    {
-        Vec4 res;
-        Mat4 Kt;
-        const Vec2 nan2(NAN, 0.0);
-        const int ok = (m.facet_force(all[0].f, nan2, Vec2::Zero(), res, &Kt) == Status::inadmissible) +
-                       (m.facet_force(all[0].f, Vec2::Zero(), nan2, res, nullptr) == Status::inadmissible);
-        out.push_back(row("NaN displacement -> Status::inadmissible", "all", std::to_string(ok) + "/2", ok == 2));
-    }
-
-    out.push_back(reentrancy_row([&] {
-        std::vector<double> res;
-        for (const Sample& s : all) {
-            Vec4 rr = Vec4::Constant(NAN);
-            Mat4 Kt = Mat4::Constant(NAN);
-            res.push_back(static_cast<double>(m.facet_force(s.f, s.ua, s.ub, rr, &Kt)));
-            res.insert(res.end(), rr.data(), rr.data() + 4);
-            res.insert(res.end(), Kt.data(), Kt.data() + 16);
-        }
-        return res;
-    }));
+    if (two) check_dimension(m, samples_2d(), "", r);
+    if (three) check_dimension(m, samples_3d(), "3D facets: ", r);
 }
 
 }  // namespace vfsim::conform

@@ -1,9 +1,11 @@
 #pragma once
 // The assembled mechanical system: mesh + dofs + the terms of the residual, each term
-// owning its plugin law. Every term lives on precomputed element data (areas, shape
-// gradients, element → nonzero maps), so assembly allocates nothing.
+// owning its plugin law, in 2D (P1 triangles, plane strain) or 3D (P1 tetrahedra). Every term
+// lives on precomputed element data (measures, shape gradients, element → nonzero maps), so
+// assembly allocates nothing; the assembly is a template on the dimension (fem/cell_terms.hpp,
+// fem/facet_terms.hpp).
 //
-// Residual (internal − external, N/m per unit depth, reference configuration):
+// Residual (internal − external, N/m per unit depth in 2D, N in 3D, reference configuration):
 //   R(u, u̇, ü) = M ü + f_visc(u̇) + f_el(u) + f_surf(u) + f_pres(u; p) + f_cont(u) − f_dead
 // Tangent for a time integrator with u̇ = c_v u + …, ü = c_a u + …:
 //   J = c_a M + c_v C_visc + K_el + K_surf + K_pres + K_cont
@@ -19,6 +21,8 @@
 #include <vfsim/surface_law.hpp>
 #include <vfsim/viscosity.hpp>
 
+#include "fem/dof_map.hpp"
+#include "fem/p1_element.hpp"
 #include "mesh/mesh.hpp"
 
 namespace vfsim {
@@ -26,13 +30,15 @@ namespace vfsim {
 using Vector = Eigen::VectorXd;
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
-/// A boundary facet a→b oriented so that the solid lies to its left.
+/// A boundary facet oriented with its normal out of the solid: in 2D a line a→b with the
+/// solid to its left; in 3D a triangle a, b, c with (x_b − x_a) × (x_c − x_a) outward.
 struct OrientedFacet {
-    int a = -1, b = -1;
-    double length = 0;  ///< reference length (m)
-    Vec2 tangent;       ///< reference unit tangent a→b
-    Vec2 normal;        ///< reference unit outward normal
-    int cell = -1;      ///< the triangle it bounds
+    int a = -1, b = -1, c = -1;  ///< node indices (c = -1 in 2D)
+    double measure = 0;          ///< reference length (m, 2D) or area (m², 3D)
+    Vec3 normal = Vec3::Zero();  ///< reference unit outward normal (z = 0 in 2D)
+    int cell = -1;               ///< the cell it bounds
+    /// The nodes a, b (, c); the first `dim` entries are used.
+    std::array<int, 3> nodes() const { return {a, b, c}; }
 };
 
 /// A region of cells with one elastic law and an optional viscous law.
@@ -50,30 +56,33 @@ struct SurfaceTerm {
     std::shared_ptr<const SurfaceLaw> law;
 };
 
-/// Rigid-plane contact on a facet group: penetration δ = x·n − y_plane.
+/// Rigid-plane contact on a facet group: penetration δ = x·n − plane, with the penalty
+/// pressure p_c(δ) (Pa) of the nodes integrated P1 over the reference facets.
 struct ContactTerm {
     std::string name;
     std::vector<int> facets;
     std::vector<int> nodes;  ///< nodes of the facets (sorted, unique)
     std::shared_ptr<const Contact> law;
-    Vec2 normal{0.0, 1.0};
-    double plane = INFINITY;  ///< Y_c (m); +inf = inactive
+    Vec3 normal{0.0, 1.0, 0.0};  ///< unit normal of the plane (1), pointing into the obstacle
+    double plane = INFINITY;     ///< plane position along the normal (m); +inf = inactive
     std::vector<double> nodal_pressure;  ///< p_c per mesh node (Pa), from the last assembly
     std::vector<double> nodal_dp;        ///< dp_c/dδ per mesh node (Pa/m)
 };
 
-/// Follower pressure on a facet group: nodal pressures (Pa, per mesh node), P1 along facets.
+/// Follower pressure on a facet group: nodal pressures (Pa, per mesh node), P1 over the facets,
+/// acting on the current facet (its current normal and measure).
 struct PressureTerm {
     std::string name;
     std::vector<int> facets;
     std::vector<double> nodal_pressure;  ///< size = number of nodes, zero off the surface
 };
 
-/// Dead traction (Pa) given per node, P1 along the facets; scaled by the load factor.
+/// Dead traction (Pa, force per reference facet measure) given per node, P1 over the facets;
+/// scaled by the load factor.
 struct TractionTerm {
     std::string name;
     std::vector<int> facets;
-    std::vector<Vec2> nodal_traction;
+    std::vector<Vec3> nodal_traction;  ///< per mesh node; z unused in 2D
     bool active = true;  ///< off: skipped (a load of the static or the dynamic phase only)
 };
 
@@ -105,9 +114,9 @@ public:
     void add_pressure(PressureTerm p);
     void add_traction(TractionTerm t);
     void add_contact(ContactTerm c);
-    /// Fix the listed components (0 = x, 1 = y) of every node of the named groups to zero.
-    void constrain(const std::vector<int>& nodes, std::array<bool, 2> components);
-    /// Oriented facets of a named line group (indices into facets()).
+    /// Fix the listed components (0 = x, 1 = y, 2 = z; z only in 3D) of the nodes to zero.
+    void constrain(const std::vector<int>& nodes, std::array<bool, 3> components);
+    /// Oriented facets of a named facet group (lines in 2D, triangles in 3D; indices into facets()).
     std::vector<int> facet_group(const std::string& name) const;
     /// Build the sparsity pattern, element → nonzero maps and the mass matrix.
     void finalize();
@@ -118,7 +127,10 @@ public:
     AssemblyStatus assemble(const AssemblyRequest& q, Vector& R, SparseMatrix* J);
 
     const Mesh& mesh() const { return mesh_; }
-    int num_dofs() const { return 2 * static_cast<int>(mesh_.nodes.size()); }
+    int dim() const { return mesh_.dim; }
+    /// Node/component ↔ unknown numbering of u, R and the matrices.
+    const DofMap& dofs() const { return dofs_; }
+    int num_dofs() const { return dofs_.size(); }
     const SparseMatrix& pattern() const { return pattern_; }
     const SparseMatrix& mass() const { return mass_; }
     const std::vector<OrientedFacet>& facets() const { return facets_; }
@@ -129,17 +141,23 @@ public:
     const std::vector<char>& constrained() const { return constrained_; }
     /// Region index of each cell (-1 if the cell belongs to no region).
     const std::vector<int>& cell_region() const { return cell_region_; }
-    double cell_area(int c) const { return cell_area_[c]; }
-    /// Shape-function gradients ∇N_a (1/m) of cell c, a = 0..2.
-    const std::array<Vec2, 3>& shape_gradients(int c) const { return grad_[c]; }
-    /// Deformation gradient (3×3 plane strain) of cell c for displacement u.
+    /// Reference area (m², per unit depth) of a triangle or volume (m³) of a tetrahedron.
+    double cell_measure(int c) const { return mesh_.dim == 3 ? tet_.measure[c] : tri_.measure[c]; }
+    /// Shape-function gradient ∇N_a (1/m) of cell c, a = 0..dim (z = 0 in 2D).
+    Vec3 shape_gradient(int c, int a) const;
+    /// Deformation gradient F (1, 3×3; plane strain F_zz = 1 in 2D) of cell c for displacement u.
     Mat3 deformation_gradient(int c, const Vector& u) const;
-    /// Small strain rate (3×3, zero z row/column) of cell c for velocity v.
+    /// Small strain rate (1/s, 3×3; zero z row/column in 2D) of cell c for velocity v.
     Mat3 strain_rate(int c, const Vector& v) const;
 
 private:
     void build_facets();
+    template <int Dim>
+    void finalize_elements(P1Elements<Dim>& el);
+    template <int Dim>
+    AssemblyStatus assemble_terms(const P1Elements<Dim>& el, const AssemblyRequest& q, Vector& R, double* K);
     Mesh mesh_;
+    DofMap dofs_;
     std::vector<OrientedFacet> facets_;
     std::vector<Region> regions_;
     std::vector<SurfaceTerm> surfaces_;
@@ -148,11 +166,10 @@ private:
     std::vector<ContactTerm> contacts_;
     std::vector<char> constrained_;
     std::vector<int> cell_region_;
-    std::vector<double> cell_area_;
-    std::vector<std::array<Vec2, 3>> grad_;
+    std::vector<Facet> facet_geometry_;  ///< what a surface law gets of each facet
+    P1Elements<2> tri_;                  ///< the elements of a 2D mesh (empty in 3D)
+    P1Elements<3> tet_;                  ///< the elements of a 3D mesh (empty in 2D)
     SparseMatrix pattern_, mass_;
-    std::vector<std::array<int, 36>> cell_nz_;   ///< cell → value index of its 6×6 block
-    std::vector<std::array<int, 16>> facet_nz_;  ///< facet → value index of its 4×4 block
     std::vector<int> constrained_row_nz_;        ///< value indices lying in constrained rows
     std::vector<int> constrained_diag_nz_;       ///< diagonal value index per constrained dof
     std::vector<int> constrained_dofs_;

@@ -19,6 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int vtk_triangle = 5;
+constexpr int vtk_tetra = 10;
 
 void append_sci(std::string& out, double v) {
     char buf[32];
@@ -61,15 +62,21 @@ void open_array(std::string& out, const char* type, std::string_view name, int c
 
 void close_array(std::string& out) { out += "        </DataArray>\n"; }
 
-// One point per line.
-void vec2_array(std::string& out, std::string_view name, const std::vector<Vec2>& v) {
+// One point per line. `planar`: z is written as a plain 0, as in 2D files before 3D meshes.
+void vec3_array(std::string& out, std::string_view name, const std::vector<Vec3>& v, bool planar) {
     open_array(out, "Float64", name, 3);
-    for (const Vec2& x : v) {
+    for (const Vec3& x : v) {
         out += "          ";
         append_sci(out, x.x());
         out += ' ';
         append_sci(out, x.y());
-        out += " 0\n";
+        if (planar) {
+            out += " 0\n";
+        } else {
+            out += ' ';
+            append_sci(out, x.z());
+            out += '\n';
+        }
     }
     close_array(out);
 }
@@ -121,7 +128,9 @@ void check_arrays(const std::vector<std::pair<std::string, const std::vector<T>*
 
 std::string vtu_document(const Mesh& mesh, const FieldData& f, double time) {
     const std::size_t np = mesh.nodes.size();
-    const std::size_t nc = mesh.triangles.size();
+    const std::size_t nc = mesh.cells.size();
+    const bool planar = mesh.dim == 2;
+    const int per_cell = mesh.nodes_per_cell();
 
     std::string out;
     // Rough size: ~16 chars per value; avoids most regrowth on big meshes.
@@ -140,27 +149,30 @@ std::string vtu_document(const Mesh& mesh, const FieldData& f, double time) {
            std::to_string(nc) + "\">\n";
 
     out += "      <PointData>\n";
-    for (const auto& [name, data] : f.point_vectors) vec2_array(out, name, *data);
+    for (const auto& [name, data] : f.point_vectors) vec3_array(out, name, *data, planar);
     for (const auto& [name, data] : f.point_scalars) scalar_array(out, name, *data);
     out += "      </PointData>\n";
 
     out += "      <CellData>\n";
-    int_array(out, "Int32", "region", nc, [&](std::size_t i) { return mesh.triangle_tag[i]; });
+    int_array(out, "Int32", "region", nc, [&](std::size_t i) { return mesh.cell_tag[i]; });
     for (const auto& [name, data] : f.cell_scalars) scalar_array(out, name, *data);
     out += "      </CellData>\n";
 
     out += "      <Points>\n";
-    vec2_array(out, "", mesh.nodes);
+    vec3_array(out, "", mesh.nodes, planar);
     out += "      </Points>\n";
 
     out += "      <Cells>\n";
     open_array(out, "Int64", "connectivity", 1);
-    for (const auto& t : mesh.triangles)
-        out += "          " + std::to_string(t[0]) + ' ' + std::to_string(t[1]) + ' ' +
-               std::to_string(t[2]) + '\n';
+    for (const auto& t : mesh.cells) {
+        out += "          " + std::to_string(t[0]);
+        for (int k = 1; k < per_cell; ++k) out += ' ' + std::to_string(t[k]);
+        out += '\n';
+    }
     close_array(out);
-    int_array(out, "Int64", "offsets", nc, [](std::size_t i) { return 3 * (i + 1); });
-    int_array(out, "UInt8", "types", nc, [](std::size_t) { return vtk_triangle; });
+    int_array(out, "Int64", "offsets", nc, [&](std::size_t i) { return per_cell * (i + 1); });
+    const int type = planar ? vtk_triangle : vtk_tetra;
+    int_array(out, "UInt8", "types", nc, [&](std::size_t) { return type; });
     out += "      </Cells>\n";
 
     out += "    </Piece>\n";
@@ -196,10 +208,10 @@ void VtuSeries::write(int step, double time, const Mesh& mesh, const FieldData& 
     const fs::path file = out_dir_ / "fields" / name;
     if (!std::isfinite(time))
         throw Error("field output '" + file.string() + "': the time is not finite");
-    if (mesh.triangle_tag.size() != mesh.triangles.size())
+    if (mesh.cell_tag.size() != mesh.cells.size())
         throw Error("field output '" + file.string() + "': the mesh has " +
-                    std::to_string(mesh.triangles.size()) + " triangles but " +
-                    std::to_string(mesh.triangle_tag.size()) + " triangle tags");
+                    std::to_string(mesh.cells.size()) + " cells but " +
+                    std::to_string(mesh.cell_tag.size()) + " cell tags");
     write_vtu(file, time, mesh, f);
 
     std::string rel = "fields/" + name;
@@ -217,7 +229,7 @@ void write_vtu(const fs::path& file, double time, const Mesh& mesh, const FieldD
     std::set<std::string> point_names, cell_names{"region"};
     check_arrays(f.point_vectors, mesh.nodes.size(), "point vector", point_names, file);
     check_arrays(f.point_scalars, mesh.nodes.size(), "point scalar", point_names, file);
-    check_arrays(f.cell_scalars, mesh.triangles.size(), "cell scalar", cell_names, file);
+    check_arrays(f.cell_scalars, mesh.cells.size(), "cell scalar", cell_names, file);
     write_file_atomic(file, vtu_document(mesh, f, time));
 }
 

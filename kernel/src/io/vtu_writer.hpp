@@ -18,18 +18,18 @@ namespace vfsim {
 
 /// Arrays to attach to one step, by name (names should carry units, e.g. "displacement_m").
 /// The pointed-to vectors are only read during VtuSeries::write(). Point arrays need one
-/// entry per mesh node, cell arrays one per triangle. Vectors are written with 3 components
-/// (z = 0) so that ParaView's Warp By Vector and glyphs work directly.
+/// entry per mesh node, cell arrays one per cell. Vectors always have 3 components (z = 0 in
+/// 2D) so that ParaView's Warp By Vector and glyphs work directly.
 struct FieldData {
-    std::vector<std::pair<std::string, const std::vector<Vec2>*>> point_vectors;
+    std::vector<std::pair<std::string, const std::vector<Vec3>*>> point_vectors;
     std::vector<std::pair<std::string, const std::vector<double>*>> point_scalars;
     std::vector<std::pair<std::string, const std::vector<double>*>> cell_scalars;
 };
 
 /// A time series of .vtu files plus their .pvd collection.
 ///
-/// Each .vtu holds the reference mesh (points as 3D with z = 0, triangles as VTK type 5), an
-/// Int32 cell array "region" with each triangle's physical tag, the FieldData arrays, and the
+/// Each .vtu holds the reference mesh (points always 3D, z = 0 in 2D; triangles as VTK type 5
+/// or tetrahedra as VTK type 10), an Int32 cell array "region" with each cell's physical tag, the FieldData arrays, and the
 /// time as a field-data "TimeValue". Values are ASCII with 10 significant digits ("%.9e").
 /// Files from an earlier run in the same directory are not removed, only overwritten.
 /// One VTU file (ASCII VTK XML UnstructuredGrid) written atomically; `time` goes into its

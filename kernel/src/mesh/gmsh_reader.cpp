@@ -112,6 +112,7 @@ int nodes_per_element(int type) {
     switch (type) {
         case 1: return 2;
         case 2: return 3;
+        case 4: return 4;
         case 15: return 1;
         default: return 0;
     }
@@ -120,7 +121,6 @@ int nodes_per_element(int type) {
 std::string element_type_name(long long type) {
     switch (type) {
         case 3: return " (4-node quadrangle)";
-        case 4: return " (4-node tetrahedron)";
         case 5: return " (8-node hexahedron)";
         case 6: return " (6-node prism)";
         case 7: return " (5-node pyramid)";
@@ -162,7 +162,8 @@ public:
         }
         if (!have_nodes_) lx_.fail("the file has no $Nodes section");
         if (!have_elements_) lx_.fail("the file has no $Elements section");
-        mesh_.orient_triangles();
+        assemble_mesh();
+        mesh_.orient_cells();
         return std::move(mesh_);
     }
 
@@ -275,8 +276,6 @@ private:
             int tag = small_int("the tag of a physical name");
             if (dim > 3) lx_.fail("physical name dimension " + std::to_string(dim) + " is not 0, 1, 2 or 3");
             std::string name = lx_.quoted("the physical name");
-            // 3D groups cannot hold any element a 2D mesh accepts, so they are not kept.
-            if (dim > 2) continue;
             for (const auto& g : mesh_.groups)
                 if (g.dim == dim && (g.tag == tag || g.name == name))
                     lx_.fail("physical group '" + name + "' (dimension " + std::to_string(dim) + ", tag " +
@@ -335,7 +334,7 @@ private:
         }
         lo_ = lo_.cwiseMin(Vec3(x, y, z));
         hi_ = hi_.cwiseMax(Vec3(x, y, z));
-        const Vec2 p(x * scale_, y * scale_);
+        const Vec3 p(x * scale_, y * scale_, z * scale_);
         if (!p.allFinite())
             lx_.fail("node " + std::to_string(id) + " at (" + fmt(x) + ", " + fmt(y) + ") times the scale " +
                      fmt(scale_) + " is not a finite number of metres");
@@ -408,27 +407,52 @@ private:
                          std::to_string(mesh_.nodes.size()));
         }
         expect_end();
-        // Relative to the mesh's size, so the test is the same in mm or m.
-        double extent = mesh_.nodes.empty() ? 0.0 : (hi_ - lo_).maxCoeff();
-        if (max_abs_z_ > 1e-12 * extent)
-            lx_.fail_at(max_z_line_, "node " + std::to_string(max_z_id_) + " has z = " + fmt(max_abs_z_) +
-                                         " while the mesh spans " + fmt(extent) +
-                                         ": not a 2D mesh (vfsim needs every node in the plane z = 0)");
         have_nodes_ = true;
+    }
+
+    // The mesh's dimension is that of its highest cells: with tetrahedra it is 3D (cells are
+    // the tetrahedra, facets the triangles; lines are not used and dropped), else 2D (cells
+    // the triangles, facets the lines), which needs every node in the plane z = 0.
+    void assemble_mesh() {
+        const bool solid = saw_tetrahedra_;
+        mesh_.dim = solid ? 3 : 2;
+        if (!solid) {
+            // Relative to the mesh's size, so the test is the same in mm or m.
+            double extent = mesh_.nodes.empty() ? 0.0 : (hi_ - lo_).maxCoeff();
+            if (max_abs_z_ > 1e-12 * extent)
+                lx_.fail_at(max_z_line_, "node " + std::to_string(max_z_id_) + " has z = " + fmt(max_abs_z_) +
+                                             " while the mesh spans " + fmt(extent) +
+                                             ": not a 2D mesh (vfsim needs every node in the plane z = 0 "
+                                             "when the mesh has no tetrahedra)");
+            for (Vec3& x : mesh_.nodes) x.z() = 0.0;
+        }
+        Elements& cells = solid ? tets_ : triangles_;
+        Elements& facets = solid ? triangles_ : lines_;
+        mesh_.cells = std::move(cells.nodes);
+        mesh_.cell_tag = std::move(cells.tag);
+        mesh_.cell_id = std::move(cells.id);
+        mesh_.facets.reserve(facets.nodes.size());
+        for (const auto& v : facets.nodes) mesh_.facets.push_back({v[0], v[1], v[2]});
+        mesh_.facet_tag = std::move(facets.tag);
+        // Groups of a dimension whose elements are not kept (volumes of a 2D mesh, curves of
+        // a 3D one) would name nothing.
+        const int unused = solid ? 1 : 3;
+        std::erase_if(mesh_.groups, [&](const PhysicalGroup& g) { return g.dim == unused; });
     }
 
     // `who` is built only on failure: this runs once per element.
     template <class Who>
     void check_type(long long type, Who who) {
-        if (type == 1 || type == 2 || type == 15) return;
+        if (type == 1 || type == 2 || type == 4 || type == 15) return;
         lx_.fail(who() + " has type " + std::to_string(type) + element_type_name(type) +
-                 "; only linear triangles (type 2), 2-node lines (type 1) and points (type 15) are supported");
+                 "; only linear triangles (type 2), linear tetrahedra (type 4), 2-node lines (type 1) and points "
+                 "(type 15) are supported");
     }
 
     // Reads the element's node ids and files it under its physical tag (0: none, skipped).
     void read_element(int type, int phys, long long id) {
         int n = nodes_per_element(type);
-        std::array<int, 3> v{};
+        std::array<int, 4> v{-1, -1, -1, -1};
         for (int k = 0; k < n; ++k) {
             long long nid = integer("an element node id");
             auto it = node_index_.find(nid);
@@ -437,14 +461,13 @@ private:
                          ", which is not in $Nodes (unknown node)");
             v[static_cast<std::size_t>(k)] = it->second;
         }
+        if (type == 4) saw_tetrahedra_ = true;  // also without a group: the file is a 3D mesh
         if (phys == 0) return;
-        if (type == 2) {
-            mesh_.triangles.push_back(v);
-            mesh_.triangle_tag.push_back(phys);
-            mesh_.triangle_id.push_back(id);
-        } else if (type == 1) {
-            mesh_.lines.push_back({v[0], v[1]});
-            mesh_.line_tag.push_back(phys);
+        if (type == 4 || type == 2 || type == 1) {
+            Elements& e = type == 4 ? tets_ : type == 2 ? triangles_ : lines_;
+            e.nodes.push_back(v);
+            e.tag.push_back(phys);
+            e.id.push_back(id);
         } else {
             mesh_.points.push_back(v[0]);
             mesh_.point_tag.push_back(phys);
@@ -511,9 +534,18 @@ private:
         have_elements_ = true;
     }
 
+    // Elements of one type as read, before the mesh's dimension decides what they are.
+    struct Elements {
+        std::vector<std::array<int, 4>> nodes;  // unused entries -1
+        std::vector<int> tag;
+        std::vector<long long> id;
+    };
+
     Lexer lx_;
     double scale_;
     Mesh mesh_;
+    Elements tets_, triangles_, lines_;
+    bool saw_tetrahedra_ = false;
     int version_ = 0;  // 2 or 4
     std::string section_;
     long long entries_ = 0, entry_ = 0;

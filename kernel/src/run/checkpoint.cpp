@@ -208,13 +208,20 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::filesystem::pa
 std::uint64_t mesh_hash(const Mesh& m) {
     Fnv1a64 h;
     h.value(static_cast<std::uint64_t>(m.nodes.size()));
-    for (const Vec2& x : m.nodes) h.value(x.x()), h.value(x.y());
-    h.value(static_cast<std::uint64_t>(m.triangles.size()));
-    for (const auto& t : m.triangles) h.bytes(t.data(), sizeof t);
-    h.values(m.triangle_tag);
-    h.value(static_cast<std::uint64_t>(m.lines.size()));
-    for (const auto& l : m.lines) h.bytes(l.data(), sizeof l);
-    h.values(m.line_tag);
+    // The used entries only, and z and the dimension only in 3D: a 2D mesh hashes as it did
+    // before meshes had a dimension, so its checkpoints stay valid.
+    const bool solid = m.dim == 3;
+    if (solid) h.value(static_cast<std::int64_t>(m.dim));
+    for (const Vec3& x : m.nodes) {
+        h.value(x.x()), h.value(x.y());
+        if (solid) h.value(x.z());
+    }
+    h.value(static_cast<std::uint64_t>(m.cells.size()));
+    for (const auto& t : m.cells) h.bytes(t.data(), sizeof(int) * static_cast<std::size_t>(m.nodes_per_cell()));
+    h.values(m.cell_tag);
+    h.value(static_cast<std::uint64_t>(m.facets.size()));
+    for (const auto& l : m.facets) h.bytes(l.data(), sizeof(int) * static_cast<std::size_t>(m.nodes_per_facet()));
+    h.values(m.facet_tag);
     h.values(m.points);
     h.values(m.point_tag);
     h.value(static_cast<std::uint64_t>(m.groups.size()));

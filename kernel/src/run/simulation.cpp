@@ -283,12 +283,13 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
         toml::table& t = *dirichlet[i];
         const std::string ctx = "[[dirichlet]] #" + std::to_string(i + 1);
         ParamValues v = deck_.validate(t, sections::dirichlet(), ctx);
-        const std::string& comp = v.string("components");
-        std::array<bool, 2> c{comp.find('x') != std::string::npos, comp.find('y') != std::string::npos};
+        const toml::node* comp_node = t.get("components");
+        const std::array<bool, 3> c = in_deck(comp_node ? *comp_node : static_cast<const toml::node&>(t),
+                                              [&] { return sys.dofs().components(v.string("components")); });
         if (v.string("facets").empty() == v.string("points").empty())
             throw Error(deck_.where(t) + ": " + ctx + " needs exactly one of 'facets' or 'points'");
         if (!v.string("facets").empty())
-            sys.constrain(in_deck(*t.get("facets"), [&] { return msh.nodes_of(v.string("facets"), 1); }), c);
+            sys.constrain(in_deck(*t.get("facets"), [&] { return msh.nodes_of(v.string("facets"), msh.dim - 1); }), c);
         else
             sys.constrain(in_deck(*t.get("points"), [&] { return msh.nodes_of(v.string("points"), 0); }), c);
     }
@@ -305,7 +306,7 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
         toml::table* lt = table_at(deck_, t, "law", ctx);
         if (!lt) throw Error(deck_.where(t) + ": " + ctx + " needs a law = { type = \"...\", ... }");
         s.law = make_plugin<SurfaceLaw>(deck_, reg, *lt, ctx + " law");
-        sys.add_surface(std::move(s));
+        in_deck(*lt, [&] { sys.add_surface(std::move(s)); });
     }
 
     // [[traction]]: dead loads
@@ -315,12 +316,15 @@ Simulation::Simulation(PluginManager& plugins, Deck deck) : deck_(std::move(deck
         const std::string ctx = "[[traction]] #" + std::to_string(i + 1);
         ParamValues v = deck_.validate(t, sections::traction(), ctx);
         const auto& val = v.real_list("value");
-        if (val.size() != 2) throw Error(deck_.where(*t.get("value")) + ": 'value' in " + ctx + " needs 2 entries [t_x, t_y]");
+        if (val.size() != static_cast<size_t>(msh.dim))
+            throw Error(deck_.where(*t.get("value")) + ": 'value' in " + ctx +
+                        (msh.dim == 3 ? " needs 3 entries [t_x, t_y, t_z] on a 3D mesh" : " needs 2 entries [t_x, t_y]"));
         TractionTerm tt;
         tt.name = v.string("facets");
         tt.facets = in_deck(*t.get("facets"), [&] { return sys.facet_group(tt.name); });
-        tt.nodal_traction.assign(msh.nodes.size(), Vec2::Zero());
-        for (int n : msh.nodes_of(tt.name, 1)) tt.nodal_traction[n] = Vec2(val[0], val[1]);
+        tt.nodal_traction.assign(msh.nodes.size(), Vec3::Zero());
+        const Vec3 value(val[0], val[1], msh.dim == 3 ? val[2] : 0.0);
+        for (int n : msh.nodes_of(tt.name, msh.dim - 1)) tt.nodal_traction[n] = value;
         m.traction_phase.emplace_back(static_cast<int>(i), v.string("active"));
         sys.add_traction(std::move(tt));
     }
@@ -407,15 +411,15 @@ ContactMeasure contact_measure(const System& sys, const ContactTerm& c, const Ve
     const auto& X = sys.mesh().nodes;
     auto p_at = [&](int n) {
         double p, dp;
-        const Vec2 x = X[n] + Vec2(u[2 * n], u[2 * n + 1]);
+        const Vec3 x = X[n] + sys.dofs().node_vector(u, n);
         c.law->pressure(x.dot(c.normal) - c.plane, p, dp);
         return p;
     };
     for (int f : c.facets) {
         const auto& of = sys.facets()[f];
         const double pa = p_at(of.a), pb = p_at(of.b);
-        cm.force += of.length * 0.5 * (pa + pb);
-        if (std::max(pa, pb) > 0) cm.length += of.length;
+        cm.force += of.measure * 0.5 * (pa + pb);
+        if (std::max(pa, pb) > 0) cm.length += of.measure;
     }
     return cm;
 }
@@ -587,11 +591,11 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
     SparseMatrix J = sys.pattern();
     KluSolver solver;
     VtuSeries fields = restart ? VtuSeries(out_dir, restart->ck.fields) : VtuSeries(out_dir);
-    std::vector<Vec2> disp(msh.nodes.size()), vel(msh.nodes.size());
+    std::vector<Vec3> disp(msh.nodes.size()), vel(msh.nodes.size());
     auto write_fields = [&](int step, double t, const Vector& u, const Vector* v) {
-        for (size_t n = 0; n < msh.nodes.size(); ++n) {
-            disp[n] = Vec2(u[2 * n], u[2 * n + 1]);
-            vel[n] = v ? Vec2((*v)[2 * n], (*v)[2 * n + 1]) : Vec2::Zero();
+        for (int n = 0; n < static_cast<int>(msh.nodes.size()); ++n) {
+            disp[n] = sys.dofs().node_vector(u, n);
+            vel[n] = v ? sys.dofs().node_vector(*v, n) : Vec3::Zero();
         }
         FieldData fd;
         fd.point_vectors = {{"displacement_m", &disp}, {"velocity_m_s", &vel}};
@@ -624,7 +628,7 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
         double total_ref = 0;
         for (const Region& r : sys.regions()) {
             double a = 0;
-            for (int c : r.cells) a += sys.cell_area(c);
+            for (int c : r.cells) a += sys.cell_measure(c);
             summary.set(r.name + "_area_ref_m2", a);
             total_ref += a;
         }
@@ -648,7 +652,7 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
         double total_sw = 0;
         for (const Region& r : sys.regions()) {
             double a = 0;
-            for (int c : r.cells) a += sys.cell_area(c) * sys.deformation_gradient(c, u).determinant();
+            for (int c : r.cells) a += sys.cell_measure(c) * sys.deformation_gradient(c, u).determinant();
             summary.set(r.name + "_area_swollen_m2", a);
             total_sw += a;
         }
@@ -659,7 +663,7 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
     // --- glottis: symmetry plane, contact plane, flow set-up ---
     auto glottal_width = [&](const Vector& uu) {
         double w = std::numeric_limits<double>::infinity();
-        for (int n : m.chain) w = std::min(w, 2 * (m.y_mid - (msh.nodes[n].y() + uu[2 * n + 1])));
+        for (int n : m.chain) w = std::min(w, 2 * (m.y_mid - (msh.nodes[n].y() + uu[sys.dofs().dof(n, 1)])));
         return w;
     };
     if (m.has_glottis) {
@@ -669,7 +673,7 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
         } else {
             double y_max = -std::numeric_limits<double>::infinity();
             for (size_t n = 0; n < msh.nodes.size(); ++n)
-                y_max = std::max(y_max, msh.nodes[n].y() + (m.y_max_swollen ? u[2 * n + 1] : 0.0));
+                y_max = std::max(y_max, msh.nodes[n].y() + (m.y_max_swollen ? u[sys.dofs().dof(static_cast<int>(n), 1)] : 0.0));
             m.y_mid = y_max + m.half_gap;
             m.y_contact = m.y_mid - m.contact_offset;
             summary.set("y_mid_m", m.y_mid);
@@ -683,14 +687,15 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
             for (size_t i = 0; i < m.chain.size(); ++i) {
                 const int nd = m.chain[i];
                 sc << i << ',' << msh.nodes[nd].x() << ',' << msh.nodes[nd].y() << ','
-                   << msh.nodes[nd].x() + u[2 * nd] << ',' << msh.nodes[nd].y() + u[2 * nd + 1] << '\n';
+                   << msh.nodes[nd].x() + u[sys.dofs().dof(nd, 0)] << ',' << msh.nodes[nd].y() + u[sys.dofs().dof(nd, 1)]
+                   << '\n';
             }
             write_file_atomic(out_dir / "static_surface.csv", sc.str());
         }
         for (ContactTerm& c : sys.contacts()) c.plane = m.y_contact;
         if (m.flow) {
             FlowGeometry g;
-            for (int n : m.chain) g.reference.push_back(msh.nodes[n]);
+            for (int n : m.chain) g.reference.push_back(msh.nodes[n].head<2>());
             g.named_points = m.chain_points;
             g.y_mid = m.y_mid;
             g.area_floor = 2 * m.contact_offset;
@@ -756,7 +761,7 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
     std::vector<double>* flow_pressure = m.flow ? &sys.pressures()[m.pressure_term].nodal_pressure : nullptr;
     if (restart) {
         Checkpoint& ck = restart->ck;
-        const auto ndof = static_cast<Eigen::Index>(2 * msh.nodes.size());
+        const auto ndof = static_cast<Eigen::Index>(sys.num_dofs());
         if (ck.u.size() != ndof || ck.v.size() != ndof || ck.a.size() != ndof ||
             (flow_pressure && ck.nodal_pressure.size() != flow_pressure->size()) ||
             ck.post_states.size() != m.post.size() || ck.step < 0 || ck.step > nsteps)
@@ -791,8 +796,8 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
             row[k++] = cm.length;
         }
         for (const Probe& p : m.probes) {
-            row[k++] = ds.u[2 * p.node];
-            row[k++] = ds.u[2 * p.node + 1];
+            row[k++] = ds.u[sys.dofs().dof(p.node, 0)];
+            row[k++] = ds.u[sys.dofs().dof(p.node, 1)];
         }
         view.set_level(ds.step, ds.t, ds.u, ds.v, q);
         double* pp_row = row.data() + kernel_columns;
@@ -951,7 +956,7 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
         if (m.flow) {
             for (size_t i = 0; i < m.chain.size(); ++i) {
                 const int nd = m.chain[i];
-                x_chain[i] = msh.nodes[nd] + Vec2(s.u[2 * nd], s.u[2 * nd + 1]);
+                x_chain[i] = (msh.nodes[nd] + sys.dofs().node_vector(s.u, nd)).head<2>();
             }
             Status fs_ = m.flow->evaluate(x_chain, flow_out);
             if (fs_ != Status::ok) {

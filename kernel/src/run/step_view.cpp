@@ -14,6 +14,13 @@ void SystemStepView::set_level(int step, double t, const Vector& u, const Vector
     step_ = step, t_ = t, u_ = &u, v_ = &v, q_ = q;
 }
 
+CellNodes SystemStepView::cell_nodes(int c) const {
+    CellNodes cn;
+    cn.n = sys_.mesh().nodes_per_cell();
+    for (int k = 0; k < cn.n; ++k) cn.node[k] = sys_.mesh().cells[c][k];
+    return cn;
+}
+
 const std::string& SystemStepView::cell_region(int c) const { return sys_.regions()[sys_.cell_region()[c]].name; }
 
 Mat3 SystemStepView::elastic_cauchy_stress(int c) const {
@@ -36,7 +43,7 @@ double SystemStepView::density(int c) const { return sys_.regions()[sys_.cell_re
 
 double SystemStepView::glottal_width() const {
     double w = std::numeric_limits<double>::infinity();
-    for (int n : chain_) w = std::min(w, 2 * (y_mid_ - (sys_.mesh().nodes[n].y() + (*u_)[2 * n + 1])));
+    for (int n : chain_) w = std::min(w, 2 * (y_mid_ - (sys_.mesh().nodes[n].y() + (*u_)[sys_.dofs().dof(n, 1)])));
     return chain_.empty() ? NAN : w;
 }
 
@@ -44,7 +51,7 @@ int SystemStepView::num_contact_facets() const { return contact_ ? static_cast<i
 
 double SystemStepView::contact_pressure(int n) const {
     if (!std::isfinite(contact_->plane)) return 0.0;
-    const Vec2 x = sys_.mesh().nodes[n] + displacement(n);
+    const Vec3 x = sys_.mesh().nodes[n] + displacement(n);
     double p = 0, dp = 0;
     contact_->law->pressure(x.dot(contact_->normal) - contact_->plane, p, dp);
     return p;
@@ -53,7 +60,7 @@ double SystemStepView::contact_pressure(int n) const {
 ContactFacet SystemStepView::contact_facet(int i) const {
     const OrientedFacet& of = sys_.facets()[contact_->facets[i]];
     ContactFacet f;
-    f.a = of.a, f.b = of.b, f.cell = of.cell, f.length = of.length;
+    f.a = of.a, f.b = of.b, f.cell = of.cell, f.length = of.measure;
     f.pressure_a = contact_pressure(of.a);
     f.pressure_b = contact_pressure(of.b);
     return f;

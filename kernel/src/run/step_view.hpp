@@ -21,13 +21,14 @@ public:
     int total_steps() const override { return total_; }
     double time() const override { return t_; }
     double dt() const override { return dt_; }
+    int dim() const override { return sys_.dim(); }
     int num_nodes() const override { return static_cast<int>(sys_.mesh().nodes.size()); }
-    int num_cells() const override { return static_cast<int>(sys_.mesh().triangles.size()); }
-    Vec2 reference_position(int n) const override { return sys_.mesh().nodes[n]; }
-    Vec2 displacement(int n) const override { return Vec2((*u_)[2 * n], (*u_)[2 * n + 1]); }
-    Vec2 velocity(int n) const override { return Vec2((*v_)[2 * n], (*v_)[2 * n + 1]); }
-    std::array<int, 3> cell_nodes(int c) const override { return sys_.mesh().triangles[c]; }
-    double cell_area(int c) const override { return sys_.cell_area(c); }
+    int num_cells() const override { return sys_.mesh().num_cells(); }
+    Vec3 reference_position(int n) const override { return sys_.mesh().nodes[n]; }
+    Vec3 displacement(int n) const override { return sys_.dofs().node_vector(*u_, n); }
+    Vec3 velocity(int n) const override { return sys_.dofs().node_vector(*v_, n); }
+    CellNodes cell_nodes(int c) const override;
+    double cell_measure(int c) const override { return sys_.cell_measure(c); }
     const std::string& cell_region(int c) const override;
     Mat3 deformation_gradient(int c) const override { return sys_.deformation_gradient(c, *u_); }
     Mat3 elastic_cauchy_stress(int c) const override;

@@ -45,13 +45,13 @@ std::vector<int> order_surface_chain(const Mesh& mesh, const std::vector<Oriente
 std::vector<int> greedy_nearest_order(const Mesh& mesh, std::vector<int> nodes) {
     std::vector<int> order;
     if (nodes.empty()) return order;
-    auto nearest = [&](const Vec2& p) {
+    auto nearest = [&](const Vec3& p) {
         size_t best = 0;
         for (size_t i = 1; i < nodes.size(); ++i)
             if ((mesh.nodes[nodes[i]] - p).squaredNorm() < (mesh.nodes[nodes[best]] - p).squaredNorm()) best = i;
         return best;
     };
-    Vec2 p = Vec2::Zero();
+    Vec3 p = Vec3::Zero();
     while (!nodes.empty()) {
         size_t i = nearest(p);
         order.push_back(nodes[i]);

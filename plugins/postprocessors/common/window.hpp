@@ -94,8 +94,8 @@ inline RegionCells find_region(const StepView& s, const std::string& region, con
         present.insert(name);
         if (name != region) continue;
         r.cells.push_back(c);
-        r.area.push_back(s.cell_area(c));
-        r.total_area += s.cell_area(c);
+        r.area.push_back(s.cell_measure(c));
+        r.total_area += s.cell_measure(c);
     }
     if (r.cells.empty() || !(r.total_area > 0)) {
         std::string list;

@@ -21,7 +21,7 @@ void CoverVolume::observe(const StepView& s, double*) {
     ref_area_ = cells.total_area;
     volume_ = total_volume_ = mass_ = total_mass_ = 0;
     for (int c = 0; c < s.num_cells(); ++c) {
-        const double A = s.cell_area(c);
+        const double A = s.cell_measure(c);
         const double J = s.deformation_gradient(c).topLeftCorner<2, 2>().determinant();
         const double m = s.density(c) * A;
         total_volume_ += A * J;
