@@ -12,3 +12,5 @@ vfsim_add_test(test_swelling_model SOURCES test_swelling_model.cpp
   ${CMAKE_SOURCE_DIR}/materials/swelling_svk/swelling_svk.cpp LIBS vfsim_kernel_internal)
 target_compile_definitions(test_swelling_model PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}")
+vfsim_add_test(test_kernel_3d SOURCES test_kernel_3d.cpp
+  ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp LIBS vfsim_kernel_internal)
