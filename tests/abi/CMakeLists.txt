@@ -18,3 +18,19 @@ vfsim_add_plugin(vfsim_abi_twice SOURCES twice.cpp OUTPUT_DIRECTORY ${VFSIM_ABI_
 add_library(vfsim_abi_no_entry MODULE no_entry.cpp)
 set_target_properties(vfsim_abi_no_entry PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${VFSIM_ABI_TEST_DIR})
 vfsim_warnings(vfsim_abi_no_entry)
+
+# libvfsim_abi_avx2_membrane.so: the epithelium membrane built with -mavx2 -mfma, loaded by
+# test_isa_abi into this kernel (built without): the SDK's types must not depend on the ISA.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx2 -mfma" VFSIM_HAVE_MAVX2)
+if(VFSIM_HAVE_MAVX2 AND BUILD_TESTING)
+  set(membrane ${CMAKE_SOURCE_DIR}/materials/epithelium_membrane)
+  vfsim_add_plugin(vfsim_abi_avx2_membrane SOURCES ${membrane}/plugin.cpp ${membrane}/epithelium_membrane.cpp
+                   OUTPUT_DIRECTORY ${VFSIM_ABI_TEST_DIR})
+  target_compile_options(vfsim_abi_avx2_membrane PRIVATE -mavx2 -mfma)
+  vfsim_add_test(test_isa_abi SOURCES test_isa_abi.cpp ${membrane}/epithelium_membrane.cpp
+                 LIBS vfsim_kernel_internal)
+  target_compile_definitions(test_isa_abi PRIVATE
+    VFSIM_AVX2_PLUGIN="${VFSIM_ABI_TEST_DIR}/libvfsim_abi_avx2_membrane.so")
+  add_dependencies(test_isa_abi vfsim_abi_avx2_membrane)
+endif()
