@@ -26,7 +26,8 @@ set(broken_cases
   "broken_asymmetric|S symmetric"
   "broken_reference_stress|S = 0 at F = I"
   "broken_contact_kink|C2 at 0: p' -> 0"
-  "broken_flow_no_separation|p = p_sup from separation on")
+  "broken_flow_no_separation|p = p_sup from separation on"
+  "broken_surface3d_tangent|3D facets: tangent dr/du")
 foreach(case IN LISTS broken_cases)
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
@@ -43,3 +44,7 @@ endforeach()
 vfsim_add_plugin(vfsim_abi_v1_0_svk SOURCES abi_v1_0/old_abi_plugin.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
 target_include_directories(vfsim_abi_v1_0_svk BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi_v1_0)
 vfsim_add_conformance_test(vfsim_abi_v1_0_svk NAME conform_abi_v1_0_plugin)
+
+# A correct surface law on 3D facets (none ships yet): the suite's 3D facet checks must pass it.
+vfsim_add_plugin(vfsim_test_edge_bars SOURCES surface3d/edge_bars.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
+vfsim_add_conformance_test(vfsim_test_edge_bars NAME conform_surface_law_3d)
