@@ -14,3 +14,6 @@ target_compile_definitions(test_swelling_model PRIVATE VFSIM_SOURCE_DIR="${CMAKE
   VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}")
 vfsim_add_test(test_kernel_3d SOURCES test_kernel_3d.cpp
   ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp LIBS vfsim_kernel_internal)
+vfsim_add_test(test_simulation_3d SOURCES test_simulation_3d.cpp
+  ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp LIBS vfsim_kernel_internal)
+target_compile_definitions(test_simulation_3d PRIVATE VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}")
