@@ -24,7 +24,8 @@ using FacetMatrix = Eigen::Matrix<double, 9, 9, Eigen::DontAlign>;
 
 struct Facet {
     int dim = 2;                ///< space dimension = nodes of the facet: 2 (line) or 3 (triangle)
-    std::array<Vec3, 3> X{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  ///< reference nodes (m); z = 0 in 2D; X[2] unused in 2D
+    /// Reference node coordinates (m); z = 0 in 2D, where X[2] is unused.
+    std::array<Vec3, 3> X{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
     Vec3 normal = Vec3::Zero(); ///< reference unit outward normal (1); z = 0 in 2D
     int nodes() const { return dim; }
     int size() const { return dim * dim; }  ///< entries of r and rows/columns of K in use

@@ -6,7 +6,8 @@
 namespace vfsim {
 
 DofMap::DofMap(int dim, int num_nodes) : dim_(dim), num_nodes_(num_nodes) {
-    if (dim != 2 && dim != 3) throw Error("internal: a DofMap needs 2 or 3 components per node, got " + std::to_string(dim));
+    if (dim != 2 && dim != 3)
+        throw Error("internal: a DofMap needs 2 or 3 components per node, got " + std::to_string(dim));
     if (num_nodes < 0) throw Error("internal: a DofMap needs a node count >= 0");
 }
 

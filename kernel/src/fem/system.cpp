@@ -220,7 +220,8 @@ void System::finalize_elements(P1Elements<Dim>& el) {
         const double rhoA = regions_[cell_region_[c]].density * el.measure[c] / denominator;
         for (int a = 0; a < El::cell_nodes; ++a)
             for (int b = 0; b < El::cell_nodes; ++b)
-                for (int i = 0; i < Dim; ++i) m[el.cell_nz[c][nd * (Dim * a + i) + (Dim * b + i)]] += rhoA * (a == b ? 2 : 1);
+                for (int i = 0; i < Dim; ++i)
+                    m[el.cell_nz[c][nd * (Dim * a + i) + (Dim * b + i)]] += rhoA * (a == b ? 2 : 1);
     }
 }
 

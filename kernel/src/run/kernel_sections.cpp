@@ -60,7 +60,9 @@ ParamList dirichlet() {
     ParamList p;
     p.string("facets", "line group whose nodes are fixed").fallback(std::string());
     p.string("points", "point group whose nodes are fixed").fallback(std::string());
-    p.string("components", "fixed displacement components (u = 0)").fallback(std::string("xy")).one_of({"x", "y", "xy", "z", "xz", "yz", "xyz"});
+    p.string("components", "fixed displacement components (u = 0)")
+        .fallback(std::string("xy"))
+        .one_of({"x", "y", "xy", "z", "xz", "yz", "xyz"});
     return p;
 }
 

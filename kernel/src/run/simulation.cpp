@@ -672,8 +672,8 @@ int Simulation::run(const fs::path& out_dir, const RunOptions& opt) {
             m.y_contact = restart->ck.y_contact;
         } else {
             double y_max = -std::numeric_limits<double>::infinity();
-            for (size_t n = 0; n < msh.nodes.size(); ++n)
-                y_max = std::max(y_max, msh.nodes[n].y() + (m.y_max_swollen ? u[sys.dofs().dof(static_cast<int>(n), 1)] : 0.0));
+            for (int n = 0; n < static_cast<int>(msh.nodes.size()); ++n)
+                y_max = std::max(y_max, msh.nodes[n].y() + (m.y_max_swollen ? u[sys.dofs().dof(n, 1)] : 0.0));
             m.y_mid = y_max + m.half_gap;
             m.y_contact = m.y_mid - m.contact_offset;
             summary.set("y_mid_m", m.y_mid);

@@ -3,7 +3,9 @@
 #include "edge_bars.hpp"
 
 namespace {
-void register_all(vfsim::Registry& r) { edge_bars::add(r, "test_edge_bars", "linear bars along facet edges (test law)", false); }
+void register_all(vfsim::Registry& r) {
+    edge_bars::add(r, "test_edge_bars", "linear bars along facet edges (test law)", false);
+}
 }  // namespace
 
 VFSIM_PLUGIN("test_edge_bars", "0.0.1", register_all)
