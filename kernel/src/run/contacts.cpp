@@ -7,13 +7,22 @@
 
 namespace vfsim {
 
-void ContactBlocks::add(ContactBlock b, SignalBus& bus) {
+void ContactBlocks::add(ContactBlock b, int dim, SignalBus& bus) {
     for (const ContactBlock& o : blocks_)
         if (o.name == b.name)
             throw Error(b.context + ": a contact block named '" + b.name + "' exists already (" + o.context +
                         "); give each block its own name = \"...\"");
-    b.force_signal = bus.publish({b.name + "_force_n_per_m", "N/m", "resultant contact force of " + b.context}, b.context);
-    b.length_signal = bus.publish({b.name + "_length_m", "m", "length of the facets in contact of " + b.context}, b.context);
+    // Per unit depth in 2D (N/m, a length in m), whole in 3D (N, an area in m²).
+    if (dim == 3) {
+        b.force_signal = bus.publish({b.name + "_force_n", "N", "resultant contact force of " + b.context}, b.context);
+        b.length_signal =
+            bus.publish({b.name + "_area_m2", "m^2", "area of the facets in contact of " + b.context}, b.context);
+    } else {
+        b.force_signal =
+            bus.publish({b.name + "_force_n_per_m", "N/m", "resultant contact force of " + b.context}, b.context);
+        b.length_signal =
+            bus.publish({b.name + "_length_m", "m", "length of the facets in contact of " + b.context}, b.context);
+    }
     blocks_.push_back(std::move(b));
 }
 
@@ -35,7 +44,7 @@ void ContactBlocks::place_planes(System& sys, const SignalBus& constants) const 
 double ContactBlocks::pressure(const System& sys, int k, int n, const Vector& u) const {
     const ContactTerm& c = sys.contacts()[blocks_[k].term];
     if (!std::isfinite(c.plane)) return 0.0;
-    const Vec2 x = sys.mesh().nodes[n] + Vec2(u[2 * n], u[2 * n + 1]);
+    const Vec3 x = sys.mesh().nodes[n] + sys.dofs().node_vector(u, n);
     double p = 0, dp = 0;
     c.law->pressure(x.dot(c.normal) - c.plane, p, dp);
     return p;
@@ -45,11 +54,18 @@ void ContactBlocks::measure(const System& sys, const Vector& u, SignalBus& bus) 
     for (int k = 0; k < static_cast<int>(blocks_.size()); ++k) {
         const ContactTerm& c = sys.contacts()[blocks_[k].term];
         double force = 0, length = 0;
+        const int nf = sys.dim();  // nodes per facet
         for (int f : c.facets) {
             const OrientedFacet& of = sys.facets()[f];
-            const double pa = pressure(sys, k, of.a, u), pb = pressure(sys, k, of.b, u);
-            force += of.length * 0.5 * (pa + pb);
-            if (std::max(pa, pb) > 0) length += of.length;
+            const std::array<int, 3> nodes = of.nodes();
+            double sum = 0, top = 0;
+            for (int i = 0; i < nf; ++i) {
+                const double p = pressure(sys, k, nodes[i], u);
+                sum += p;
+                top = std::max(top, p);
+            }
+            force += of.measure * sum / nf;  // ∫ of the P1 pressure over the facet
+            if (top > 0) length += of.measure;
         }
         bus.set(blocks_[k].force_signal, force);
         bus.set(blocks_[k].length_signal, length);

@@ -3,8 +3,9 @@
 // facet group, with a contact law p_c(δ) (vfsim/contact.hpp). The plane's position c is a
 // number of the deck (`plane_at`) or a constant another block publishes (`plane_from`); it is
 // set after the static state, which is solved without contact. Each block publishes its
-// resultant force and contact length (area in 3D) as signals, `<name>_force_n_per_m` and
-// `<name>_length_m`, measured from the nodal pressures of the law at every stored level.
+// resultant force and contact length as signals, `<name>_force_n_per_m` and `<name>_length_m`
+// (in 3D `<name>_force_n` and `<name>_area_m2`), measured from the nodal pressures of the law
+// at every stored level.
 #include <string>
 #include <vector>
 
@@ -27,8 +28,9 @@ struct ContactBlock {
 
 class ContactBlocks {
 public:
-    /// Add a block whose term is already in `sys`; publishes its two signals.
-    void add(ContactBlock b, SignalBus& bus);
+    /// Add a block whose term is already in the system (of dimension `dim`); publishes its two
+    /// signals. Throws vfsim::Error on a second block of the same name.
+    void add(ContactBlock b, int dim, SignalBus& bus);
     /// Resolve `plane_from` names (after every coupling is added).
     void resolve(const SignalBus& constants);
     /// Put every plane at its position (after the static state and the couplings' setup).

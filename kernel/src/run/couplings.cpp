@@ -13,22 +13,21 @@ namespace vfsim {
 namespace {
 
 /// Current position of node n for displacement u (m).
-Vec3 position(const System& sys, const Vector& u, int n) {
-    const Vec2& X = sys.mesh().nodes[n];
-    return Vec3(X.x() + u[2 * n], X.y() + u[2 * n + 1], 0.0);
-}
+Vec3 position(const System& sys, const Vector& u, int n) { return sys.mesh().nodes[n] + sys.dofs().node_vector(u, n); }
 
-Vec3 reference(const System& sys, int n) {
-    const Vec2& X = sys.mesh().nodes[n];
-    return Vec3(X.x(), X.y(), 0.0);
-}
+Vec3 reference(const System& sys, int n) { return sys.mesh().nodes[n]; }
 
 /// The surface nodes of a facet group in the order the coupling asks for.
 std::vector<int> surface_nodes(const System& sys, const CouplingBlock& b) {
-    if (b.law->surface_order() == SurfaceOrder::chain)
+    if (b.law->surface_order() == SurfaceOrder::chain) {
+        if (sys.dim() != 2)
+            throw Error(b.context + " asks for its surface as a chain of nodes, which only a 2D mesh has; the mesh is " +
+                        std::to_string(sys.dim()) + "D");
         return order_surface_chain(sys.mesh(), sys.facets(), b.facets, b.group);
+    }
     std::vector<int> nodes;
-    for (int f : b.facets) nodes.insert(nodes.end(), {sys.facets()[f].a, sys.facets()[f].b});
+    for (int f : b.facets)
+        for (int i = 0; i < sys.dim(); ++i) nodes.push_back(sys.facets()[f].nodes()[i]);
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
     return nodes;
@@ -67,7 +66,7 @@ void Couplings::setup(System& sys, const Vector& u, Results& summary, SignalBus&
     for (CouplingBlock& b : blocks_) {
         CouplingSurface& s = b.surface;
         s.group = b.group;
-        s.dim = 2;
+        s.dim = sys.dim();
         s.reference.clear(), s.static_position.clear(), s.named_points.clear();
         for (int n : s.nodes) {
             s.reference.push_back(reference(sys, n));

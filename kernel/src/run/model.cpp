@@ -208,14 +208,15 @@ void ModelReader::read_dirichlet() {
         toml::table& t = *dirichlet[i];
         const std::string ctx = "[[dirichlet]] #" + std::to_string(i + 1);
         ParamValues v = deck_.validate(t, deck_section("dirichlet").params, ctx);
-        const std::string& comp = v.string("components");
-        std::array<bool, 2> c{comp.find('x') != std::string::npos, comp.find('y') != std::string::npos};
+        const toml::node* comp_node = t.get("components");
+        const std::array<bool, 3> c = at_node(deck_, comp_node ? *comp_node : static_cast<const toml::node&>(t),
+                                              [&] { return m_.system->dofs().components(v.string("components")); });
         if (v.string("facets").empty() == v.string("points").empty())
             throw Error(deck_.where(t) + ": " + ctx + " needs exactly one of 'facets' or 'points'");
         const bool facets = !v.string("facets").empty();
         const std::string group = facets ? v.string("facets") : v.string("points");
         m_.system->constrain(
-            at_node(deck_, *t.get(facets ? "facets" : "points"), [&] { return msh.nodes_of(group, facets ? 1 : 0); }), c);
+            at_node(deck_, *t.get(facets ? "facets" : "points"), [&] { return msh.nodes_of(group, facets ? msh.dim - 1 : 0); }), c);
     }
 }
 
@@ -232,7 +233,10 @@ void ModelReader::read_surfaces() {
         toml::table* lt = table_at(deck_, t, "law", ctx);
         if (!lt) throw Error(deck_.where(t) + ": " + ctx + " needs a law = { type = \"...\", ... }");
         s.law = make_plugin<SurfaceLaw>(deck_, reg_, *lt, ctx + " law");
-        m_.system->add_surface(std::move(s));
+        at_node(deck_, *lt, [&] {
+            m_.system->add_surface(std::move(s));
+            return 0;
+        });
     }
 }
 
@@ -244,12 +248,16 @@ void ModelReader::read_tractions() {
         const std::string ctx = "[[traction]] #" + std::to_string(i + 1);
         ParamValues v = deck_.validate(t, deck_section("traction").params, ctx);
         const auto& val = v.real_list("value");
-        if (val.size() != 2) throw Error(deck_.where(*t.get("value")) + ": 'value' in " + ctx + " needs 2 entries [t_x, t_y]");
+        const int dim = sys.dim();
+        if (val.size() != static_cast<size_t>(dim))
+            throw Error(deck_.where(*t.get("value")) + ": 'value' in " + ctx +
+                        (dim == 3 ? " needs 3 entries [t_x, t_y, t_z] on a 3D mesh" : " needs 2 entries [t_x, t_y]"));
         TractionTerm tt;
         tt.name = v.string("facets");
         tt.facets = at_node(deck_, *t.get("facets"), [&] { return sys.facet_group(tt.name); });
-        tt.nodal_traction.assign(sys.mesh().nodes.size(), Vec2::Zero());
-        for (int n : sys.mesh().nodes_of(tt.name, 1)) tt.nodal_traction[n] = Vec2(val[0], val[1]);
+        tt.nodal_traction.assign(sys.mesh().nodes.size(), Vec3::Zero());
+        const Vec3 value(val[0], val[1], dim == 3 ? val[2] : 0.0);
+        for (int n : sys.mesh().nodes_of(tt.name, dim - 1)) tt.nodal_traction[n] = value;
         m_.traction_phases.push_back({static_cast<int>(sys.tractions().size()), v.string("active")});
         sys.add_traction(std::move(tt));
     }
@@ -306,11 +314,13 @@ void ModelReader::read_contacts() {
         b.context = ctx + " (" + e.name + ")";
         b.plane_from = v.string("plane_from");
         b.plane_at = v.real("plane_at");
+        // [n_x, n_y] or [n_x, n_y, n_z]; in 2D n_z must be 0, in 3D two entries mean n_z = 0.
         const auto& nv = v.real_list("normal");
-        Vec2 normal = nv.size() >= 2 ? Vec2(nv[0], nv[1]) : Vec2::Zero();
-        if (nv.size() != 2 || !(std::abs(normal.norm() - 1.0) < 1e-12))
-            throw Error(deck_.where(*t.get("normal")) + ": 'normal' in " + ctx +
-                        " must be a unit vector [n_x, n_y] of this 2D mesh");
+        const Vec3 normal = nv.size() == 2 || nv.size() == 3 ? Vec3(nv[0], nv[1], nv.size() == 3 ? nv[2] : 0.0)
+                                                             : Vec3::Zero();
+        if (!(std::abs(normal.norm() - 1.0) < 1e-12) || (sys.dim() == 2 && normal.z() != 0))
+            throw Error(deck_.where(*t.get("normal")) + ": 'normal' in " + ctx + " must be a unit vector " +
+                        (sys.dim() == 2 ? "[n_x, n_y] in the plane of this 2D mesh" : "[n_x, n_y, n_z]"));
         std::vector<std::string> block_keys;
         for (const ParamSpec& p : kernel_keys.specs()) block_keys.push_back(p.name);
         ContactTerm ct;
@@ -321,7 +331,7 @@ void ModelReader::read_contacts() {
         b.term = static_cast<int>(sys.contacts().size());
         sys.add_contact(std::move(ct));
         at_node(deck_, t, [&] {
-            m_.contacts.add(std::move(b), m_.signals);
+            m_.contacts.add(std::move(b), sys.dim(), m_.signals);
             return 0;
         });
     }

@@ -32,16 +32,18 @@ void remove_previous_results(const fs::path& out_dir) {
     for (const fs::path& f : old) fs::remove(f, ec);
 }
 
-FieldWriter::FieldWriter(const fs::path& out_dir, const Mesh& mesh, const std::vector<VtuSeries::Entry>* prior)
+FieldWriter::FieldWriter(const fs::path& out_dir, const Mesh& mesh, const DofMap& dofs,
+                         const std::vector<VtuSeries::Entry>* prior)
     : mesh_(mesh),
+      dofs_(dofs),
       series_(prior ? VtuSeries(out_dir, *prior) : VtuSeries(out_dir)),
       disp_(mesh.nodes.size()),
       vel_(mesh.nodes.size()) {}
 
 void FieldWriter::write(int step, double t, const Vector& u, const Vector* v) {
-    for (size_t n = 0; n < mesh_.nodes.size(); ++n) {
-        disp_[n] = Vec2(u[2 * n], u[2 * n + 1]);
-        vel_[n] = v ? Vec2((*v)[2 * n], (*v)[2 * n + 1]) : Vec2::Zero();
+    for (int n = 0; n < static_cast<int>(mesh_.nodes.size()); ++n) {
+        disp_[n] = dofs_.node_vector(u, n);
+        vel_[n] = v ? dofs_.node_vector(*v, n) : Vec3::Zero();
     }
     FieldData fd;
     fd.point_vectors = {{"displacement_m", &disp_}, {"velocity_m_s", &vel_}};
@@ -51,7 +53,11 @@ void FieldWriter::write(int step, double t, const Vector& u, const Vector* v) {
 LevelRecorder::LevelRecorder(Model& m, SystemStepView& view) : m_(m), view_(view) {
     columns_ = {"t_s", "newton_iterations"};
     for (int k = 0; k < m.signals.size(); ++k) columns_.push_back(m.signals.spec(k).name);
-    for (const Probe& p : m.probes) columns_.insert(columns_.end(), {"u_x_" + p.name + "_m", "u_y_" + p.name + "_m"});
+    for (const Probe& p : m.probes)
+        for (const char* c : {"x", "y", "z"}) {
+            if (c[0] == 'z' && m.system->dim() != 3) break;
+            columns_.push_back(std::string("u_") + c + "_" + p.name + "_m");
+        }
     for (const auto& p : m.post) {
         const auto c = p->columns();
         post_columns_.push_back(c.size());
@@ -73,10 +79,9 @@ void LevelRecorder::record(const DynamicState& s, int iterations) {
     row_[k++] = s.t;
     row_[k++] = iterations;
     for (double x : m_.signals.values()) row_[k++] = x;
-    for (const Probe& p : m_.probes) {
-        row_[k++] = s.u[2 * p.node];
-        row_[k++] = s.u[2 * p.node + 1];
-    }
+    const DofMap& dofs = m_.system->dofs();
+    for (const Probe& p : m_.probes)
+        for (int i = 0; i < dofs.dim(); ++i) row_[k++] = s.u[dofs.dof(p.node, i)];
     view_.set_level(s.step, s.t, s.u, s.v);
     double* pp = row_.data() + k;
     for (size_t i = 0; i < m_.post.size(); ++i) {
@@ -115,8 +120,8 @@ void write_static_surface(const fs::path& out_dir, const Model& m, const Vector&
         sc << "index,X_m,Y_m,x_static_m,y_static_m\n";
         for (size_t i = 0; i < b.surface.nodes.size(); ++i) {
             const int nd = b.surface.nodes[i];
-            sc << i << ',' << msh.nodes[nd].x() << ',' << msh.nodes[nd].y() << ',' << msh.nodes[nd].x() + u[2 * nd]
-               << ',' << msh.nodes[nd].y() + u[2 * nd + 1] << '\n';
+            const Vec3 x = msh.nodes[nd] + m.system->dofs().node_vector(u, nd);
+            sc << i << ',' << msh.nodes[nd].x() << ',' << msh.nodes[nd].y() << ',' << x.x() << ',' << x.y() << '\n';
         }
         write_file_atomic(out_dir / "static_surface.csv", sc.str());
         return;

@@ -52,15 +52,17 @@ void remove_previous_results(const std::filesystem::path& out_dir);
 class FieldWriter {
 public:
     /// `prior`: the entries of the run a restart continues (null for a new run).
-    FieldWriter(const std::filesystem::path& out_dir, const Mesh& mesh, const std::vector<VtuSeries::Entry>* prior);
+    FieldWriter(const std::filesystem::path& out_dir, const Mesh& mesh, const DofMap& dofs,
+                const std::vector<VtuSeries::Entry>* prior);
     void write(int step, double t, const Vector& u, const Vector* v);
     void finish() { series_.finish(); }
     std::vector<VtuSeries::Entry> entries() const { return series_.entries(); }
 
 private:
     const Mesh& mesh_;
+    const DofMap& dofs_;
     VtuSeries series_;
-    std::vector<Vec2> disp_, vel_;
+    std::vector<Vec3> disp_, vel_;
 };
 
 /// The rows of timeseries.csv: one per stored level, through the step view.

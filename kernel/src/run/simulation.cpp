@@ -118,7 +118,7 @@ int RunSession::run() {
     if (!restart_) remove_previous_results(out_dir_);
     log_.emplace(out_dir_ / "run.log", restart_.has_value());
     deck_.write_resolved(out_dir_ / "deck.resolved.toml");
-    fields_.emplace(out_dir_, sys_.mesh(), restart_ ? &restart_->ck.fields : nullptr);
+    fields_.emplace(out_dir_, sys_.mesh(), sys_.dofs(), restart_ ? &restart_->ck.fields : nullptr);
     if (restart_) {
         for (const auto& [key, value] : restart_->ck.summary)
             std::visit([&, &key = key](const auto& x) { summary_.set(key, x); }, value);
@@ -138,7 +138,7 @@ bool RunSession::static_phase(Vector& u) {
     double total_ref = 0;
     for (const Region& r : sys_.regions()) {
         double a = 0;
-        for (int c : r.cells) a += sys_.cell_area(c);
+        for (int c : r.cells) a += sys_.cell_measure(c);
         summary_.set(r.name + "_area_ref_m2", a);
         total_ref += a;
     }
@@ -162,7 +162,7 @@ bool RunSession::static_phase(Vector& u) {
     double total_sw = 0;
     for (const Region& r : sys_.regions()) {
         double a = 0;
-        for (int c : r.cells) a += sys_.cell_area(c) * sys_.deformation_gradient(c, u).determinant();
+        for (int c : r.cells) a += sys_.cell_measure(c) * sys_.deformation_gradient(c, u).determinant();
         summary_.set(r.name + "_area_swollen_m2", a);
         total_sw += a;
     }

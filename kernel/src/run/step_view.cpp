@@ -12,6 +12,13 @@ void SystemStepView::set_level(int step, double t, const Vector& u, const Vector
     step_ = step, t_ = t, u_ = &u, v_ = &v;
 }
 
+CellNodes SystemStepView::cell_nodes(int c) const {
+    CellNodes cn;
+    cn.n = sys_.mesh().nodes_per_cell();
+    for (int k = 0; k < cn.n; ++k) cn.node[k] = sys_.mesh().cells[c][k];
+    return cn;
+}
+
 const std::string& SystemStepView::cell_region(int c) const { return sys_.regions()[sys_.cell_region()[c]].name; }
 
 Mat3 SystemStepView::elastic_cauchy_stress(int c) const {
@@ -39,7 +46,7 @@ int SystemStepView::num_contact_facets(int k) const {
 ContactFacet SystemStepView::contact_facet(int k, int i) const {
     const OrientedFacet& of = sys_.facets()[sys_.contacts()[contacts_.blocks()[k].term].facets[i]];
     ContactFacet f;
-    f.a = of.a, f.b = of.b, f.cell = of.cell, f.length = of.length;
+    f.a = of.a, f.b = of.b, f.cell = of.cell, f.length = of.measure;
     f.pressure_a = contacts_.pressure(sys_, k, of.a, *u_);
     f.pressure_b = contacts_.pressure(sys_, k, of.b, *u_);
     return f;
