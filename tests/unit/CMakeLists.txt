@@ -17,3 +17,7 @@ vfsim_add_test(test_kernel_3d SOURCES test_kernel_3d.cpp
 vfsim_add_test(test_simulation_3d SOURCES test_simulation_3d.cpp
   ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp LIBS vfsim_kernel_internal)
 target_compile_definitions(test_simulation_3d PRIVATE VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}")
+vfsim_add_test(test_dof_map SOURCES test_dof_map.cpp LIBS vfsim_kernel_internal)
+# GCC 12 reports a false "may be used uninitialized" when node_vector() is inlined into Catch's
+# expression templates here (the vectors are filled two lines before).
+target_compile_options(test_dof_map PRIVATE -Wno-maybe-uninitialized)
