@@ -34,3 +34,22 @@ if(VFSIM_HAVE_MAVX2 AND BUILD_TESTING)
     VFSIM_AVX2_PLUGIN="${VFSIM_ABI_TEST_DIR}/libvfsim_abi_avx2_membrane.so")
   add_dependencies(test_isa_abi vfsim_abi_avx2_membrane)
 endif()
+
+# The same membrane with libstdc++'s debug mode (-D_GLIBCXX_DEBUG changes the layout and the
+# mangled names of the std containers that cross the ABI; the library does not even link with
+# --no-undefined against this kernel, so it is linked as an outside build would have been): the
+# kernel must refuse it at load time by its fingerprint, naming both, and never run it.
+set(membrane ${CMAKE_SOURCE_DIR}/materials/epithelium_membrane)
+add_library(vfsim_abi_glibcxx_debug_membrane MODULE ${membrane}/plugin.cpp ${membrane}/epithelium_membrane.cpp)
+target_link_libraries(vfsim_abi_glibcxx_debug_membrane PRIVATE vfsim::kernel)
+target_compile_definitions(vfsim_abi_glibcxx_debug_membrane PRIVATE _GLIBCXX_DEBUG)
+set_target_properties(vfsim_abi_glibcxx_debug_membrane PROPERTIES CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${VFSIM_ABI_TEST_DIR})
+target_link_options(vfsim_abi_glibcxx_debug_membrane PRIVATE "-Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/plugin_exports.map")
+if(BUILD_TESTING)
+  add_test(NAME abi_glibcxx_debug_refused
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/conformance/run_conform.py $<TARGET_FILE:vfsim>
+            --expect-refused "glibcxx-debug" --expect-refused "rebuild the plugin"
+            --lib $<TARGET_FILE:vfsim_abi_glibcxx_debug_membrane>)
+  set_tests_properties(abi_glibcxx_debug_refused PROPERTIES LABELS "conformance;cli" TIMEOUT 120)
+endif()

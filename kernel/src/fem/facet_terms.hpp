@@ -137,7 +137,7 @@ void tractions(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& face
     }
 }
 
-/// Contact against a rigid plane: nodal penalty pressures, P1 over the reference facets.
+/// Contact against a rigid plane: the contact law's nodal pressures, P1 over the reference facets.
 template <int Dim>
 void contacts(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& facets, const Mesh& mesh,
               const DofMap& dofs, std::vector<ContactTerm>& terms, const Vector& u, Vector& R, double* K) {

@@ -56,7 +56,7 @@ struct SurfaceTerm {
     std::shared_ptr<const SurfaceLaw> law;
 };
 
-/// Rigid-plane contact on a facet group: penetration δ = x·n − plane, with the penalty
+/// Rigid-plane contact on a facet group: penetration δ = x·n − plane, with the contact law's
 /// pressure p_c(δ) (Pa) of the nodes integrated P1 over the reference facets.
 struct ContactTerm {
     std::string name;

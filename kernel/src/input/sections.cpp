@@ -55,7 +55,7 @@ ParamList newton_keys() {
 
 ParamList statics_keys() {
     ParamList p;
-    p.integer("load_steps", "1", "load levels of the static solve (ramp of dead loads and swelling)")
+    p.integer("load_steps", "1", "load levels of the static solve (ramp of the dead loads and the laws' eigenstrains)")
         .fallback(std::int64_t{1})
         .range(1, int_max);
     return p;
