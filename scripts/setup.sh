@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(
   cmake g++ make pkg-config            # toolchain
   clang                                # the second compiler (clang 14): scripts/test-clang.sh
+  clang-format                         # the source style (.clang-format): scripts/check-format.sh
   libeigen3-dev                        # dense small tensors, sparse matrices
   libsuitesparse-dev                   # KLU sparse direct LU
   libboost-dev libboost-filesystem-dev # Boost.DLL plugin loading (needs Boost.Filesystem)

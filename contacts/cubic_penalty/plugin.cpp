@@ -12,11 +12,10 @@ vfsim::ParamList cubic_penalty_params() {
 }
 
 void register_all(vfsim::Registry& r) {
-    r.add<vfsim::Contact>("cubic_penalty", "cubic penalty contact, p_c = k max(δ, 0)³ (no factor ½)",
-                          cubic_penalty_params(), [](const vfsim::ParamValues& v) {
-                              return std::make_unique<vfsim::laws::CubicPenalty>(v.real("k"));
-                          },
-                          {{"k", 1e20}});  // the M5 deck
+    r.add<vfsim::Contact>(
+        "cubic_penalty", "cubic penalty contact, p_c = k max(δ, 0)³ (no factor ½)", cubic_penalty_params(),
+        [](const vfsim::ParamValues& v) { return std::make_unique<vfsim::laws::CubicPenalty>(v.real("k")); },
+        {{"k", 1e20}});  // the M5 deck
 }
 
 }  // namespace

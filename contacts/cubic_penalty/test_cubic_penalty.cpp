@@ -48,7 +48,7 @@ TEST_CASE("cubic_penalty: value and derivative (no factor 1/2)", "[cubic_penalty
     // Appendix B: 1 µm → 1e3 dyn/cm² = 100 Pa; 10 µm → 1e6 dyn/cm² = 100 kPa
     CHECK(p_of(c, 1e-6) == Approx(100.0).epsilon(1e-14));
     CHECK(p_of(c, 1e-5) == Approx(1e5).epsilon(1e-14));
-    CHECK(dp_of(c, 1e-6) == Approx(3e8).epsilon(1e-14));   // 3kδ² (Pa/m)
+    CHECK(dp_of(c, 1e-6) == Approx(3e8).epsilon(1e-14));  // 3kδ² (Pa/m)
     CHECK(dp_of(c, 1e-5) == Approx(3e10).epsilon(1e-14));
     // the paper's k(δ/2)³ would be 8× smaller
     CHECK(p_of(c, 2e-6) == Approx(8 * p_of(c, 1e-6)).epsilon(1e-14));
@@ -62,8 +62,7 @@ TEST_CASE("cubic_penalty: dp/d(penetration) against central differences", "[cubi
         CAPTURE(d);
         // h from 1e-2 δ down to 1e-6 δ stays on the smooth side δ − h > 0; the central
         // difference of kδ³ has the exact error k h², so it is genuinely second order.
-        const auto study = vfsim::fd::central_difference([&](double h) { return p_of(c, d + h); },
-                                                         dp_of(c, d), d);
+        const auto study = vfsim::fd::central_difference([&](double h) { return p_of(c, d + h); }, dp_of(c, d), d);
         INFO(study.table());
         CHECK(study.best_relative_error() <= vfsim::fd::kTolerance);
         CHECK(study.truncation_ratios().size() >= 3);  // the order check is not vacuous

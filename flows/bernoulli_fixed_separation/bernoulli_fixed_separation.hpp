@@ -47,7 +47,8 @@ struct BernoulliFixedSeparationParameters {
     double p_sub = 0;      ///< subglottal pressure p_sub (Pa)
     double p_sup = 0;      ///< supraglottal (= separation) pressure p_sup (Pa), when p_sup_from is empty
     double rho_air = 1.2;  ///< air density ρ (kg/m³)
-    std::string separation_point = "separation-sup";  ///< named mesh point; the flow separates there or at the minimum upstream of it
+    std::string separation_point =
+        "separation-sup";       ///< named mesh point; the flow separates there or at the minimum upstream of it
     std::string p_sup_from;     ///< signal giving p_sup (empty: the constant)
     ChannelParameters channel;  ///< the symmetric channel
 };

@@ -9,10 +9,11 @@ namespace {
 vfsim::ParamList bernoulli_fixed_separation_params() {
     vfsim::ParamList p;
     p.real("p_sub", "Pa", "subglottal pressure p_sub").non_negative();
-    p.real("p_sup", "Pa", "supraglottal pressure p_sup, also the pressure at and after separation")
-        .fallback(0.0);
+    p.real("p_sup", "Pa", "supraglottal pressure p_sup, also the pressure at and after separation").fallback(0.0);
     p.real("rho_air", "kg/m^3", "air density ρ").fallback(1.2).positive();
-    p.string("separation_point", "named mesh point (physical point group) on the flow surface where the flow separates, or at the narrowest section upstream of it if narrower")
+    p.string("separation_point",
+             "named mesh point (physical point group) on the flow surface where the flow separates, or at the "
+             "narrowest section upstream of it if narrower")
         .fallback(std::string("separation-sup"));
     vfsim::laws::declare_p_sup_source(p);
     vfsim::laws::declare_channel_params(p);
@@ -22,7 +23,8 @@ vfsim::ParamList bernoulli_fixed_separation_params() {
 void register_all(vfsim::Registry& r) {
     r.add<vfsim::Coupling>(
         "bernoulli_fixed_separation",
-        "quasi-steady Bernoulli flow separating at a fixed named mesh point or at the minimum upstream of it, q = sqrt(2Δp/ρ)·A_eff",
+        "quasi-steady Bernoulli flow separating at a fixed named mesh point or at the minimum upstream of it, q = "
+        "sqrt(2Δp/ρ)·A_eff",
         bernoulli_fixed_separation_params(),
         [](const vfsim::ParamValues& v) {
             vfsim::laws::BernoulliFixedSeparationParameters p;

@@ -14,20 +14,20 @@
 #include "../common/test_support.hpp"
 #include "bernoulli_fixed_separation.hpp"
 
-using vfsim::laws::FlowSolution;
-using vfsim::laws::testing::NullResults;
-using vfsim::laws::testing::to3;
-using vfsim::laws::testing::y_mid;
 using vfsim::Status;
 using vfsim::Vec2;
 using vfsim::laws::BernoulliFixedSeparation;
 using vfsim::laws::BernoulliFixedSeparationParameters;
+using vfsim::laws::FlowSolution;
+using vfsim::laws::testing::NullResults;
+using vfsim::laws::testing::to3;
+using vfsim::laws::testing::y_mid;
 
 namespace {
 
-constexpr double A_lb = 6e-5;     // m
-constexpr double p_sub = 300.0;   // Pa
-constexpr double rho = 1.2;       // kg/m³
+constexpr double A_lb = 6e-5;    // m
+constexpr double p_sub = 300.0;  // Pa
+constexpr double rho = 1.2;      // kg/m³
 
 BernoulliFixedSeparationParameters study(double psub = p_sub, double psup = 0.0,
                                          const std::string& point = "separation-sup") {
@@ -61,14 +61,14 @@ FlowSolution run(const BernoulliFixedSeparationParameters& p, const std::vector<
 
 /// Converging–diverging widths (m): minimum 1.0e-4 at node 6, upstream of the named
 /// separation point, node 9 (1.19e-4): the channel diverges before the point.
-const std::vector<double> glottis = {10e-4, 8e-4, 6e-4, 4e-4, 1.2e-4, 1.5e-4, 1.0e-4, 1.05e-4,
-                                     1.1e-4, 1.19e-4, 1.3e-4, 1.5e-4, 2e-4, 3e-4, 5e-4, 8e-4};
+const std::vector<double> glottis = {10e-4,  8e-4,    6e-4,   4e-4,   1.2e-4, 1.5e-4, 1.0e-4, 1.05e-4,
+                                     1.1e-4, 1.19e-4, 1.3e-4, 1.5e-4, 2e-4,   3e-4,   5e-4,   8e-4};
 
 }  // namespace
 
 /// Convergent up to the separation point (node 9) and divergent after it: minimum at node 9.
-const std::vector<double> convergent = {10e-4, 8e-4, 6e-4, 4e-4, 3e-4, 2.5e-4, 2e-4, 1.6e-4,
-                                        1.3e-4, 1.19e-4, 1.3e-4, 1.5e-4, 2e-4, 3e-4, 5e-4, 8e-4};
+const std::vector<double> convergent = {10e-4,  8e-4,    6e-4,   4e-4,   3e-4, 2.5e-4, 2e-4, 1.6e-4,
+                                        1.3e-4, 1.19e-4, 1.3e-4, 1.5e-4, 2e-4, 3e-4,   5e-4, 8e-4};
 
 TEST_CASE("bernoulli_fixed_separation: convergent channel, separation at the named point",
           "[bernoulli_fixed_separation]") {
@@ -139,8 +139,7 @@ TEST_CASE("bernoulli_fixed_separation: the separation point does not move with t
     for (std::size_t i = 9; i < A.size(); ++i) CHECK(r.p[i] == 0.0);
 }
 
-TEST_CASE("bernoulli_fixed_separation: closure, no pressure drop, shift invariance",
-          "[bernoulli_fixed_separation]") {
+TEST_CASE("bernoulli_fixed_separation: closure, no pressure drop, shift invariance", "[bernoulli_fixed_separation]") {
     std::vector<double> A = glottis;
     for (int i = 5; i <= 10; ++i) A[i] = -2e-4;  // folds overlapping: clamped at A_lb
     const FlowSolution closed = run(study(), channel(A));

@@ -16,20 +16,20 @@
 #include "bernoulli_separation.hpp"
 
 using vfsim::Status;
+using vfsim::Vec2;
+using vfsim::laws::BernoulliSeparation;
+using vfsim::laws::BernoulliSeparationParameters;
 using vfsim::laws::FlowSolution;
 using vfsim::laws::testing::NullResults;
 using vfsim::laws::testing::surface;
 using vfsim::laws::testing::to3;
 using vfsim::laws::testing::y_mid;
-using vfsim::Vec2;
-using vfsim::laws::BernoulliSeparation;
-using vfsim::laws::BernoulliSeparationParameters;
 
 namespace {
 
-constexpr double A_lb = 6e-5;     // m
-constexpr double p_sub = 300.0;   // Pa
-constexpr double rho = 1.2;       // kg/m³
+constexpr double A_lb = 6e-5;    // m
+constexpr double p_sub = 300.0;  // Pa
+constexpr double rho = 1.2;      // kg/m³
 
 BernoulliSeparationParameters study(double r_sep = 1.2, double psub = p_sub, double psup = 0.0) {
     BernoulliSeparationParameters p;
@@ -64,8 +64,8 @@ FlowSolution run(BernoulliSeparationParameters p, const std::vector<Vec2>& x, do
 /// A converging–diverging glottis (widths in m). The minimum 1.0e-4 is node 6; downstream the
 /// width closest to A_sep = 1.2e-4 is node 9 (1.19e-4); node 4 upstream has exactly 1.2e-4
 /// and must be ignored by the separation search (i ≥ i_min only).
-const std::vector<double> glottis = {10e-4, 8e-4, 6e-4, 4e-4, 1.2e-4, 1.5e-4, 1.0e-4, 1.05e-4,
-                                     1.1e-4, 1.19e-4, 1.3e-4, 1.5e-4, 2e-4, 3e-4, 5e-4, 8e-4};
+const std::vector<double> glottis = {10e-4,  8e-4,    6e-4,   4e-4,   1.2e-4, 1.5e-4, 1.0e-4, 1.05e-4,
+                                     1.1e-4, 1.19e-4, 1.3e-4, 1.5e-4, 2e-4,   3e-4,   5e-4,   8e-4};
 
 }  // namespace
 
@@ -116,8 +116,8 @@ TEST_CASE("bernoulli_separation: Bernoulli invariant upstream of separation", "[
 TEST_CASE("bernoulli_separation: closure clamps at the area floor", "[bernoulli_separation]") {
     // Nodes 5–8 are closed (A_raw ≤ A_lb, nodes 6 and 7 beyond the symmetry plane: A_raw < 0);
     // node 10 has 7.0e-5, the closest to A_sep = 1.2 A_lb = 7.2e-5 downstream.
-    const std::vector<double> A = {10e-4, 6e-4, 3e-4, 1.5e-4, 0.8e-4, 0.5e-4, -0.4e-4, -0.1e-4,
-                                   0.2e-4, 0.9e-4, 0.70e-4, 1.6e-4, 4e-4};
+    const std::vector<double> A = {10e-4,   6e-4,   3e-4,   1.5e-4,  0.8e-4, 0.5e-4, -0.4e-4,
+                                   -0.1e-4, 0.2e-4, 0.9e-4, 0.70e-4, 1.6e-4, 4e-4};
     const FlowSolution r = run(study(), channel(A));
     for (std::size_t i = 0; i < A.size(); ++i) {
         CAPTURE(i);
@@ -263,7 +263,7 @@ TEST_CASE("bernoulli_separation: as a coupling, signals and the channel's consta
     vfsim::CouplingStep in;
     in.x = &x3;
     REQUIRE(flow.start(in, out) == Status::ok);
-    CHECK(signals[1] == 0.0);  // q⁰ = 0
+    CHECK(signals[1] == 0.0);                       // q⁰ = 0
     for (double p : out.pressure) CHECK(p == 0.0);  // no load from the static level
     in.step = 1;
     REQUIRE(flow.evaluate(in, out) == Status::ok);

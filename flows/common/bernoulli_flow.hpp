@@ -22,17 +22,18 @@ namespace vfsim::laws {
 
 /// One evaluation of a Bernoulli flow.
 struct FlowSolution {
-    double q = 0;               ///< flow rate per unit depth (m²/s)
-    std::vector<double> p;      ///< nodal pressures (Pa), surface order
-    std::vector<double> area;   ///< safe channel widths A_i (m)
-    int i_min = -1;             ///< index of the minimum area
-    int i_sep = -1;             ///< index of the separation node
+    double q = 0;              ///< flow rate per unit depth (m²/s)
+    std::vector<double> p;     ///< nodal pressures (Pa), surface order
+    std::vector<double> area;  ///< safe channel widths A_i (m)
+    int i_min = -1;            ///< index of the minimum area
+    int i_sep = -1;            ///< index of the separation node
 };
 
 /// Declares p_sup_from in a flow's ParamList.
 inline void declare_p_sup_source(ParamList& p) {
-    p.string("p_sup_from", "signal of another coupling that gives p_sup at every step (e.g. a vocal tract's "
-                           "pressure); empty: the constant p_sup")
+    p.string("p_sup_from",
+             "signal of another coupling that gives p_sup at every step (e.g. a vocal tract's "
+             "pressure); empty: the constant p_sup")
         .fallback(std::string());
 }
 

@@ -45,7 +45,8 @@ inline void declare_channel_params(ParamList& p) {
            "contact plane below the symmetry plane: Y_c = Y_mid − offset (constant y_contact_m); area floor 2·offset")
         .fallback(3e-5)
         .positive();
-    p.string("y_max_from", "configuration whose highest node sets Y_mid (swollen: the static state, a constant prephonatory gap)")
+    p.string("y_max_from",
+             "configuration whose highest node sets Y_mid (swollen: the static state, a constant prephonatory gap)")
         .fallback(std::string("reference"))
         .one_of({"reference", "swollen"});
 }

@@ -11,8 +11,8 @@
 
 namespace vfsim::laws::testing {
 
-constexpr double body_top = 5.0e-3;  ///< m
-constexpr double half_gap = 3e-4;    ///< m
+constexpr double body_top = 5.0e-3;               ///< m
+constexpr double half_gap = 3e-4;                 ///< m
 inline const double y_mid = body_top + half_gap;  ///< m: 5.3 mm, y_max + half gap of the M5 mesh (§6.3)
 
 /// Drops the scalars a coupling writes at setup.

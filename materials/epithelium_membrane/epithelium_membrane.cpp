@@ -25,8 +25,7 @@ Status EpitheliumMembrane::facet_force(const Facet& f, const FacetVector& u, Fac
     if (f.dim != 2) return Status::failed;  // a line facet of a plane-strain model only
     const Vec2 Xa = f.X[0].head<2>(), Xb = f.X[1].head<2>();
     const Vec2 ua = u.segment<2>(0), ub = u.segment<2>(2);
-    if (!Xa.allFinite() || !Xb.allFinite() || !ua.allFinite() || !ub.allFinite())
-        return Status::inadmissible;
+    if (!Xa.allFinite() || !Xb.allFinite() || !ua.allFinite() || !ub.allFinite()) return Status::inadmissible;
     const Vec2 edge = Xb - Xa;
     const double L = edge.norm();
     if (!(L > 0)) return Status::failed;  // degenerate facet: no tangent

@@ -63,8 +63,7 @@ Status evaluate(const EpitheliumMembrane& m, const Facet& f, const Vec2& ua, con
     return s;
 }
 
-Vec4 force(const EpitheliumMembrane& m, const Facet& f, const Vec2& ua, const Vec2& ub,
-           Mat4* K = nullptr) {
+Vec4 force(const EpitheliumMembrane& m, const Facet& f, const Vec2& ua, const Vec2& ub, Mat4* K = nullptr) {
     Vec4 r;
     REQUIRE(evaluate(m, f, ua, ub, r, K) == Status::ok);
     return r;
@@ -75,12 +74,11 @@ Mat2 rotation(double angle) { return Eigen::Rotation2Dd(angle).toRotationMatrix(
 }  // namespace
 
 TEST_CASE("epithelium_membrane: E* d matches Appendix B", "[epithelium_membrane]") {
-    CHECK(epithelium().axial_stiffness() == Approx(2.97619).margin(5e-6));  // N/m
+    CHECK(epithelium().axial_stiffness() == Approx(2.97619).margin(5e-6));                // N/m
     CHECK(vfsim::laws::plane_stress_modulus(50e3, 0.4) == Approx(59523.8).margin(0.05));  // Pa
 }
 
-TEST_CASE("epithelium_membrane: bar stiffness, stretch along t gives E* d delta / L",
-          "[epithelium_membrane]") {
+TEST_CASE("epithelium_membrane: bar stiffness, stretch along t gives E* d delta / L", "[epithelium_membrane]") {
     const EpitheliumMembrane m = epithelium();
     for (const double theta : {0.0, 0.7, 2.0, -1.3}) {
         for (const double L : {2e-4, 1e-5}) {
@@ -106,8 +104,7 @@ TEST_CASE("epithelium_membrane: bar stiffness, stretch along t gives E* d delta 
     }
 }
 
-TEST_CASE("epithelium_membrane: a transverse displacement gives no first-order force",
-          "[epithelium_membrane]") {
+TEST_CASE("epithelium_membrane: a transverse displacement gives no first-order force", "[epithelium_membrane]") {
     const EpitheliumMembrane m = epithelium();
     const Facet f = facet(2e-4, 0.7);
     const Vec2 t = edge(f) / 2e-4;
@@ -124,8 +121,7 @@ TEST_CASE("epithelium_membrane: rigid translation gives zero force", "[epitheliu
     }
 }
 
-TEST_CASE("epithelium_membrane: small rigid rotation gives a second-order force",
-          "[epithelium_membrane]") {
+TEST_CASE("epithelium_membrane: small rigid rotation gives a second-order force", "[epithelium_membrane]") {
     // u = (R(θ) − I)(X − X0): ε_tt = t·(R − I)t = cos θ − 1 = −θ²/2 + O(θ⁴), so the force is
     // −E* d (1 − cos θ) along t: second order in θ (the linear bar is not rotation invariant,
     // which is the small-strain approximation of §3.2(d)).
@@ -165,9 +161,7 @@ TEST_CASE("epithelium_membrane: K against central differences of r", "[epitheliu
             dir.normalize();
             Mat4 K = Mat4::Constant(NAN);
             force(m, f, ua, ub, &K);
-            const auto g = [&](double h) {
-                return force(m, f, ua + h * dir.head<2>(), ub + h * dir.tail<2>());
-            };
+            const auto g = [&](double h) { return force(m, f, ua + h * dir.head<2>(), ub + h * dir.tail<2>()); };
             const auto study = vfsim::fd::central_difference(g, Vec4(K * dir), 1.5e-4);
             INFO(study.table());
             CHECK(study.best_relative_error() <= vfsim::fd::kTolerance);

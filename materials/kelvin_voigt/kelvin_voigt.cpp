@@ -11,9 +11,7 @@
 
 namespace vfsim::laws {
 
-Mat3 viscous_stress(double eta, const Mat3& strain_rate) {
-    return eta * 0.5 * (strain_rate + strain_rate.transpose());
-}
+Mat3 viscous_stress(double eta, const Mat3& strain_rate) { return eta * 0.5 * (strain_rate + strain_rate.transpose()); }
 
 KelvinVoigt::KelvinVoigt(double eta) : eta_(eta) {
     if (!(eta >= 0) || !std::isfinite(eta)) {

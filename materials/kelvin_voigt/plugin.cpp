@@ -12,11 +12,10 @@ vfsim::ParamList kelvin_voigt_params() {
 }
 
 void register_all(vfsim::Registry& r) {
-    r.add<vfsim::Viscosity>("kelvin_voigt", "Kelvin–Voigt viscous stress, σ_v = η ε̇ (small strain rate)",
-                            kelvin_voigt_params(), [](const vfsim::ParamValues& v) {
-                                return std::make_unique<vfsim::laws::KelvinVoigt>(v.real("eta"));
-                            },
-                            {{"eta", 0.5}});  // the M5 deck
+    r.add<vfsim::Viscosity>(
+        "kelvin_voigt", "Kelvin–Voigt viscous stress, σ_v = η ε̇ (small strain rate)", kelvin_voigt_params(),
+        [](const vfsim::ParamValues& v) { return std::make_unique<vfsim::laws::KelvinVoigt>(v.real("eta")); },
+        {{"eta", 0.5}});  // the M5 deck
 }
 
 }  // namespace

@@ -67,8 +67,7 @@ TEST_CASE("kelvin_voigt: value sigma_v = eta * rate (no factor 2)", "[kelvin_voi
     // The weak form's pairing ε̇:ε(δu) = ε̇_xx δε_xx + ε̇_yy δε_yy + 2ε̇_xy δε_xy (§3.2(c)):
     Mat3 de;
     de << 0.1, 0.3, 0, 0.3, 0.2, 0, 0, 0, 0;
-    CHECK((s.array() * de.array()).sum() ==
-          Approx(0.5 * (2.0 * 0.1 + (-4.0) * 0.2 + 2 * 8.0 * 0.3)).epsilon(1e-15));
+    CHECK((s.array() * de.array()).sum() == Approx(0.5 * (2.0 * 0.1 + (-4.0) * 0.2 + 2 * 8.0 * 0.3)).epsilon(1e-15));
     // η = 0 is allowed and gives no stress
     REQUIRE(KelvinVoigt(0.0).stress(rate, s, nullptr) == Status::ok);
     CHECK(s.cwiseAbs().maxCoeff() == 0.0);

@@ -15,8 +15,8 @@ vfsim::ParamList linear_elastic_params() {
 
 void register_all(vfsim::Registry& r) {
     r.add<vfsim::Material>(
-        "linear_elastic", "isotropic linear elasticity, S = λ tr(E) I + 2μE (small strain)",
-        linear_elastic_params(), [](const vfsim::ParamValues& v) {
+        "linear_elastic", "isotropic linear elasticity, S = λ tr(E) I + 2μE (small strain)", linear_elastic_params(),
+        [](const vfsim::ParamValues& v) {
             return std::make_unique<vfsim::laws::LinearElastic>(v.real("E"), v.real("nu"), v.real("rho"));
         },
         // the steel-like beam of inputs/decks/cantilever.toml

@@ -11,13 +11,10 @@ vfsim::ParamList swelling_neohookean_params() {
     p.real("E", "Pa", "Young's modulus E of the unswollen tissue").positive();
     p.real("nu", "1", "Poisson ratio ν").fallback(0.4).range(-1.0, 0.5, /*hi_open=*/true, /*lo_open=*/true);
     p.real("rho", "kg/m^3", "nominal density ρ0 of the unswollen tissue").fallback(1000.0).positive();
-    p.real("rho_v", "kg/m^3", "density ρ_v of the swelling fluid; ρ = ρ0 + (v − 1)ρ_v")
-        .fallback(1000.0)
-        .non_negative();
+    p.real("rho_v", "kg/m^3", "density ρ_v of the swelling fluid; ρ = ρ0 + (v − 1)ρ_v").fallback(1000.0).non_negative();
     p.real("v", "1", "swelling ratio v = V/V0").fallback(1.0).positive();
     p.real("m_slope", "1", "swelling-induced stiffness slope m̄′ in c_v").fallback(0.0);
-    p.string("stiffness_law",
-             "stiffness factor: linear c_v = (m̄′(v−1)+1)·v^(1/3), power c_v = v^(m̄′)·v^(1/3)")
+    p.string("stiffness_law", "stiffness factor: linear c_v = (m̄′(v−1)+1)·v^(1/3), power c_v = v^(m̄′)·v^(1/3)")
         .fallback(std::string("linear"))
         .one_of({"linear", "power"});
     return p;

@@ -42,8 +42,8 @@ SwellingNeoHookean::SwellingNeoHookean(const SwellingNeoHookeanParameters& p)
     if (!std::isfinite(p.m_slope)) why << "m_slope = " << p.m_slope << " must be finite. ";
     const double c_full = stiffness_factor(p.v, p.m_slope, p.stiffness_law);
     if (!(c_full > 0))
-        why << "the stiffness factor c_v = " << c_full << " at v = " << p.v << ", m_slope = " << p.m_slope
-            << " (" << to_string(p.stiffness_law) << " law) must be > 0 (for the linear law m_slope*(v-1) > -1). ";
+        why << "the stiffness factor c_v = " << c_full << " at v = " << p.v << ", m_slope = " << p.m_slope << " ("
+            << to_string(p.stiffness_law) << " law) must be > 0 (for the linear law m_slope*(v-1) > -1). ";
     if (!(current_density() > 0))
         why << "the swollen density rho + (v-1)*rho_v = " << current_density() << " kg/m^3 must be > 0. ";
     if (!why.str().empty()) throw Error("swelling_neohookean: " + why.str());

@@ -52,8 +52,7 @@ struct SwellingNeoHookeanParameters {
 
 /// S_e = μ(I − C_e⁻¹) + λ ln J_e C_e⁻¹ (Pa) and, if wanted, 𝒞_e = 2∂S_e/∂C_e (Pa) of the
 /// compressible neo-Hookean energy, from C_e⁻¹ and ln J_e.
-void neo_hookean_stress(double lambda, double mu, const Mat3& C_e_inv, double log_J_e, Mat3& S_e,
-                        Tensor4* tangent);
+void neo_hookean_stress(double lambda, double mu, const Mat3& C_e_inv, double log_J_e, Mat3& S_e, Tensor4* tangent);
 
 class SwellingNeoHookean final : public Material {
 public:

@@ -32,8 +32,7 @@ namespace {
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
 /// The cover of the 2D study in SI: E = 2.5 kPa, ρ0 = ρ_v = 1000 kg/m³.
-SwellingNeoHookeanParameters cover(double v, double m_slope, StiffnessLaw law = StiffnessLaw::linear,
-                                   double nu = 0.4) {
+SwellingNeoHookeanParameters cover(double v, double m_slope, StiffnessLaw law = StiffnessLaw::linear, double nu = 0.4) {
     SwellingNeoHookeanParameters p;
     p.E = 2.5e3;
     p.nu = nu;

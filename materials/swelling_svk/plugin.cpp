@@ -12,13 +12,10 @@ vfsim::ParamList swelling_svk_params() {
         .fallback(0.4)
         .range(-1.0, 0.5, /*hi_open=*/true, /*lo_open=*/true);
     p.real("rho", "kg/m^3", "nominal density ρ0 of the unswollen tissue").fallback(1000.0).positive();
-    p.real("rho_v", "kg/m^3", "density ρ_v of the swelling fluid; ρ = ρ0 + (v − 1)ρ_v")
-        .fallback(1000.0)
-        .non_negative();
+    p.real("rho_v", "kg/m^3", "density ρ_v of the swelling fluid; ρ = ρ0 + (v − 1)ρ_v").fallback(1000.0).non_negative();
     p.real("v", "1", "swelling ratio v = V/V0").fallback(1.0).positive();
     p.real("m_slope", "1", "swelling-induced stiffness slope m̄′ in c_v").fallback(0.0);
-    p.string("stiffness_law",
-             "stiffness factor: linear c_v = (m̄′(v−1)+1)·v^(1/3), power c_v = v^(m̄′)·v^(1/3)")
+    p.string("stiffness_law", "stiffness factor: linear c_v = (m̄′(v−1)+1)·v^(1/3), power c_v = v^(m̄′)·v^(1/3)")
         .fallback(std::string("linear"))
         .one_of({"linear", "power"});
     return p;
@@ -26,9 +23,9 @@ vfsim::ParamList swelling_svk_params() {
 
 void register_all(vfsim::Registry& r) {
     r.add<vfsim::Material>(
-        "swelling_svk",
-        "swelling Saint Venant–Kirchhoff, S = c_v[λ tr(Ē) I + 2μĒ], Ē = v^(−2/3)E + ½(v^(−2/3)−1)I",
-        swelling_svk_params(), [](const vfsim::ParamValues& v) {
+        "swelling_svk", "swelling Saint Venant–Kirchhoff, S = c_v[λ tr(Ē) I + 2μĒ], Ē = v^(−2/3)E + ½(v^(−2/3)−1)I",
+        swelling_svk_params(),
+        [](const vfsim::ParamValues& v) {
             vfsim::laws::SwellingSVKParameters p;
             p.E = v.real("E");
             p.nu = v.real("nu");

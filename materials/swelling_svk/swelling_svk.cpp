@@ -22,9 +22,7 @@ double swelling_metric(double v) {
 }
 
 /// Ē = a E + ½(a − 1) I₃ with the metric factor a = v^(−2/3).
-Mat3 swollen_green_strain_from_metric(const Mat3& E, double a) {
-    return a * E + 0.5 * (a - 1.0) * Mat3::Identity();
-}
+Mat3 swollen_green_strain_from_metric(const Mat3& E, double a) { return a * E + 0.5 * (a - 1.0) * Mat3::Identity(); }
 
 }  // namespace
 
@@ -37,19 +35,14 @@ StiffnessLaw parse_stiffness_law(const std::string& name) {
 
 const char* to_string(StiffnessLaw law) { return law == StiffnessLaw::power ? "power" : "linear"; }
 
-double effective_swelling(double v, double eigen_load) {
-    return eigen_load == 1.0 ? v : 1.0 + eigen_load * (v - 1.0);
-}
+double effective_swelling(double v, double eigen_load) { return eigen_load == 1.0 ? v : 1.0 + eigen_load * (v - 1.0); }
 
 double stiffness_factor(double v, double m_slope, StiffnessLaw law) {
-    const double modulus_ratio = law == StiffnessLaw::power ? std::pow(v, m_slope)
-                                                            : m_slope * (v - 1.0) + 1.0;
+    const double modulus_ratio = law == StiffnessLaw::power ? std::pow(v, m_slope) : m_slope * (v - 1.0) + 1.0;
     return modulus_ratio * std::cbrt(v);
 }
 
-Mat3 swollen_green_strain(const Mat3& E, double v) {
-    return swollen_green_strain_from_metric(E, swelling_metric(v));
-}
+Mat3 swollen_green_strain(const Mat3& E, double v) { return swollen_green_strain_from_metric(E, swelling_metric(v)); }
 
 SwellingSVK::SwellingSVK(const SwellingSVKParameters& p)
     : lambda_(lame_lambda(p.E, p.nu)),
@@ -69,12 +62,10 @@ SwellingSVK::SwellingSVK(const SwellingSVKParameters& p)
     // c_v(v_eff) is linear (or a power) in v_eff between 1 and v, so c_v > 0 at full swelling
     // implies c_v > 0 at every load step.
     if (!(stiffness_full_ > 0))
-        why << "the stiffness factor c_v = " << stiffness_full_ << " at v = " << p.v
-            << ", m_slope = " << p.m_slope << " (" << to_string(p.stiffness_law)
-            << " law) must be > 0 (for the linear law m_slope*(v-1) > -1). ";
+        why << "the stiffness factor c_v = " << stiffness_full_ << " at v = " << p.v << ", m_slope = " << p.m_slope
+            << " (" << to_string(p.stiffness_law) << " law) must be > 0 (for the linear law m_slope*(v-1) > -1). ";
     if (!(current_density() > 0))
-        why << "the swollen density rho + (v-1)*rho_v = " << current_density()
-            << " kg/m^3 must be > 0. ";
+        why << "the swollen density rho + (v-1)*rho_v = " << current_density() << " kg/m^3 must be > 0. ";
     if (!why.str().empty()) throw Error("swelling_svk: " + why.str());
 }
 

@@ -44,12 +44,12 @@ double stiffness_factor(double v, double m_slope, StiffnessLaw law);
 Mat3 swollen_green_strain(const Mat3& E, double v);
 
 struct SwellingSVKParameters {
-    double E = 0;          ///< Young's modulus E (Pa)
-    double nu = 0.4;       ///< Poisson ratio ν (1)
-    double rho = 1000;     ///< nominal density ρ0 (kg/m³)
-    double rho_v = 1000;   ///< density of the swelling fluid ρ_v (kg/m³)
-    double v = 1;          ///< swelling ratio v (1)
-    double m_slope = 0;    ///< stiffness slope m̄′ (1)
+    double E = 0;         ///< Young's modulus E (Pa)
+    double nu = 0.4;      ///< Poisson ratio ν (1)
+    double rho = 1000;    ///< nominal density ρ0 (kg/m³)
+    double rho_v = 1000;  ///< density of the swelling fluid ρ_v (kg/m³)
+    double v = 1;         ///< swelling ratio v (1)
+    double m_slope = 0;   ///< stiffness slope m̄′ (1)
     StiffnessLaw stiffness_law = StiffnessLaw::linear;
 };
 

@@ -32,8 +32,7 @@ namespace {
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
 /// The cover of the 2D study in SI (§1.3): E = 2.5 kPa, ρ0 = ρ_v = 1000 kg/m³.
-SwellingSVKParameters cover(double v, double m_slope, StiffnessLaw law = StiffnessLaw::linear,
-                            double nu = 0.4) {
+SwellingSVKParameters cover(double v, double m_slope, StiffnessLaw law = StiffnessLaw::linear, double nu = 0.4) {
     SwellingSVKParameters p;
     p.E = 2.5e3;
     p.nu = nu;
@@ -273,8 +272,7 @@ TEST_CASE("swelling_svk: first Piola tangent converges at second order", "[swell
     }
 }
 
-TEST_CASE("swelling_svk: C has minor and major symmetry; v = 1 gives linear elasticity",
-          "[swelling_svk]") {
+TEST_CASE("swelling_svk: C has minor and major symmetry; v = 1 gives linear elasticity", "[swelling_svk]") {
     for (const Case& c : cases()) {
         CAPTURE(c.name);
         const Tensor4 C = tangent_of(SwellingSVK(c.params), states()[3].F, c.load);
@@ -315,9 +313,7 @@ TEST_CASE("swelling_svk: det F <= 0 and non-finite input are refused", "[swellin
     const SwellingSVK law(cover(1.3, -0.8));
     Mat3 S;
     Tensor4 C;
-    const auto status = [&](const Mat3& F, double load = 1.0) {
-        return law.stress(StressPoint{F, load}, S, &C);
-    };
+    const auto status = [&](const Mat3& F, double load = 1.0) { return law.stress(StressPoint{F, load}, S, &C); };
     Mat3 F = Mat3::Identity();
     F(1, 1) = -1;  // J = −1
     CHECK(status(F) == Status::inadmissible);
@@ -347,7 +343,7 @@ TEST_CASE("swelling_svk: densities", "[swelling_svk]") {
 }
 
 TEST_CASE("swelling_svk: unphysical parameters are configuration errors", "[swelling_svk]") {
-    CHECK_THROWS_AS(SwellingSVK(cover(1.3, -4.0)), vfsim::Error);  // c_v = (1 − 1.2)·v^(1/3) < 0
+    CHECK_THROWS_AS(SwellingSVK(cover(1.3, -4.0)), vfsim::Error);       // c_v = (1 − 1.2)·v^(1/3) < 0
     CHECK_NOTHROW(SwellingSVK(cover(1.3, -4.0, StiffnessLaw::power)));  // v^(m̄′) > 0 always
     SwellingSVKParameters p = cover(0.5, 0.0);
     p.rho = 100;  // 100 + (0.5 − 1)·1000 < 0

@@ -6,14 +6,13 @@
 
 #include <vfsim/plugin.hpp>
 
-#define VFSIM_TEST_PLUGIN(NAME, MAJOR, MINOR, FINGERPRINT, REGISTER_FN)                          \
-    namespace {                                                                                  \
-    const ::vfsim::PluginInfo* vfsim_test_plugin_info() {                                        \
-        static const ::vfsim::PluginInfo info{MAJOR, MINOR, NAME, "0.0.0-test", FINGERPRINT,     \
-                                              &REGISTER_FN};                                     \
-        return &info;                                                                            \
-    }                                                                                            \
-    }                                                                                            \
+#define VFSIM_TEST_PLUGIN(NAME, MAJOR, MINOR, FINGERPRINT, REGISTER_FN)                                     \
+    namespace {                                                                                             \
+    const ::vfsim::PluginInfo* vfsim_test_plugin_info() {                                                   \
+        static const ::vfsim::PluginInfo info{MAJOR, MINOR, NAME, "0.0.0-test", FINGERPRINT, &REGISTER_FN}; \
+        return &info;                                                                                       \
+    }                                                                                                       \
+    }                                                                                                       \
     BOOST_DLL_ALIAS(vfsim_test_plugin_info, vfsim_plugin)
 
 namespace vfsim_abi_test {

@@ -82,7 +82,7 @@ TEST_CASE("registry: example values are stored; the 4-argument add keeps working
 TEST_CASE("conform: instantiation values = defaults + example, validated like a deck", "[conform]") {
     Registry r;
     add_svk(r, "good", false, {{"E", 2.5e3}, {"nu", 0.4}});
-    add_svk(r, "missing", false, {{"E", 2.5e3}});                          // nu required, no value
+    add_svk(r, "missing", false, {{"E", 2.5e3}});  // nu required, no value
     add_svk(r, "undeclared", false, {{"E", 2.5e3}, {"nu", 0.4}, {"mu", 1.0}});
     add_svk(r, "out_of_range", false, {{"E", -1.0}, {"nu", 0.4}});
     const ParamValues v = conform::instantiation_values(*r.find(Kind::material, "good"));
@@ -129,7 +129,8 @@ TEST_CASE("conform: central-difference study and its order test", "[conform]") {
     const auto ratios = ok.truncation_ratios();
     REQUIRE(ratios.size() >= 3);
     for (double q : ratios) CHECK(q == Approx(4.0).margin(0.1));
-    const conform::FdStudy bad = conform::central_study(g, Eigen::VectorXd::Constant(1, 1.1 * std::cos(1.0)), 1e-2, 1e-6);
+    const conform::FdStudy bad =
+        conform::central_study(g, Eigen::VectorXd::Constant(1, 1.1 * std::cos(1.0)), 1e-2, 1e-6);
     CHECK(bad.best_error() / std::cos(1.0) == Approx(0.1).epsilon(1e-3));
 }
 

@@ -49,7 +49,8 @@ public:
 
     std::string save_state() const override { return std::string(reinterpret_cast<const char*>(&y_), sizeof y_); }
     void load_state(const std::string& s) override {
-        if (s.size() != sizeof y_) throw vfsim::Error("test_lag_pressure: a state of " + std::to_string(s.size()) + " bytes");
+        if (s.size() != sizeof y_)
+            throw vfsim::Error("test_lag_pressure: a state of " + std::to_string(s.size()) + " bytes");
         std::memcpy(&y_, s.data(), sizeof y_);
         trial_ = y_;
     }

@@ -11,8 +11,8 @@
 #include <vfsim/params.hpp>
 
 #include "input/deck.hpp"
-#include "mesh/gmsh_reader.hpp"
 #include "input/sections.hpp"
+#include "mesh/gmsh_reader.hpp"
 
 namespace vfsim::fuzz {
 

@@ -202,8 +202,8 @@ TEST_CASE("a restored KLU state solves bit for bit as the original") {
     // A small nonsymmetric matrix whose pivot choice depends on its values.
     auto matrix = [](double s) {
         Eigen::SparseMatrix<double, Eigen::ColMajor, int> A(4, 4);
-        std::vector<Eigen::Triplet<double>> t = {{0, 0, 1e-3 * s}, {1, 0, 2.0}, {0, 1, 3.0},  {1, 1, 1.0 + s},
-                                                 {2, 1, 0.5},      {2, 2, 4.0}, {3, 2, 1.0},  {2, 3, 0.25 * s},
+        std::vector<Eigen::Triplet<double>> t = {{0, 0, 1e-3 * s}, {1, 0, 2.0}, {0, 1, 3.0}, {1, 1, 1.0 + s},
+                                                 {2, 1, 0.5},      {2, 2, 4.0}, {3, 2, 1.0}, {2, 3, 0.25 * s},
                                                  {3, 3, 5.0},      {0, 3, 1.0}, {3, 0, -1.0}};
         A.setFromTriplets(t.begin(), t.end());
         A.makeCompressed();

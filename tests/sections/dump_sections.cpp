@@ -81,7 +81,8 @@ int main() {
         first = false;
         bool f = true;
         for (const vfsim::ParamSpec& p : s.params.specs()) {
-            o << (f ? "" : ", ") << "{\"name\": " << quoted(p.name) << ", \"type\": " << quoted(vfsim::to_string(p.type))
+            o << (f ? "" : ", ") << "{\"name\": " << quoted(p.name)
+              << ", \"type\": " << quoted(vfsim::to_string(p.type))
               << ", \"default\": " << (p.default_value ? value(*p.default_value) : "null") << "}";
             f = false;
         }

@@ -58,9 +58,7 @@ struct Study {
     }
     double best_error() const { return steps.empty() ? INFINITY : steps[best_index()].error; }
     /// Best error relative to |T·d| (absolute when T·d = 0).
-    double best_relative_error() const {
-        return exact_norm > 0 ? best_error() / exact_norm : best_error();
-    }
+    double best_relative_error() const { return exact_norm > 0 ? best_error() / exact_norm : best_error(); }
 
     /// Ratios e_k / e_{k+1} of the halving pairs above round-off: pairs at h larger than the
     /// best h whose smaller-h error exceeds kAboveRoundoff × max(best error, round-off
@@ -94,8 +92,8 @@ struct Study {
         t += buf;
         for (std::size_t k = 0; k < steps.size(); ++k) {
             const double ratio = k ? steps[k - 1].error / steps[k].error : NAN;
-            std::snprintf(buf, sizeof buf, "  %.3e  %.3e  %.3e  %6.3f\n", steps[k].h, steps[k].error,
-                          steps[k].roundoff, ratio);
+            std::snprintf(buf, sizeof buf, "  %.3e  %.3e  %.3e  %6.3f\n", steps[k].h, steps[k].error, steps[k].roundoff,
+                          ratio);
             t += buf;
         }
         return t;
@@ -122,8 +120,8 @@ inline std::vector<double> step_ladder(double h_max, double h_min) {
 /// T·d must be laid out in the same order); `scale` is the size of the state along d, so
 /// the ladder runs from h_max_rel·scale down to h_min_rel·scale.
 template <class G, class Exact>
-Study central_difference(G&& g, const Exact& exact_directional_derivative, double scale,
-                         double h_max_rel = 1e-2, double h_min_rel = 1e-6) {
+Study central_difference(G&& g, const Exact& exact_directional_derivative, double scale, double h_max_rel = 1e-2,
+                         double h_min_rel = 1e-6) {
     const Eigen::VectorXd exact = detail::as_vector(exact_directional_derivative);
     Study st;
     st.exact_norm = exact.norm();

@@ -23,25 +23,25 @@ struct MockCell {
     std::array<int, 3> nodes{0, 0, 0};  ///< a triangle of a 2D model
     double area = 0;                    ///< reference area A_c (m²)
     std::string region = "cover";
-    Mat3 F = Mat3::Identity();          ///< deformation gradient (1)
-    Mat3 sigma_el = Mat3::Zero();       ///< elastic Cauchy stress (Pa)
-    Mat3 sigma_v = Mat3::Zero();        ///< viscous stress (Pa)
-    Mat3 rate = Mat3::Zero();           ///< strain rate ε̇ (1/s)
-    double density = 1000;              ///< ρ (kg/m³)
+    Mat3 F = Mat3::Identity();     ///< deformation gradient (1)
+    Mat3 sigma_el = Mat3::Zero();  ///< elastic Cauchy stress (Pa)
+    Mat3 sigma_v = Mat3::Zero();   ///< viscous stress (Pa)
+    Mat3 rate = Mat3::Zero();      ///< strain rate ε̇ (1/s)
+    double density = 1000;         ///< ρ (kg/m³)
 };
 
 /// Public data in, StepView out. Tests change the members between observe() calls.
 class MockStepView final : public StepView {
 public:
     int step_ = 0;
-    int total_ = 0;       ///< total_steps(): N_t = total_ + 1 samples
-    double t_ = 0;        ///< s
-    double dt_ = 1e-3;    ///< s
+    int total_ = 0;                    ///< total_steps(): N_t = total_ + 1 samples
+    double t_ = 0;                     ///< s
+    double dt_ = 1e-3;                 ///< s
     std::vector<Vec3> ref, disp, vel;  ///< per node (m, m, m/s); z = 0 (a 2D model)
     std::vector<MockCell> cells;
     bool glottis = true;
-    double width = 0;     ///< glottal width (m)
-    double q = 0;         ///< flow rate (m²/s)
+    double width = 0;  ///< glottal width (m)
+    double q = 0;      ///< flow rate (m²/s)
     std::vector<ContactFacet> facets;
 
     int step() const override { return step_; }

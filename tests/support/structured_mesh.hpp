@@ -48,7 +48,7 @@ inline Mesh structured_rectangle(double L, double H, int nx, int ny, double y0 =
     }
     m.points = {id(0, ny / 2), id(nx, ny / 2)};
     m.point_tag = {6, 7};
-    m.groups = {{"solid", 2, 1}, {"left", 1, 2}, {"right", 1, 3}, {"bottom", 1, 4},
+    m.groups = {{"solid", 2, 1}, {"left", 1, 2},   {"right", 1, 3}, {"bottom", 1, 4},
                 {"top", 1, 5},   {"origin", 0, 6}, {"tip", 0, 7}};
     m.orient_cells();
     return m;

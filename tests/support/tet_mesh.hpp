@@ -26,7 +26,8 @@ namespace detail {
 
 /// Adds tetrahedron (a, b, c, d) with positive volume (b and c swapped if needed).
 inline void add_tet(Mesh& m, std::array<int, 4> t, int tag) {
-    const Vec3 e1 = m.nodes[t[1]] - m.nodes[t[0]], e2 = m.nodes[t[2]] - m.nodes[t[0]], e3 = m.nodes[t[3]] - m.nodes[t[0]];
+    const Vec3 e1 = m.nodes[t[1]] - m.nodes[t[0]], e2 = m.nodes[t[2]] - m.nodes[t[0]],
+               e3 = m.nodes[t[3]] - m.nodes[t[0]];
     if (e1.dot(e2.cross(e3)) < 0) std::swap(t[1], t[2]);
     m.cells.push_back(t);
     m.cell_tag.push_back(tag);
@@ -34,8 +35,8 @@ inline void add_tet(Mesh& m, std::array<int, 4> t, int tag) {
 
 }  // namespace detail
 
-inline Mesh structured_box(double L, double H, double W, int nx, int ny, int nz, double jitter = 0.0,
-                           unsigned seed = 1, double x0 = 0.0, double y0 = 0.0, double z0 = 0.0) {
+inline Mesh structured_box(double L, double H, double W, int nx, int ny, int nz, double jitter = 0.0, unsigned seed = 1,
+                           double x0 = 0.0, double y0 = 0.0, double z0 = 0.0) {
     Mesh m;
     m.source = "<structured box>";
     m.dim = 3;
@@ -114,7 +115,8 @@ inline Mesh extruded_slab(const Mesh& flat, double T) {
     // A side face over line (p, q), p < q, is cut by the diagonal from q at the bottom to p at
     // the top (as the tetrahedra above cut it).
     for (size_t f = 0; f < flat.facets.size(); ++f) {
-        const int p = std::min(flat.facets[f][0], flat.facets[f][1]), q = std::max(flat.facets[f][0], flat.facets[f][1]);
+        const int p = std::min(flat.facets[f][0], flat.facets[f][1]),
+                  q = std::max(flat.facets[f][0], flat.facets[f][1]);
         m.facets.push_back({p, q, p + N}), m.facet_tag.push_back(flat.facet_tag[f]);
         m.facets.push_back({q, p + N, q + N}), m.facet_tag.push_back(flat.facet_tag[f]);
     }

@@ -15,8 +15,8 @@
 
 using namespace vfsim;
 using Catch::Matchers::Contains;
-using Catch::Matchers::StartsWith;
 using Catch::Matchers::Equals;
+using Catch::Matchers::StartsWith;
 namespace fs = std::filesystem;
 
 namespace {
@@ -125,9 +125,10 @@ TEST_CASE("${name} substitution keeps the type; longer strings are substituted t
     CHECK_THAT(d.where(v), StartsWith("deck.toml:12:") && Contains("(${v} from deck.toml:2:5)"));
 
     // Params may refer to params; reals, integers and strings all read as text.
-    Deck p = Deck::parse("[params]\na = \"${v}\"\nb = \"x${a}_${n}_${s}\"\nv = 2.5\nn = 4\ns = \"q\"\n"
-                         "[out]\nname = \"${b}\"\nlist = [\"${v}\", 1.0]\n",
-                         "p.toml");
+    Deck p = Deck::parse(
+        "[params]\na = \"${v}\"\nb = \"x${a}_${n}_${s}\"\nv = 2.5\nn = 4\ns = \"q\"\n"
+        "[out]\nname = \"${b}\"\nlist = [\"${v}\", 1.0]\n",
+        "p.toml");
     CHECK(p.root()["params"]["a"].value<double>() == 2.5);
     CHECK(p.root()["out"]["name"].value<std::string>() == "x2.5_4_q");
     CHECK(p.root()["out"]["list"][0].value<double>() == 2.5);
@@ -172,7 +173,8 @@ TEST_CASE("validate: types, ranges, choices, required keys", "[deck][validate]")
                       Equals("deck.toml:3:5: 'E' in mat (x) must be a real number (Pa), got string \"abc\""));
     CHECK_THROWS_WITH(validate_mat("E = 1.0\nnu = 0.3\nsteps = 2.5\n"),
                       Contains("'steps' in mat (x) must be an integer (dimensionless), got real 2.5"));
-    CHECK_THROWS_WITH(validate_mat("E = 1.0\nnu = 0.3\nverbose = 1\n"), Contains("must be true or false, got integer 1"));
+    CHECK_THROWS_WITH(validate_mat("E = 1.0\nnu = 0.3\nverbose = 1\n"),
+                      Contains("must be true or false, got integer 1"));
 
     // Open upper bound: 0.5 itself is refused.
     CHECK_THROWS_WITH(validate_mat("E = 1.0\nnu = 0.5\n"),
@@ -195,7 +197,8 @@ TEST_CASE("validate: types, ranges, choices, required keys", "[deck][validate]")
                       Equals("deck.toml:5:9: 'model' in mat (x) = \"lineer\" is not one of: linear, quadratic; "
                              "did you mean 'linear'?"));
 
-    CHECK_THROWS_WITH(validate_mat("E = nan\nnu = 0.3\n"), Contains("'E' in mat (x) must be a finite real number (Pa), got nan"));
+    CHECK_THROWS_WITH(validate_mat("E = nan\nnu = 0.3\n"),
+                      Contains("'E' in mat (x) must be a finite real number (Pa), got nan"));
     CHECK_THROWS_WITH(validate_mat("E = inf\nnu = 0.3\n"), Contains("got inf"));
 
     // A bad value from the command line points at the override.
@@ -246,9 +249,7 @@ TEST_CASE("write_resolved round-trips and leaves no temporary file", "[deck]") {
     const fs::path dir = fs::temp_directory_path() / ("vfsim_test_deck_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
-    {
-        std::ofstream(dir / "deck.toml") << deck_text << "[mat]\nE = 1.0\nnu = 0.3\n";
-    }
+    { std::ofstream(dir / "deck.toml") << deck_text << "[mat]\nE = 1.0\nnu = 0.3\n"; }
     Deck d = Deck::load(dir / "deck.toml", {"flow.p_sub=400", "params.v=1.25"});
     d.validate(*d.root()["mat"].as_table(), material_spec(), "mat");
     const fs::path out_dir = dir / "out";

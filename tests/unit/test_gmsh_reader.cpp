@@ -12,8 +12,8 @@
 
 #include "mesh/gmsh_reader.hpp"
 
-using vfsim::Mesh;
 using Catch::Contains;
+using vfsim::Mesh;
 
 namespace {
 
@@ -256,8 +256,8 @@ TEST_CASE("real gmsh 2.2 output", "[gmsh]") {
 TEST_CASE("a missing group lists the groups the file has", "[gmsh]") {
     Mesh m = parse(square_41);
     REQUIRE_THROWS_AS(m.cells_of("tissue"), vfsim::Error);
-    REQUIRE_THROWS_WITH(m.cells_of("tissue"), Contains("'tissue'") && Contains("'body'") &&
-                                                  Contains("'fixed'") && Contains("'top'") && Contains("'corner'"));
+    REQUIRE_THROWS_WITH(m.cells_of("tissue"), Contains("'tissue'") && Contains("'body'") && Contains("'fixed'") &&
+                                                  Contains("'top'") && Contains("'corner'"));
     // Right name, wrong dimension.
     REQUIRE_THROWS_WITH(m.facets_of("body"), Contains("no physical group 'body'") && Contains("lines"));
 }
@@ -278,16 +278,16 @@ TEST_CASE("gmsh reader refusals", "[gmsh]") {
                             Contains("mem.msh:2") && Contains("binary") && Contains("ASCII"));
     }
     SECTION("unsupported version") {
-        REQUIRE_THROWS_WITH(parse(replaced(square_41, "4.1 0 8", "4 0 8")),
-                            Contains("mem.msh:2") && Contains("unsupported MSH version 4") && Contains("2.2") &&
-                                Contains("4.1"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "4.1 0 8", "4 0 8")), Contains("mem.msh:2") &&
+                                                                                Contains("unsupported MSH version 4") &&
+                                                                                Contains("2.2") && Contains("4.1"));
         REQUIRE_THROWS_WITH(parse(replaced(square_22, "2.2 0 8", "3 0 8")), Contains("unsupported MSH version 3"));
     }
     SECTION("truncated sections") {
         // $Nodes announces 5 nodes, holds 4: $EndNodes (line 17) comes too early.
         REQUIRE_THROWS_WITH(parse(replaced(square_22, "$Nodes\n4\n", "$Nodes\n5\n")),
-                            Contains("mem.msh:17") && Contains("$Nodes section is truncated") &&
-                                Contains("node id") && Contains("'$EndNodes'"));
+                            Contains("mem.msh:17") && Contains("$Nodes section is truncated") && Contains("node id") &&
+                                Contains("'$EndNodes'"));
         // More entries than announced.
         REQUIRE_THROWS_WITH(parse(replaced(square_22, "$Nodes\n4\n", "$Nodes\n3\n")),
                             Contains("mem.msh:16") && Contains("expected $EndNodes"));
@@ -300,8 +300,7 @@ TEST_CASE("gmsh reader refusals", "[gmsh]") {
                             Contains("$Entities section is truncated"));
         // An unknown section that is never closed.
         REQUIRE_THROWS_WITH(parse(cut_after(square_22, "\"u\"\n")),
-                            Contains("mem.msh:26") && Contains("$NodeData is truncated") &&
-                                Contains("$EndNodeData"));
+                            Contains("mem.msh:26") && Contains("$NodeData is truncated") && Contains("$EndNodeData"));
         REQUIRE_THROWS_WITH(parse(cut_after(square_22, "$EndMeshFormat\n")), Contains("no $Nodes section"));
     }
     SECTION("bad numbers") {
@@ -315,16 +314,16 @@ TEST_CASE("gmsh reader refusals", "[gmsh]") {
                             Contains("number of elements") && Contains("'six'"));
     }
     SECTION("unknown node id") {
-        REQUIRE_THROWS_WITH(parse(replaced(square_22, "3 1 2 3 3 7 9", "3 1 2 3 3 7 99")),
-                            Contains("mem.msh:22") && Contains("element 3") && Contains("node id 99") &&
-                                Contains("unknown node"));
+        REQUIRE_THROWS_WITH(
+            parse(replaced(square_22, "3 1 2 3 3 7 9", "3 1 2 3 3 7 99")),
+            Contains("mem.msh:22") && Contains("element 3") && Contains("node id 99") && Contains("unknown node"));
         REQUIRE_THROWS_WITH(parse(replaced(square_41, "5 1 7 2", "5 1 8 2")),
                             Contains("element 5") && Contains("unknown node"));
     }
     SECTION("duplicate node id") {
-        REQUIRE_THROWS_WITH(parse(replaced(square_22, "7 1 1 0", "2 1 1 0")),
-                            Contains("mem.msh:15") && Contains("duplicate node id 2") &&
-                                Contains("first defined at line 14"));
+        REQUIRE_THROWS_WITH(parse(replaced(square_22, "7 1 1 0", "2 1 1 0")), Contains("mem.msh:15") &&
+                                                                                  Contains("duplicate node id 2") &&
+                                                                                  Contains("first defined at line 14"));
         REQUIRE_THROWS_WITH(parse(replaced(square_41, "0 4 0 1\n9\n", "0 4 0 1\n7\n")),
                             Contains("duplicate node id 7"));
     }
@@ -348,10 +347,11 @@ TEST_CASE("gmsh reader refusals", "[gmsh]") {
                             Contains("entity (dimension 2, tag 5)") && Contains("not in $Entities"));
         REQUIRE_THROWS_WITH(parse(replaced(square_41, "4 4 1 9", "4 5 1 9")),
                             Contains("announces 5 nodes") && Contains("hold 4"));
-        REQUIRE_THROWS_WITH(parse(replaced(square_41, "$PhysicalNames", "$PartitionedEntities\n$EndPartitionedEntities\n$PhysicalNames")),
+        REQUIRE_THROWS_WITH(parse(replaced(square_41, "$PhysicalNames",
+                                           "$PartitionedEntities\n$EndPartitionedEntities\n$PhysicalNames")),
                             Contains("partitioned"));
-        std::string no_entities = square_41.substr(0, square_41.find("$Entities")) +
-                                  square_41.substr(square_41.find("$Periodic"));
+        std::string no_entities =
+            square_41.substr(0, square_41.find("$Entities")) + square_41.substr(square_41.find("$Periodic"));
         REQUIRE_THROWS_WITH(parse(no_entities), Contains("no $Entities section"));
     }
     SECTION("bad scale") {
@@ -377,9 +377,9 @@ TEST_CASE("gmsh reader refusals", "[gmsh]") {
     }
     SECTION("counts the file cannot hold") {
         // Refused from the header, before anything is sized by the count.
-        REQUIRE_THROWS_WITH(parse(replaced(square_22, "$Nodes\n4\n", "$Nodes\n4000000000000\n")),
-                            Contains("mem.msh:12") && Contains("announces 4000000000000 nodes") &&
-                                Contains("count is corrupt"));
+        REQUIRE_THROWS_WITH(
+            parse(replaced(square_22, "$Nodes\n4\n", "$Nodes\n4000000000000\n")),
+            Contains("mem.msh:12") && Contains("announces 4000000000000 nodes") && Contains("count is corrupt"));
         REQUIRE_THROWS_WITH(parse(replaced(square_41, "5 6 1 6", "5 600000000 1 6")),
                             Contains("announces 600000000 elements"));
     }
@@ -554,9 +554,12 @@ TEST_CASE("MSH 2.2 and 4.1 unit cube of tetrahedra", "[gmsh][3d]") {
 TEST_CASE("orientation policy of tetrahedra", "[gmsh][3d]") {
     SECTION("all negative volumes are reoriented") {
         std::string flipped = cube_22;
-        for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
-                 {"1 2 3 7\n", "2 1 3 7\n"}, {"1 6 2 7\n", "6 1 2 7\n"}, {"1 3 4 7\n", "3 1 4 7\n"},
-                 {"1 4 8 7\n", "4 1 8 7\n"}, {"1 5 6 7\n", "5 1 6 7\n"}, {"1 8 5 7\n", "8 1 5 7\n"}})
+        for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{{"1 2 3 7\n", "2 1 3 7\n"},
+                                                                                       {"1 6 2 7\n", "6 1 2 7\n"},
+                                                                                       {"1 3 4 7\n", "3 1 4 7\n"},
+                                                                                       {"1 4 8 7\n", "4 1 8 7\n"},
+                                                                                       {"1 5 6 7\n", "5 1 6 7\n"},
+                                                                                       {"1 8 5 7\n", "8 1 5 7\n"}})
             flipped = replaced(flipped, "1 1 " + from, "1 1 " + to);
         const Mesh m = parse(flipped);
         for (int c = 0; c < 6; ++c) CHECK(m.cell_measure(c) > 0);

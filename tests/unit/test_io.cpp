@@ -89,19 +89,15 @@ std::string xml_problem(const std::string& doc) {
     return "";
 }
 
-bool have_python_xml() {
-    return std::system("python3 -c 'import xml.dom.minidom' >/dev/null 2>&1") == 0;
-}
+bool have_python_xml() { return std::system("python3 -c 'import xml.dom.minidom' >/dev/null 2>&1") == 0; }
 
 bool python_parses(const fs::path& file) {
-    std::string cmd = "python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' '" +
-                      file.string() + "' >/dev/null 2>&1";
+    std::string cmd = "python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' '" + file.string() +
+                      "' >/dev/null 2>&1";
     return std::system(cmd.c_str()) == 0;
 }
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 Mesh two_triangles() {
     Mesh m;
@@ -284,23 +280,24 @@ TEST_CASE("VtuSeries writes valid VTU files and a PVD listing every step", "[io]
     CHECK(contains(vtu, "Name=\"det_f\""));
     CHECK(contains(vtu, "<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">\n          7 9\n"));
     CHECK(contains(vtu, "1.000000000e-03 1.000000000e-03 0\n"));  // a point, z = 0
-    CHECK(contains(vtu, "          0 2 3\n"));                     // connectivity
+    CHECK(contains(vtu, "          0 2 3\n"));                    // connectivity
     CHECK(contains(vtu, "Name=\"offsets\" format=\"ascii\">\n          3 6\n"));
     CHECK(contains(vtu, "Name=\"types\" format=\"ascii\">\n          5 5\n"));
-    CHECK(contains(vtu, "Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">\n"
-                        "        0.00025000000000000001\n"));
+    CHECK(contains(vtu,
+                   "Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">\n"
+                   "        0.00025000000000000001\n"));
 
     std::string pvd = slurp(dir.path / "fields.pvd");
     INFO(pvd);
     CHECK(xml_problem(pvd).empty());
     CHECK(contains(pvd, "<VTKFile type=\"Collection\""));
     CHECK(contains(pvd, "timestep=\"0\" group=\"\" part=\"0\" file=\"fields/step_000000.vtu\""));
-    CHECK(contains(pvd, "timestep=\"0.00025000000000000001\" group=\"\" part=\"0\" "
-                        "file=\"fields/step_000123.vtu\""));
+    CHECK(contains(pvd,
+                   "timestep=\"0.00025000000000000001\" group=\"\" part=\"0\" "
+                   "file=\"fields/step_000123.vtu\""));
 
     CHECK(listing(dir.path) == std::vector<std::string>{"fields", "fields.pvd"});
-    CHECK(listing(dir.path / "fields") ==
-          std::vector<std::string>{"step_000000.vtu", "step_000123.vtu"});
+    CHECK(listing(dir.path / "fields") == std::vector<std::string>{"step_000000.vtu", "step_000123.vtu"});
 
     if (have_python_xml()) {
         CHECK(python_parses(vtu_file));
@@ -327,7 +324,7 @@ TEST_CASE("a VTU of a tetrahedron mesh has 3D points and VTK tetra cells", "[io]
     CHECK(contains(vtu, "NumberOfPoints=\"4\" NumberOfCells=\"1\""));
     CHECK(contains(vtu, "0.000000000e+00 0.000000000e+00 2.000000000e-03\n"));   // a point with its z
     CHECK(contains(vtu, "0.000000000e+00 0.000000000e+00 -3.000000000e-05\n"));  // a displacement's z
-    CHECK(contains(vtu, "          0 1 2 3\n"));                                   // connectivity
+    CHECK(contains(vtu, "          0 1 2 3\n"));                                 // connectivity
     CHECK(contains(vtu, "Name=\"offsets\" format=\"ascii\">\n          4\n"));
     CHECK(contains(vtu, "Name=\"types\" format=\"ascii\">\n          10\n"));
     if (have_python_xml()) CHECK(python_parses(file));

@@ -207,9 +207,9 @@ TEST_CASE("a one-layer extruded slab with u_z = 0 reproduces the 2D plane-strain
             nodal = std::max(nodal, (0.5 * (a + b) - s2->dofs().node_vector(u2, n)).norm());
             scale = std::max(scale, s2->dofs().node_vector(u2, n).norm());
         }
-        WARN("slab vs 2D, ny = " << ny << ": tip |u3 - u2|/|u2| = " << diff.back() << ", max nodal |u3 - u2| / max|u2| = "
-                                  << nodal / scale << ", between the layers " << z_layers / scale
-                                  << "; 2D error vs closed form " << err2d.back());
+        WARN("slab vs 2D, ny = " << ny << ": tip |u3 - u2|/|u2| = " << diff.back()
+                                 << ", max nodal |u3 - u2| / max|u2| = " << nodal / scale << ", between the layers "
+                                 << z_layers / scale << "; 2D error vs closed form " << err2d.back());
         CHECK(diff.back() < 0.5 * err2d.back());
         CHECK(nodal / scale < err2d.back());
     }

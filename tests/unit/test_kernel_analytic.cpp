@@ -98,7 +98,13 @@ TEST_CASE("pure bending of a plane-strain beam converges to the closed form at O
         ns.abs_tol = 1e-30;
         ns.rel_tol = 1e-8;
         StaticResult res = solve_static(*sys, u, 1, J, solver, ns);
-        INFO("Newton: " << res.levels.back().failure << ", residuals " << res.levels.back().residuals.size() << " history " << [&]{ std::string h; for (double x : res.levels.back().residuals) h += Catch::StringMaker<double>::convert(x) + " "; return h; }());
+        INFO("Newton: " << res.levels.back().failure << ", residuals " << res.levels.back().residuals.size()
+                        << " history " << [&] {
+                               std::string h;
+                               for (double x : res.levels.back().residuals)
+                                   h += Catch::StringMaker<double>::convert(x) + " ";
+                               return h;
+                           }());
         REQUIRE(res.converged);
         const int tip = sys->mesh().nodes_of("tip", 0).front();
         const double uy = u[sys->dofs().dof(tip, 1)];
@@ -224,8 +230,8 @@ TEST_CASE("Newton converges quadratically on a nonlinear system", "[kernel][newt
         CHECK_THAT(fail.failure, Catch::Contains("no convergence in 1 iterations"));
         NewtonAssemble grow = [](const Vector& x2, Vector& R, SparseMatrix* Jp) {
             R = x2 * 10.0;  // the Jacobian below pushes the wrong way
-            if (Jp) Jp->coeffRef(0, 0) = -0.1, Jp->coeffRef(1, 1) = -0.1, Jp->coeffRef(0, 1) = 0,
-                    Jp->coeffRef(1, 0) = 0;
+            if (Jp)
+                Jp->coeffRef(0, 0) = -0.1, Jp->coeffRef(1, 1) = -0.1, Jp->coeffRef(0, 1) = 0, Jp->coeffRef(1, 0) = 0;
             return std::string();
         };
         Vector z(2);

@@ -9,8 +9,8 @@
 
 #include "input/deck.hpp"
 
-using vfsim::Deck;
 using Catch::Matchers::Contains;
+using vfsim::Deck;
 
 namespace {
 
@@ -71,7 +71,9 @@ TEST_CASE("references: bounded text, copies and depth", "[deck][limits]") {
 TEST_CASE("the resolved deck stays valid TOML whatever the overrides hold", "[deck][limits]") {
     // Control characters in an override (here in a bare-string value) used to be copied into a
     // comment line of the resolved deck, which TOML forbids.
-    Deck d = with("region.0.cells=a\x01" "b");
+    Deck d = with(
+        "region.0.cells=a\x01"
+        "b");
     const std::string text = d.resolved_text();
     CHECK_THAT(text, Contains("# --set region.0.cells=a\\u0001b"));
     CHECK_NOTHROW(toml::parse(std::string_view(text), std::string_view("resolved.toml")));

@@ -4,10 +4,10 @@
 // state is exact for P1, so every cell has P_zz = t and all other P components zero.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "../../materials/linear_elastic/linear_elastic.hpp"
 #include "../support/tet_mesh.hpp"
@@ -42,7 +42,8 @@ std::string msh22(const Mesh& m) {
         for (int k = 0; k < 3; ++k) s << " " << m.facets[f][k] + 1;
         s << "\n";
     }
-    for (size_t p = 0; p < m.points.size(); ++p) s << ++id << " 15 2 " << m.point_tag[p] << " 1 " << m.points[p] + 1 << "\n";
+    for (size_t p = 0; p < m.points.size(); ++p)
+        s << ++id << " 15 2 " << m.point_tag[p] << " 1 " << m.points[p] + 1 << "\n";
     s << "$EndElements\n";
     return s.str();
 }
@@ -62,13 +63,14 @@ TEST_CASE("a 3D deck runs end to end: uniaxial tension of a tetrahedron block", 
     const double E = 1e4, nu = 0.3, t = 200.0, H = 0.4;
     {
         std::ofstream(dir / "block.msh") << msh22(testing::structured_box(0.3, 0.2, H, 3, 2, 4, 0.25, 2));
-        std::ofstream(dir / "deck.toml") << "[mesh]\nfile = \"block.msh\"\n\n"
-                                            "[[region]]\ncells = \"solid\"\n"
-                                            "material = { type = \"linear_elastic\", E = 1e4, nu = 0.3, rho = 1000.0 }\n\n"
-                                            "[[dirichlet]]\nfacets = \"x0\"\ncomponents = \"x\"\n\n"
-                                            "[[dirichlet]]\nfacets = \"y0\"\ncomponents = \"y\"\n\n"
-                                            "[[dirichlet]]\nfacets = \"z0\"\ncomponents = \"z\"\n\n"
-                                            "[[traction]]\nfacets = \"z1\"\nvalue = [0.0, 0.0, 200.0]\n";
+        std::ofstream(dir / "deck.toml")
+            << "[mesh]\nfile = \"block.msh\"\n\n"
+               "[[region]]\ncells = \"solid\"\n"
+               "material = { type = \"linear_elastic\", E = 1e4, nu = 0.3, rho = 1000.0 }\n\n"
+               "[[dirichlet]]\nfacets = \"x0\"\ncomponents = \"x\"\n\n"
+               "[[dirichlet]]\nfacets = \"y0\"\ncomponents = \"y\"\n\n"
+               "[[dirichlet]]\nfacets = \"z0\"\ncomponents = \"z\"\n\n"
+               "[[traction]]\nfacets = \"z1\"\nvalue = [0.0, 0.0, 200.0]\n";
     }
     PluginManager pm;
     pm.load_folder(VFSIM_PLUGIN_DIR);

@@ -41,7 +41,8 @@ struct TestBar final : SurfaceLaw {
         r.head<4>() << -N * t, N * t;
         if (K) {
             const Mat2 tt = 50.0 / L * t * t.transpose();
-            K->block<2, 2>(0, 0) = tt, K->block<2, 2>(2, 2) = tt, K->block<2, 2>(0, 2) = -tt, K->block<2, 2>(2, 0) = -tt;
+            K->block<2, 2>(0, 0) = tt, K->block<2, 2>(2, 2) = tt, K->block<2, 2>(0, 2) = -tt,
+                              K->block<2, 2>(2, 0) = -tt;
         }
         return Status::ok;
     }
@@ -51,8 +52,8 @@ struct TestBar final : SurfaceLaw {
 /// what the kernel hands it (a 3-node facet with a unit normal perpendicular to its edges).
 struct TestEdgeBars final : SurfaceLaw {
     Status facet_force(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept override {
-        if (f.dim != 3 || std::abs(f.normal.norm() - 1) > 1e-12 ||
-            std::abs(f.normal.dot(f.X[1] - f.X[0])) > 1e-12 || std::abs(f.normal.dot(f.X[2] - f.X[0])) > 1e-12)
+        if (f.dim != 3 || std::abs(f.normal.norm() - 1) > 1e-12 || std::abs(f.normal.dot(f.X[1] - f.X[0])) > 1e-12 ||
+            std::abs(f.normal.dot(f.X[2] - f.X[0])) > 1e-12)
             return Status::failed;
         r.head<9>().setZero();
         if (K) K->topLeftCorner<9, 9>().setZero();
@@ -232,7 +233,7 @@ TEST_CASE("assembled Jacobian on a tetrahedron mesh matches central differences"
     const double rel_p = (Kp - Kp_fd).norm() / Kp.norm();
     INFO("pressure tangent: relative Frobenius error " << rel_p);
     WARN("tet mesh: Jacobian vs central differences, relative Frobenius error " << rel << " (all terms), " << rel_p
-                                                                              << " (follower pressure alone)");
+                                                                                << " (follower pressure alone)");
     CHECK(Kp.norm() > 0);
     CHECK(rel_p < 1e-7);
 }

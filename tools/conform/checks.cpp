@@ -36,7 +36,8 @@ std::vector<double> FdStudy::truncation_ratios() const {
     const std::size_t best = static_cast<std::size_t>(std::min_element(error.begin(), error.end()) - error.begin());
     const double b = error[best];
     for (std::size_t k = 0; k + 1 <= best; ++k)
-        if (error[k + 1] > 0 && error[k + 1] >= 100.0 * std::max(b, roundoff[k + 1])) r.push_back(error[k] / error[k + 1]);
+        if (error[k + 1] > 0 && error[k + 1] >= 100.0 * std::max(b, roundoff[k + 1]))
+            r.push_back(error[k] / error[k + 1]);
     return r;
 }
 
@@ -134,9 +135,10 @@ CheckResult reentrancy_row(const std::function<std::vector<double>()>& fn, int t
     }
     int differ = 0;
     for (const auto& g : got) differ += bitwise_equal(first, g) ? 0 : 1;
-    return row(name, tol,
-               differ ? std::to_string(differ) + " thread(s) differ" : std::to_string(first.size()) + " values identical",
-               differ == 0);
+    return row(
+        name, tol,
+        differ ? std::to_string(differ) + " thread(s) differ" : std::to_string(first.size()) + " values identical",
+        differ == 0);
 }
 
 double declared_real(const TypeEntry& e, const ParamValues& v, const std::string& name) {

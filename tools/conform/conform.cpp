@@ -21,8 +21,8 @@ namespace vfsim::conform {
 namespace fs = std::filesystem;
 
 int TypeReport::failures() const {
-    return static_cast<int>(std::count_if(checks.begin(), checks.end(),
-                                          [](const CheckResult& c) { return c.outcome == Outcome::fail; }));
+    return static_cast<int>(
+        std::count_if(checks.begin(), checks.end(), [](const CheckResult& c) { return c.outcome == Outcome::fail; }));
 }
 
 namespace {
@@ -68,14 +68,15 @@ CheckResult documented(const TypeEntry& e) {
     std::string missing;
     for (const ParamSpec& s : e.params.specs()) {
         ++n;
-        const bool numeric = s.type == ParamType::real || s.type == ParamType::integer || s.type == ParamType::real_list;
+        const bool numeric =
+            s.type == ParamType::real || s.type == ParamType::integer || s.type == ParamType::real_list;
         if (!s.doc.empty() && (!numeric || !s.unit.empty()))
             ++ok;
         else
             missing += (missing.empty() ? "" : ", ") + s.name;
     }
     const bool pass = ok == n && !e.summary.empty();
-    return row("declarations documented (summary, doc, unit)", "all", 
+    return row("declarations documented (summary, doc, unit)", "all",
                pass ? std::to_string(ok) + "/" + std::to_string(n)
                     : (e.summary.empty() ? std::string("no summary ") : std::string()) + "missing: " + missing,
                pass);
@@ -110,7 +111,8 @@ TypeReport check_type(const TypeEntry& e) {
     r.checks.push_back(row("example parameters valid (deck rules)", "complete and valid",
                            e.example.empty() ? "ok (defaults only)" : "ok", true));
     for (const ParamSpec& s : e.params.specs())
-        if (v.has(s.name)) r.parameters += (r.parameters.empty() ? "" : ", ") + s.name + " = " + value_text(v.all().at(s.name));
+        if (v.has(s.name))
+            r.parameters += (r.parameters.empty() ? "" : ", ") + s.name + " = " + value_text(v.all().at(s.name));
     try {
         switch (e.kind) {
             case Kind::material: check_material(e, v, r); break;
@@ -140,7 +142,9 @@ std::string format_report(const TypeReport& r) {
         w1 = std::max(w1, c.tolerance.size());
         w2 = std::max(w2, c.measured.size());
     }
-    auto pad = [](const std::string& s, std::size_t w) { return s + std::string(w > s.size() ? w - s.size() : 0, ' '); };
+    auto pad = [](const std::string& s, std::size_t w) {
+        return s + std::string(w > s.size() ? w - s.size() : 0, ' ');
+    };
     std::ostringstream o;
     o << to_string(r.entry->kind) << " '" << r.entry->name << "'\n";
     if (!r.parameters.empty()) o << "  parameters: " << r.parameters << "\n";
@@ -152,7 +156,8 @@ std::string format_report(const TypeReport& r) {
         const char* res = c.outcome == Outcome::pass ? "pass" : c.outcome == Outcome::fail ? "FAIL" : "n/a";
         pass += c.outcome == Outcome::pass;
         na += c.outcome == Outcome::not_applicable;
-        o << "  " << pad(c.name, w0) << "  " << pad(c.tolerance, w1) << "  " << pad(c.measured, w2) << "  " << res << "\n";
+        o << "  " << pad(c.name, w0) << "  " << pad(c.tolerance, w1) << "  " << pad(c.measured, w2) << "  " << res
+          << "\n";
     }
     o << "  " << pass << " passed, " << r.failures() << " failed, " << na << " not applicable\n";
     return o.str();
@@ -217,7 +222,8 @@ int conform_command(int argc, char** argv) {
                 if (only.empty() || e->name == only) types.push_back(e);
             }
         if (names.empty()) throw Error("plugin library '" + canon + "' registers no types");
-        if (types.empty()) throw Error("plugin library '" + canon + "' registers no type '" + only + "'; it registers: " + names);
+        if (types.empty())
+            throw Error("plugin library '" + canon + "' registers no type '" + only + "'; it registers: " + names);
 
         std::cout << "vfsim conform: " << header << "\n\n";
         int failed = 0;

@@ -23,7 +23,8 @@ void check_contact(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
     };
     const auto [p_ref, dp_ref] = p_of(d_ref);
     if (!(p_ref > 0) || !(dp_ref > 0) || !std::isfinite(p_ref) || !std::isfinite(dp_ref)) {
-        out.push_back(row("pressure at delta_ref = 10 um (scale)", "p > 0, dp/d(delta) > 0", sci(p_ref) + ", " + sci(dp_ref), false));
+        out.push_back(row("pressure at delta_ref = 10 um (scale)", "p > 0, dp/d(delta) > 0",
+                          sci(p_ref) + ", " + sci(dp_ref), false));
         return;
     }
     r.scale = "delta_ref = 1e-5 m, p_ref = p(delta_ref) = " + sci(p_ref) + " Pa, dp_ref = " + sci(dp_ref) + " Pa/m";

@@ -172,9 +172,8 @@ std::vector<double> outputs(Instance& it, const Channel& c, int step, Status& st
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
-               return std::memcmp(&x, &y, sizeof x) == 0;
-           });
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
+                                              [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; });
 }
 
 bool valid_index(int i, std::size_t n) { return i >= 0 && static_cast<std::size_t>(i) < n; }
@@ -199,8 +198,10 @@ void check_coupling_state(const TypeEntry& e, const ParamValues& v, TypeReport& 
     const std::vector<double> after_discard = outputs(a, c1, 1, s3);
     const bool ok_trial = s1 == Status::ok && s2 == Status::ok && s3 == Status::ok && same_bits(first, again) &&
                           same_bits(first, after_discard);
-    out.push_back(row("state: a trial leaves the committed state alone", "the same evaluation twice, and after "
-                      "discard(), gives the same bits", ok_trial ? "same bits" : "outputs differ or failed", ok_trial));
+    out.push_back(row("state: a trial leaves the committed state alone",
+                      "the same evaluation twice, and after "
+                      "discard(), gives the same bits",
+                      ok_trial ? "same bits" : "outputs differ or failed", ok_trial));
 
     a.law->commit();
     outputs(a, c2, 2, s1);
@@ -216,10 +217,12 @@ void check_coupling_state(const TypeEntry& e, const ParamValues& v, TypeReport& 
     const std::vector<double> next_a = outputs(a, c3, 3, s2);
     const std::vector<double> next_b = outputs(b, c3, 3, s3);
     const bool ok_ck = load_error.empty() && s2 == Status::ok && s3 == Status::ok && same_bits(next_a, next_b);
-    out.push_back(row("state: save_state/load_state continue bitwise", "a restored copy evaluates the next level "
-                      "to the same bits", !load_error.empty() ? "load_state threw: " + load_error
-                                          : ok_ck         ? "same bits (" + std::to_string(saved.size()) + " state bytes)"
-                                                          : std::string("outputs differ or failed"),
+    out.push_back(row("state: save_state/load_state continue bitwise",
+                      "a restored copy evaluates the next level "
+                      "to the same bits",
+                      !load_error.empty() ? "load_state threw: " + load_error
+                      : ok_ck             ? "same bits (" + std::to_string(saved.size()) + " state bytes)"
+                                          : std::string("outputs differ or failed"),
                       ok_ck));
 }
 
@@ -235,7 +238,7 @@ void check_coupling(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
     const Run open = run(e, v, base);
     if (!open.error.empty() || !open.complete() || !open.finite()) {
         out.push_back(row("evaluates on a converging-diverging channel", "Status::ok, finite, n values",
-                          !open.error.empty() ? "setup threw: " + open.error
+                          !open.error.empty()         ? "setup threw: " + open.error
                           : open.status != Status::ok ? std::string(status_name(open.status))
                                                       : std::string("incomplete or non-finite result"),
                           false));
@@ -285,13 +288,15 @@ void check_coupling(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
     // --- p = p_sup from the separation node on
     const std::string sup = "p = p_sup from separation on";
     if (!valid_index(i_sep, n)) {
-        out.push_back(not_applicable(sup, "the flow reports no separation node (i_sep = " + std::to_string(i_sep) + ")"));
+        out.push_back(
+            not_applicable(sup, "the flow reports no separation node (i_sep = " + std::to_string(i_sep) + ")"));
     } else if (!have_sup || !scaled) {
         out.push_back(not_applicable(sup, "needs a declared 'p_sup'"));
     } else {
         double worst = 0;
         for (std::size_t i = i_up; i < n; ++i) worst = std::max(worst, std::abs(open.r.p[i] - p_sup) / P);
-        out.push_back(row(sup, "<= 1e-12 P", sci(worst) + " P (i_sep = " + std::to_string(i_sep) + ")", worst <= 1e-12));
+        out.push_back(
+            row(sup, "<= 1e-12 P", sci(worst) + " P (i_sep = " + std::to_string(i_sep) + ")", worst <= 1e-12));
     }
 
     // --- pressure continuity at separation: the jump vanishes under refinement
@@ -358,8 +363,8 @@ void check_coupling(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
         const bool ok = closed.complete() && closed.finite();
         out.push_back(row("closure (A < 0 over the minimum): finite", "Status::ok, finite q and p",
                           closed.status != Status::ok ? std::string(status_name(closed.status))
-                          : ok                         ? "finite, q = " + sci(closed.r.q) + " m^2/s"
-                                                       : std::string("NaN/inf"),
+                          : ok                        ? "finite, q = " + sci(closed.r.q) + " m^2/s"
+                                                      : std::string("NaN/inf"),
                           ok));
     }
 
@@ -370,7 +375,8 @@ void check_coupling(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
         bad[n / 2].y() = NAN;
         FlowResult res;
         const Status st = evaluate(it, bad, res);
-        out.push_back(row("NaN coordinate -> Status::inadmissible", "inadmissible", status_name(st), st == Status::inadmissible));
+        out.push_back(
+            row("NaN coordinate -> Status::inadmissible", "inadmissible", status_name(st), st == Status::inadmissible));
     }
 
     check_coupling_state(e, v, r);

@@ -107,7 +107,8 @@ void check_material(const TypeEntry& entry, const ParamValues& v, TypeReport& r)
     const Eval ref = eval(m, Mat3::Identity(), 0.0);
     const double M = ref.status == Status::ok ? ref.C.cwiseAbs().maxCoeff() : NAN;
     if (!(M > 0) || !std::isfinite(M)) {
-        out.push_back(row("tangent at F = I (scale)", "finite, non-zero", ref.status == Status::ok ? sci(M) : status_name(ref.status), false));
+        out.push_back(row("tangent at F = I (scale)", "finite, non-zero",
+                          ref.status == Status::ok ? sci(M) : status_name(ref.status), false));
         return;
     }
     r.scale = "M = max|C(I)| = " + sci(M) + " Pa (F = I, eigen_load = 0)";
@@ -204,8 +205,8 @@ void check_material(const TypeEntry& entry, const ParamValues& v, TypeReport& r)
                 ++n;
                 ok += eval(m, F, 1.0, tangent).status == Status::inadmissible;
             }
-        out.push_back(row("J <= 0, NaN, inf -> Status::inadmissible", "all", std::to_string(ok) + "/" + std::to_string(n),
-                          ok == n));
+        out.push_back(row("J <= 0, NaN, inf -> Status::inadmissible", "all",
+                          std::to_string(ok) + "/" + std::to_string(n), ok == n));
     }
 
     // --- densities
@@ -217,7 +218,8 @@ void check_material(const TypeEntry& entry, const ParamValues& v, TypeReport& r)
         } catch (const std::exception&) {
         }
         const bool ok = std::isfinite(rho0) && rho0 > 0 && std::isfinite(rho) && rho > 0;
-        out.push_back(row("densities finite and > 0", "reference, current", sci(rho0) + ", " + sci(rho) + " kg/m^3", ok));
+        out.push_back(
+            row("densities finite and > 0", "reference, current", sci(rho0) + ", " + sci(rho) + " kg/m^3", ok));
     }
 
     // --- reentrancy

@@ -80,8 +80,8 @@ void check_dimension(const SurfaceLaw& m, const std::vector<Sample>& all, const 
     const Status s0 = m.facet_force(all[0].f, FacetVector::Zero(), r0, &K0);
     double K = s0 == Status::ok ? K0.topLeftCorner(n, n).cwiseAbs().maxCoeff() : NAN;
     if (!std::isfinite(K) || K < 0) {
-        out.push_back(row(prefix + "tangent at u = 0 (scale)", "finite", s0 == Status::ok ? sci(K) : status_name(s0),
-                          false));
+        out.push_back(
+            row(prefix + "tangent at u = 0 (scale)", "finite", s0 == Status::ok ? sci(K) : status_name(s0), false));
         return;
     }
     if (K == 0) K = 1.0;
@@ -134,14 +134,15 @@ void check_dimension(const SurfaceLaw& m, const std::vector<Sample>& all, const 
     }
     const std::string all_nodes = dim == 2 ? "r_a + r_b = 0" : "r_a + r_b + r_c = 0";
     if (bad)
-        out.push_back(row(prefix + "finite displacements evaluate", "Status::ok", std::to_string(bad) + " refused", false));
+        out.push_back(
+            row(prefix + "finite displacements evaluate", "Status::ok", std::to_string(bad) + " refused", false));
     fd.rows(prefix + "tangent dr/du", out);
-    out.push_back(row(prefix + "rigid translation: zero force", "max|r| <= 1e-12 K0 L", sci(translation),
-                      translation <= 1e-12));
+    out.push_back(
+        row(prefix + "rigid translation: zero force", "max|r| <= 1e-12 K0 L", sci(translation), translation <= 1e-12));
     out.push_back(row(prefix + "force unchanged by a translation", "max|dr| <= 1e-10 K0 L", sci(invariance),
                       invariance <= 1e-10));
-    out.push_back(row(prefix + "nodal forces balance (" + all_nodes + ")", "<= 1e-12 K0 L", sci(balance),
-                      balance <= 1e-12));
+    out.push_back(
+        row(prefix + "nodal forces balance (" + all_nodes + ")", "<= 1e-12 K0 L", sci(balance), balance <= 1e-12));
 
     {
         FacetVector res;

@@ -50,7 +50,8 @@ void check_viscosity(const TypeEntry& entry, const ParamValues& v, TypeReport& r
     const Status s0 = m.stress(Mat3::Zero(), sigma0, &D0);
     double M = s0 == Status::ok ? D0.cwiseAbs().maxCoeff() : NAN;
     if (!std::isfinite(M) || M < 0) {
-        out.push_back(row("rate tangent at zero rate (scale)", "finite", s0 == Status::ok ? sci(M) : status_name(s0), false));
+        out.push_back(
+            row("rate tangent at zero rate (scale)", "finite", s0 == Status::ok ? sci(M) : status_name(s0), false));
         return;
     }
     const bool inviscid = M == 0;
@@ -103,7 +104,8 @@ void check_viscosity(const TypeEntry& entry, const ParamValues& v, TypeReport& r
         nan_rate(0, 1) = nan_rate(1, 0) = NAN;
         Mat3 s;
         Tensor4 D;
-        const int ok = (m.stress(nan_rate, s, &D) == Status::inadmissible) + (m.stress(nan_rate, s, nullptr) == Status::inadmissible);
+        const int ok = (m.stress(nan_rate, s, &D) == Status::inadmissible) +
+                       (m.stress(nan_rate, s, nullptr) == Status::inadmissible);
         out.push_back(row("NaN rate -> Status::inadmissible", "all", std::to_string(ok) + "/2", ok == 2));
     }
 

@@ -38,8 +38,8 @@ std::string param_rows(const ParamList& p) {
         std::string allowed = ps.range_text();
         for (size_t i = 0; i < ps.choices.size(); ++i) allowed += (i ? ", " : "") + ("\"" + ps.choices[i] + "\"");
         s << "| `" << ps.name << "` | " << to_string(ps.type) << " | " << (ps.unit.empty() ? "–" : ps.unit) << " | "
-          << (ps.required() ? "required" : value_text(*ps.default_value)) << " | " << (allowed.empty() ? "any" : allowed)
-          << " | " << ps.doc << " |\n";
+          << (ps.required() ? "required" : value_text(*ps.default_value)) << " | "
+          << (allowed.empty() ? "any" : allowed) << " | " << ps.doc << " |\n";
     }
     return s.str();
 }
@@ -77,8 +77,9 @@ std::string section_markdown(const Section& sec, const Registry& registry) {
 
 std::string describe_markdown(const TypeEntry& e) {
     std::ostringstream s;
-    s << "## `" << e.name << "` (" << to_string(e.kind) << ")\n\n" << e.summary << "\n\nLibrary: `" << e.library
-      << "`\n\n" << params_markdown(e.params);
+    s << "## `" << e.name << "` (" << to_string(e.kind) << ")\n\n"
+      << e.summary << "\n\nLibrary: `" << e.library << "`\n\n"
+      << params_markdown(e.params);
     // A plugin section's own keys (a [flow]'s facets, a [contact]'s plane) belong in its table too.
     for (const Section& sec : deck_sections())
         if (sec.content == SectionContent::plugin && sec.plugin_kind == e.kind && !sec.params.specs().empty())

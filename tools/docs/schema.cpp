@@ -2,9 +2,9 @@
 #include "docs/schema.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cmath>
 #include <iostream>
 #include <sstream>
 #include <utility>
@@ -13,9 +13,9 @@
 
 #include <vfsim/error.hpp>
 
+#include "input/sections.hpp"
 #include "io/atomic_file.hpp"
 #include "plugins/loader.hpp"
-#include "input/sections.hpp"
 
 namespace vfsim {
 
@@ -177,8 +177,7 @@ Json param_schema(const ParamSpec& s) {
             }
             break;
         case ParamType::real_list:
-            j = or_reference(
-                object().set("type", "array").set("items", or_reference(numeric("number", s))));
+            j = or_reference(object().set("type", "array").set("items", or_reference(numeric("number", s))));
             break;
     }
     j.set("description", description(s));
@@ -225,8 +224,8 @@ Json string_array(const std::string& desc) {
 
 std::string deck_schema_json(const Registry& registry) {
     JsonObject defs;
-    defs.emplace_back("param_reference", string_schema("a reference \"${name}\" to a value of [params]")
-                                             .set("pattern", ref_pattern));
+    defs.emplace_back("param_reference",
+                      string_schema("a reference \"${name}\" to a value of [params]").set("pattern", ref_pattern));
 
     // One definition per registered type, and per kind a oneOf over them.
     std::vector<std::pair<Kind, JsonArray>> kinds;
@@ -236,7 +235,8 @@ std::string deck_schema_json(const Registry& registry) {
         kinds.emplace_back(k, JsonArray{});
         return kinds.back().second;
     };
-    for (Kind k : {Kind::material, Kind::viscosity, Kind::surface_law, Kind::coupling, Kind::contact, Kind::postprocessor})
+    for (Kind k :
+         {Kind::material, Kind::viscosity, Kind::surface_law, Kind::coupling, Kind::contact, Kind::postprocessor})
         kind_list(k);
     for (const TypeEntry* e : registry.entries()) {
         // A plugin section's own keys (the [flow]'s `facets`) join every type of its kind.
@@ -251,14 +251,14 @@ std::string deck_schema_json(const Registry& registry) {
         JsonObject leading;
         leading.emplace_back("type", object().set("const", e->name).set("description", e->summary));
         const std::string def = slug(e->kind) + "." + e->name;
-        defs.emplace_back(def, object_schema(e->params, std::string(to_string(e->kind)) + " '" + e->name + "': " +
-                                                            e->summary,
-                                             std::move(extra), std::move(extra_required), std::move(leading)));
+        defs.emplace_back(
+            def, object_schema(e->params, std::string(to_string(e->kind)) + " '" + e->name + "': " + e->summary,
+                               std::move(extra), std::move(extra_required), std::move(leading)));
         kind_list(e->kind).push_back(def_ref(def));
     }
     for (auto& [k, refs] : kinds) {
-        const std::string desc = std::string("a ") + to_string(k) + " table: `type` names one of the registered " +
-                                 to_string(k) + " types";
+        const std::string desc =
+            std::string("a ") + to_string(k) + " table: `type` names one of the registered " + to_string(k) + " types";
         if (refs.empty())
             defs.emplace_back(slug(k), object().set("description", desc + " (none is loaded)").set("not", object()));
         else
@@ -277,7 +277,8 @@ std::string deck_schema_json(const Registry& registry) {
                         .set("type", "object")
                         .set("description", desc)
                         .set("propertyNames", object().set("pattern", "^[A-Za-z_][A-Za-z0-9_]*$"))
-                        .set("additionalProperties", object().set("type", JsonArray{"number", "string", "boolean", "array"}));
+                        .set("additionalProperties",
+                             object().set("type", JsonArray{"number", "string", "boolean", "array"}));
                 break;
             case SectionContent::libraries: {
                 JsonObject lists;
@@ -324,9 +325,10 @@ std::string deck_schema_json(const Registry& registry) {
 }
 
 int schema_command(int argc, char** argv) {
-    const char* usage = "usage: vfsim schema [-o FILE]\n\n"
-                        "Writes a JSON Schema (draft 2020-12) of the input deck to FILE (default: standard output),\n"
-                        "covering the kernel sections and every plugin type found in the plugin folders.\n";
+    const char* usage =
+        "usage: vfsim schema [-o FILE]\n\n"
+        "Writes a JSON Schema (draft 2020-12) of the input deck to FILE (default: standard output),\n"
+        "covering the kernel sections and every plugin type found in the plugin folders.\n";
     std::string out;
     for (int i = 0; i < argc; ++i) {
         const std::string a = argv[i];

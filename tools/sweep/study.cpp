@@ -2,10 +2,10 @@
 #include "sweep/study.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -196,8 +196,8 @@ public:
             const auto s = e.value<std::string>();
             if (!s) fail(e, "'set' in " + context + " must be an array of strings \"key=value\"");
             if (override_key(*s).empty())
-                fail(e, "malformed override '" + *s + "' in " + context +
-                            ": expected key=value, e.g. \"time.t_end=0.5\"");
+                fail(e,
+                     "malformed override '" + *s + "' in " + context + ": expected key=value, e.g. \"time.t_end=0.5\"");
             out.push_back(*s);
         }
         return out;
@@ -254,8 +254,8 @@ Study load_study(const fs::path& file) {
     if (deck_path.is_relative()) deck_path = (file.has_parent_path() ? file.parent_path() : fs::path(".")) / deck_path;
     st.deck = deck_path.lexically_normal();
     if (!fs::is_regular_file(st.deck, ec))
-        rd.fail(*deck, "the base deck '" + *deck_text + "' (resolved relative to the study file: '" +
-                           st.deck.string() + "') does not exist or is not a file");
+        rd.fail(*deck, "the base deck '" + *deck_text + "' (resolved relative to the study file: '" + st.deck.string() +
+                           "') does not exist or is not a file");
 
     st.set = rd.overrides(root, "the study file");
 
@@ -309,8 +309,9 @@ Study load_study(const fs::path& file) {
             if (!n) rd.fail(e, ctx + " needs name = \"...\" (it names the variant's case folders)");
             const auto nm = n->value<std::string>();
             if (!nm || !valid_variant_name(*nm))
-                rd.fail(*n, "the name of " + ctx + " must be a string of at most 64 letters, digits and "
-                                                   "'_', '.', '+', '-', starting with a letter, digit or '_'");
+                rd.fail(*n, "the name of " + ctx +
+                                " must be a string of at most 64 letters, digits and "
+                                "'_', '.', '+', '-', starting with a letter, digit or '_'");
             for (const Variant& prev : st.variants)
                 if (prev.name == *nm) rd.fail(*n, "two variants are named '" + *nm + "'");
             st.variants.push_back({*nm, rd.overrides(t, ctx + " (" + *nm + ")")});
@@ -344,8 +345,8 @@ Study load_study(const fs::path& file) {
         const std::string p = key.substr(7);
         if (std::find(params.begin(), params.end(), p) != params.end()) return;
         rd.fail(where, "'" + key + "': the base deck " + st.deck.string() + " has no named value '" + p +
-                           "' in [params]" + did_you_mean(p, params) + "; its named values: " +
-                           (params.empty() ? std::string("(none)") : join_names(params)));
+                           "' in [params]" + did_you_mean(p, params) +
+                           "; its named values: " + (params.empty() ? std::string("(none)") : join_names(params)));
     };
     for (const Leaf& l : leaves) check_param(l.key, *l.node);
     auto check_set_params = [&](const toml::table& t) {

@@ -51,8 +51,8 @@ struct Variant {
 };
 
 struct Case {
-    std::string name;     ///< folder name under DIR/cases
-    std::string variant;  ///< Variant::name
+    std::string name;                      ///< folder name under DIR/cases
+    std::string variant;                   ///< Variant::name
     std::vector<std::size_t> value_index;  ///< per grid key, the index of its value
     std::vector<std::string> overrides;    ///< everything passed as --set, in order
 };

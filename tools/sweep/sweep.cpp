@@ -20,8 +20,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -109,14 +109,15 @@ struct Options {
     fs::path study, out;
     unsigned jobs = 0;
     bool help = false;
-    bool check = false;  ///< only check every case's deck and list the cases
-    bool table = false;  ///< only write the table from the case folders; run nothing
+    bool check = false;         ///< only check every case's deck and list the cases
+    bool table = false;         ///< only write the table from the case folders; run nothing
     int shard = 0, shards = 1;  ///< --shard K/N: this process runs the cases i with i % N == K
 };
 
 unsigned core_count() {
     cpu_set_t set;
-    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return static_cast<unsigned>(CPU_COUNT(&set));
+    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0)
+        return static_cast<unsigned>(CPU_COUNT(&set));
     const unsigned n = std::thread::hardware_concurrency();
     return n > 0 ? n : 1;
 }
@@ -236,9 +237,8 @@ std::string toml_quote(const std::string& s) {
 }
 
 std::string case_toml(const fs::path& deck, const Case& c) {
-    std::string s =
-        "# vfsim sweep: the base deck and the overrides of case " + c.name +
-        ".\n# A rerun of the sweep skips the case when these match and summary.json says \"completed\".\n";
+    std::string s = "# vfsim sweep: the base deck and the overrides of case " + c.name +
+                    ".\n# A rerun of the sweep skips the case when these match and summary.json says \"completed\".\n";
     s += "deck = " + toml_quote(deck.string()) + "\n";
     s += "variant = " + toml_quote(c.variant) + "\n";
     s += "set = [\n";
@@ -640,8 +640,8 @@ private:
         const auto [completed, failed] = completed_failed();
         Line() << prefix() << "vfsim sweep: " << completed << " of this shard's " << mine_ << " cases completed, "
                << failed << " failed" << (signal ? std::string(", interrupted by SIG") + sigabbrev_np(signal) : "")
-               << "; once every shard has finished, `vfsim sweep " << st_.file.string() << " -o "
-               << opt_.out.string() << " --table` writes study.csv (or the same without --table, which also runs "
+               << "; once every shard has finished, `vfsim sweep " << st_.file.string() << " -o " << opt_.out.string()
+               << " --table` writes study.csv (or the same without --table, which also runs "
                << "what is unfinished)";
         if (signal) return 128 + signal;
         return failed ? exit_solver_failure : exit_ok;
@@ -674,8 +674,8 @@ private:
             if (is_mine(i)) {
                 fs::create_directories(jobs_[i].dir);
                 lock(jobs_[i].dir / ".case.lock", LOCK_EX,
-                     "another vfsim sweep (a part of another split of the study) is running case " +
-                         jobs_[i].c->name + " in '" + opt_.out.string() + "'");
+                     "another vfsim sweep (a part of another split of the study) is running case " + jobs_[i].c->name +
+                         " in '" + opt_.out.string() + "'");
             }
     }
 

@@ -49,11 +49,11 @@ enum class SurfaceOrder : int {
 
 /// The facet group a coupling lives on, as the static state left it.
 struct CouplingSurface {
-    std::string group;  ///< the facet group's name (`facets = "..."` of the deck block)
-    int dim = 2;        ///< dimension of the mesh (2 or 3)
-    std::vector<int> nodes;              ///< mesh node indices, in the order asked for
-    std::vector<Vec3> reference;         ///< reference coordinates of `nodes` (m)
-    std::vector<Vec3> static_position;   ///< their positions in the static state (m)
+    std::string group;                  ///< the facet group's name (`facets = "..."` of the deck block)
+    int dim = 2;                        ///< dimension of the mesh (2 or 3)
+    std::vector<int> nodes;             ///< mesh node indices, in the order asked for
+    std::vector<Vec3> reference;        ///< reference coordinates of `nodes` (m)
+    std::vector<Vec3> static_position;  ///< their positions in the static state (m)
     /// Named mesh points (point groups) that lie on the surface, with their index in `nodes`
     /// (e.g. {"separation-sup", 41}).
     std::vector<std::pair<std::string, int>> named_points;
@@ -63,9 +63,9 @@ struct CouplingSurface {
 
 /// What a coupling gets at a level.
 struct CouplingStep {
-    int step = 0;      ///< level index: 0 = the static state
-    double t = 0;      ///< time of the level (s)
-    double dt = 0;     ///< time step that led to it (s; the nominal Δt, also after a cut step)
+    int step = 0;                          ///< level index: 0 = the static state
+    double t = 0;                          ///< time of the level (s)
+    double dt = 0;                         ///< time step that led to it (s; the nominal Δt, also after a cut step)
     const std::vector<Vec3>* x = nullptr;  ///< current positions of the surface nodes (m), CouplingSurface order
     const double* inputs = nullptr;        ///< values of input_signals(), same order
 };

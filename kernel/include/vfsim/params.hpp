@@ -30,8 +30,8 @@ using ParamValue = std::variant<double, std::int64_t, bool, std::string, std::ve
 struct ParamSpec {
     std::string name;
     ParamType type = ParamType::real;
-    std::string unit;  ///< SI unit ("Pa", "m", "1" for dimensionless, "" for non-numeric)
-    std::string doc;   ///< one line
+    std::string unit;                         ///< SI unit ("Pa", "m", "1" for dimensionless, "" for non-numeric)
+    std::string doc;                          ///< one line
     std::optional<ParamValue> default_value;  ///< empty = required
     double min = -std::numeric_limits<double>::infinity();
     double max = std::numeric_limits<double>::infinity();
@@ -55,9 +55,9 @@ public:
     /// Modifiers of the most recently declared parameter.
     ParamList& fallback(ParamValue default_value);  ///< makes it optional with this default
     ParamList& range(double lo, double hi, bool hi_open = false, bool lo_open = false);
-    ParamList& positive();                      ///< (0, inf)
-    ParamList& non_negative();                  ///< [0, inf)
-    ParamList& at_least(double lo);             ///< [lo, inf)
+    ParamList& positive();           ///< (0, inf)
+    ParamList& non_negative();       ///< [0, inf)
+    ParamList& at_least(double lo);  ///< [lo, inf)
     ParamList& one_of(std::vector<std::string> choices);
 
     const std::vector<ParamSpec>& specs() const { return specs_; }

@@ -53,10 +53,10 @@
 #endif
 /// Build fingerprint, e.g. "gcc-12;release;eigen-3.4.0;index-8;cxx11-abi-1"; must be identical
 /// in the kernel and in every plugin it loads.
-#define VFSIM_BUILD_FINGERPRINT                                                                     \
-    VFSIM_BUILD_COMPILER ";" VFSIM_BUILD_MODE ";eigen-" VFSIM_STR(EIGEN_WORLD_VERSION) "."          \
-    VFSIM_STR(EIGEN_MAJOR_VERSION) "." VFSIM_STR(EIGEN_MINOR_VERSION) ";index-" VFSIM_STR(          \
-        __SIZEOF_PTRDIFF_T__) VFSIM_BUILD_GLIBCXX_DEBUG VFSIM_BUILD_CXX11_ABI
+#define VFSIM_BUILD_FINGERPRINT                                                                           \
+    VFSIM_BUILD_COMPILER ";" VFSIM_BUILD_MODE ";eigen-" VFSIM_STR(EIGEN_WORLD_VERSION) "." VFSIM_STR(     \
+        EIGEN_MAJOR_VERSION) "." VFSIM_STR(EIGEN_MINOR_VERSION) ";index-" VFSIM_STR(__SIZEOF_PTRDIFF_T__) \
+        VFSIM_BUILD_GLIBCXX_DEBUG VFSIM_BUILD_CXX11_ABI
 
 namespace vfsim {
 
@@ -76,12 +76,12 @@ const char* kernel_fingerprint();
 
 }  // namespace vfsim
 
-#define VFSIM_PLUGIN(NAME, VERSION, REGISTER_FN)                                            \
-    namespace {                                                                             \
-    const ::vfsim::PluginInfo* vfsim_plugin_info() {                                        \
-        static const ::vfsim::PluginInfo info{VFSIM_ABI_MAJOR, VFSIM_ABI_MINOR, NAME, VERSION, \
-                                              VFSIM_BUILD_FINGERPRINT, &REGISTER_FN};       \
-        return &info;                                                                       \
-    }                                                                                       \
-    }                                                                                       \
+#define VFSIM_PLUGIN(NAME, VERSION, REGISTER_FN)                                                       \
+    namespace {                                                                                        \
+    const ::vfsim::PluginInfo* vfsim_plugin_info() {                                                   \
+        static const ::vfsim::PluginInfo info{VFSIM_ABI_MAJOR, VFSIM_ABI_MINOR,         NAME,          \
+                                              VERSION,         VFSIM_BUILD_FINGERPRINT, &REGISTER_FN}; \
+        return &info;                                                                                  \
+    }                                                                                                  \
+    }                                                                                                  \
     BOOST_DLL_ALIAS(vfsim_plugin_info, vfsim_plugin)

@@ -26,11 +26,11 @@ struct CellNodes {
 
 /// A facet of a contact block's surface at one time level.
 struct ContactFacet {
-    int a = -1, b = -1;       ///< node indices (streamwise a → b not guaranteed)
-    int cell = -1;            ///< the triangle the facet bounds
-    double length = 0;        ///< reference length (m)
-    double pressure_a = 0;    ///< contact pressure at node a (Pa), from the contact law
-    double pressure_b = 0;    ///< contact pressure at node b (Pa)
+    int a = -1, b = -1;     ///< node indices (streamwise a → b not guaranteed)
+    int cell = -1;          ///< the triangle the facet bounds
+    double length = 0;      ///< reference length (m)
+    double pressure_a = 0;  ///< contact pressure at node a (Pa), from the contact law
+    double pressure_b = 0;  ///< contact pressure at node b (Pa)
 };
 
 /// Read-only view of one stored time level.
@@ -54,11 +54,11 @@ public:
     virtual double cell_measure(int cell) const = 0;
     virtual const std::string& cell_region(int cell) const = 0;  ///< name of the cell's region
 
-    virtual Mat3 deformation_gradient(int cell) const = 0;  ///< F (1), 3×3 (plane strain F_zz = 1 in 2D)
-    virtual Mat3 elastic_cauchy_stress(int cell) const = 0; ///< σ_el = J⁻¹ F S Fᵀ (Pa), 3×3 incl. σ_zz
-    virtual Mat3 viscous_stress(int cell) const = 0;        ///< σ_v (Pa); zero without viscosity
-    virtual Mat3 strain_rate(int cell) const = 0;           ///< ε̇ = sym ∇u̇ (1/s)
-    virtual double density(int cell) const = 0;             ///< ρ in the inertia (kg/m³)
+    virtual Mat3 deformation_gradient(int cell) const = 0;   ///< F (1), 3×3 (plane strain F_zz = 1 in 2D)
+    virtual Mat3 elastic_cauchy_stress(int cell) const = 0;  ///< σ_el = J⁻¹ F S Fᵀ (Pa), 3×3 incl. σ_zz
+    virtual Mat3 viscous_stress(int cell) const = 0;         ///< σ_v (Pa); zero without viscosity
+    virtual Mat3 strain_rate(int cell) const = 0;            ///< ε̇ = sym ∇u̇ (1/s)
+    virtual double density(int cell) const = 0;              ///< ρ in the inertia (kg/m³)
 
     /// Value of a published signal at this level; `slot` from RunSetup::signal().
     virtual double signal(int slot) const = 0;

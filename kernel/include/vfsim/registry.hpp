@@ -22,13 +22,32 @@ namespace vfsim {
 enum class Kind { material, viscosity, surface_law, coupling, contact, postprocessor };
 const char* to_string(Kind k);
 
-template <class T> struct KindOf;
-template <> struct KindOf<Material> { static constexpr Kind value = Kind::material; };
-template <> struct KindOf<Viscosity> { static constexpr Kind value = Kind::viscosity; };
-template <> struct KindOf<SurfaceLaw> { static constexpr Kind value = Kind::surface_law; };
-template <> struct KindOf<Coupling> { static constexpr Kind value = Kind::coupling; };
-template <> struct KindOf<Contact> { static constexpr Kind value = Kind::contact; };
-template <> struct KindOf<Postprocessor> { static constexpr Kind value = Kind::postprocessor; };
+template <class T>
+struct KindOf;
+template <>
+struct KindOf<Material> {
+    static constexpr Kind value = Kind::material;
+};
+template <>
+struct KindOf<Viscosity> {
+    static constexpr Kind value = Kind::viscosity;
+};
+template <>
+struct KindOf<SurfaceLaw> {
+    static constexpr Kind value = Kind::surface_law;
+};
+template <>
+struct KindOf<Coupling> {
+    static constexpr Kind value = Kind::coupling;
+};
+template <>
+struct KindOf<Contact> {
+    static constexpr Kind value = Kind::contact;
+};
+template <>
+struct KindOf<Postprocessor> {
+    static constexpr Kind value = Kind::postprocessor;
+};
 
 /// Example parameter values of a type: name → value (same units as the declarations).
 using ParamExample = std::map<std::string, ParamValue>;

@@ -23,10 +23,10 @@ using FacetVector = Eigen::Matrix<double, 9, 1, Eigen::DontAlign>;
 using FacetMatrix = Eigen::Matrix<double, 9, 9, Eigen::DontAlign>;
 
 struct Facet {
-    int dim = 2;                ///< space dimension = nodes of the facet: 2 (line) or 3 (triangle)
+    int dim = 2;  ///< space dimension = nodes of the facet: 2 (line) or 3 (triangle)
     /// Reference node coordinates (m); z = 0 in 2D, where X[2] is unused.
     std::array<Vec3, 3> X{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-    Vec3 normal = Vec3::Zero(); ///< reference unit outward normal (1); z = 0 in 2D
+    Vec3 normal = Vec3::Zero();  ///< reference unit outward normal (1); z = 0 in 2D
     int nodes() const { return dim; }
     int size() const { return dim * dim; }  ///< entries of r and rows/columns of K in use
 };

@@ -12,8 +12,8 @@ namespace vfsim {
 
 struct StaticResult {
     bool converged = false;
-    int failed_level = -1;              ///< 1-based load level that failed
-    std::vector<NewtonRecord> levels;   ///< one record per load level
+    int failed_level = -1;             ///< 1-based load level that failed
+    std::vector<NewtonRecord> levels;  ///< one record per load level
 };
 
 StaticResult solve_static(System& sys, Vector& u, int load_steps, SparseMatrix& J, KluSolver& solver,

@@ -17,8 +17,9 @@ std::array<bool, 3> DofMap::components(const std::string& letters) const {
         if (ch < 'x' || ch > 'z')
             throw Error("displacement component '" + std::string(1, ch) + "' is not one of x, y, z");
         if (ch == 'z' && dim_ == 2)
-            throw Error("displacement component 'z' needs a 3D mesh (with tetrahedra); this mesh is 2D "
-                        "(plane strain has only x and y)");
+            throw Error(
+                "displacement component 'z' needs a 3D mesh (with tetrahedra); this mesh is 2D "
+                "(plane strain has only x and y)");
         c[static_cast<std::size_t>(ch - 'x')] = true;
     }
     return c;

@@ -69,7 +69,8 @@ void pressures(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& face
                 // ℓ = (Δy, −Δx) in the current configuration; nodal shares (2p_a + p_b)/6 and (p_a + 2p_b)/6.
                 const double pa = term.nodal_pressure[of.a], pb = term.nodal_pressure[of.b];
                 if (pa == 0 && pb == 0) continue;
-                const Vec2 d = current<2>(mesh, dofs, u, of.b) - mesh.nodes[of.a].head<2>() - dofs.node_block<2>(u, of.a);
+                const Vec2 d =
+                    current<2>(mesh, dofs, u, of.b) - mesh.nodes[of.a].head<2>() - dofs.node_block<2>(u, of.a);
                 const Vec2 ell(d.y(), -d.x());
                 const double wa = (2 * pa + pb) / 6.0, wb = (pa + 2 * pb) / 6.0;
                 R[dof[0]] += wa * ell.x(), R[dof[1]] += wa * ell.y();
@@ -77,7 +78,7 @@ void pressures(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& face
                 if (!K) continue;
                 // ∂ℓ/∂x_b = [[0, 1], [−1, 0]] = −∂ℓ/∂x_a
                 const double w[2] = {wa, wb};
-                for (int r = 0; r < 2; ++r)       // row node (a, b)
+                for (int r = 0; r < 2; ++r)           // row node (a, b)
                     for (int s2 = 0; s2 < 2; ++s2) {  // column node (a, b)
                         const double sign = s2 == 1 ? 1.0 : -1.0;
                         K[map[4 * (2 * r + 0) + (2 * s2 + 1)]] += sign * w[r];
@@ -139,8 +140,8 @@ void tractions(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& face
 
 /// Contact against a rigid plane: the contact law's nodal pressures, P1 over the reference facets.
 template <int Dim>
-void contacts(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& facets, const Mesh& mesh,
-              const DofMap& dofs, std::vector<ContactTerm>& terms, const Vector& u, Vector& R, double* K) {
+void contacts(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& facets, const Mesh& mesh, const DofMap& dofs,
+              std::vector<ContactTerm>& terms, const Vector& u, Vector& R, double* K) {
     for (ContactTerm& term : terms) {
         if (!std::isfinite(term.plane)) continue;
         const Vec3& nc = term.normal;

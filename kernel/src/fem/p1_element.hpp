@@ -18,19 +18,19 @@ namespace vfsim {
 template <int Dim>
 struct P1Elements {
     static_assert(Dim == 2 || Dim == 3, "P1 triangles (2D) or tetrahedra (3D)");
-    static constexpr int cell_nodes = Dim + 1;        ///< 3 or 4
-    static constexpr int cell_dofs = Dim * cell_nodes;  ///< 6 or 12
-    static constexpr int facet_nodes = Dim;           ///< 2 or 3
+    static constexpr int cell_nodes = Dim + 1;            ///< 3 or 4
+    static constexpr int cell_dofs = Dim * cell_nodes;    ///< 6 or 12
+    static constexpr int facet_nodes = Dim;               ///< 2 or 3
     static constexpr int facet_dofs = Dim * facet_nodes;  ///< 4 or 9
     /// Components of a symmetric tensor in Voigt order: 3 (xx, yy, xy) or 6 (xx, yy, zz, xy, yz, xz).
     static constexpr int voigt = Dim == 2 ? 3 : 6;
     using VecD = Eigen::Matrix<double, Dim, 1>;
 
     // Cells.
-    std::vector<double> measure;                                 ///< area (m²) or volume (m³)
-    std::vector<std::array<VecD, cell_nodes>> grad;              ///< ∇N_a (1/m), constant per cell
-    std::vector<std::array<int, cell_dofs>> cell_dof;            ///< local → global unknown
-    std::vector<std::array<int, cell_dofs * cell_dofs>> cell_nz; ///< local block → value index
+    std::vector<double> measure;                                  ///< area (m²) or volume (m³)
+    std::vector<std::array<VecD, cell_nodes>> grad;               ///< ∇N_a (1/m), constant per cell
+    std::vector<std::array<int, cell_dofs>> cell_dof;             ///< local → global unknown
+    std::vector<std::array<int, cell_dofs * cell_dofs>> cell_nz;  ///< local block → value index
     // Facets (System::facets() order).
     std::vector<std::array<int, facet_dofs>> facet_dof;
     std::vector<std::array<int, facet_dofs * facet_dofs>> facet_nz;

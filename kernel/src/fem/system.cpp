@@ -40,8 +40,7 @@ void System::build_facets() {
                 of.a = q, of.b = p, of.cell = jt->second.first;
             } else {
                 throw Error("mesh " + mesh_.source + ": line " + std::to_string(f + 1) + " (nodes " +
-                            std::to_string(p + 1) + ", " + std::to_string(q + 1) +
-                            ") is not an edge of any triangle");
+                            std::to_string(p + 1) + ", " + std::to_string(q + 1) + ") is not an edge of any triangle");
             }
             const Vec2 d = (mesh_.nodes[of.b] - mesh_.nodes[of.a]).head<2>();
             of.measure = d.norm();

@@ -63,8 +63,8 @@ struct ContactTerm {
     std::vector<int> facets;
     std::vector<int> nodes;  ///< nodes of the facets (sorted, unique)
     std::shared_ptr<const Contact> law;
-    Vec3 normal{0.0, 1.0, 0.0};  ///< unit normal of the plane (1), pointing into the obstacle
-    double plane = INFINITY;     ///< plane position along the normal (m); +inf = inactive
+    Vec3 normal{0.0, 1.0, 0.0};          ///< unit normal of the plane (1), pointing into the obstacle
+    double plane = INFINITY;             ///< plane position along the normal (m); +inf = inactive
     std::vector<double> nodal_pressure;  ///< p_c per mesh node (Pa), from the last assembly
     std::vector<double> nodal_dp;        ///< dp_c/dδ per mesh node (Pa/m)
 };
@@ -83,7 +83,7 @@ struct TractionTerm {
     std::string name;
     std::vector<int> facets;
     std::vector<Vec3> nodal_traction;  ///< per mesh node; z unused in 2D
-    bool active = true;  ///< off: skipped (a load of the static or the dynamic phase only)
+    bool active = true;                ///< off: skipped (a load of the static or the dynamic phase only)
 };
 
 /// What one assembly call should include and with which integrator coefficients.
@@ -172,8 +172,8 @@ private:
     P1Elements<2> tri_;                  ///< the elements of a 2D mesh (empty in 3D)
     P1Elements<3> tet_;                  ///< the elements of a 3D mesh (empty in 2D)
     SparseMatrix pattern_, mass_;
-    std::vector<int> constrained_row_nz_;        ///< value indices lying in constrained rows
-    std::vector<int> constrained_diag_nz_;       ///< diagonal value index per constrained dof
+    std::vector<int> constrained_row_nz_;   ///< value indices lying in constrained rows
+    std::vector<int> constrained_diag_nz_;  ///< diagonal value index per constrained dof
     std::vector<int> constrained_dofs_;
     bool finalized_ = false;
 };

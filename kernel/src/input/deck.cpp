@@ -208,8 +208,7 @@ std::string expected(const ParamSpec& s) {
         case ParamType::real: return with_unit("a real number", s);
         case ParamType::integer: return with_unit("an integer", s);
         case ParamType::boolean: return "true or false";
-        case ParamType::string:
-            return s.choices.empty() ? "a string" : "a string, one of: " + join_names(s.choices);
+        case ParamType::string: return s.choices.empty() ? "a string" : "a string, one of: " + join_names(s.choices);
         case ParamType::real_list: return with_unit("a list of real numbers", s);
     }
     return "?";
@@ -382,8 +381,7 @@ std::size_t node_count(const toml::node& n) {
 
 class Substituter {
 public:
-    Substituter(const Deck& deck, toml::table* params,
-                std::unordered_map<const toml::node*, std::string>& origin,
+    Substituter(const Deck& deck, toml::table* params, std::unordered_map<const toml::node*, std::string>& origin,
                 const std::function<void(const toml::node&)>& forget)
         : deck_(deck), params_(params), origin_(origin), forget_(forget) {}
 
@@ -519,8 +517,8 @@ private:
         }
         if (stack_.size() >= max_reference_depth)
             throw Error(deck_.where(v) + ": references in [params] are nested more than " +
-                        std::to_string(max_reference_depth) + " deep (${" + stack_.front() + "} -> ... -> ${" +
-                        name + "})");
+                        std::to_string(max_reference_depth) + " deep (${" + stack_.front() + "} -> ... -> ${" + name +
+                        "})");
         st = 1;
         stack_.push_back(name);
         // A string is replaced in the params table itself; containers are walked.
@@ -569,9 +567,12 @@ ParamValue checked(const Deck& deck, const ParamSpec& s, const toml::node& n, co
     };
     const auto number = [&](const toml::node& at, const std::string& label) -> double {
         double x = 0.0;
-        if (const auto* d = at.as_floating_point()) x = d->get();
-        else if (const auto* i = at.as_integer()) x = static_cast<double>(i->get());
-        else throw wrong_type(at);
+        if (const auto* d = at.as_floating_point())
+            x = d->get();
+        else if (const auto* i = at.as_integer())
+            x = static_cast<double>(i->get());
+        else
+            throw wrong_type(at);
         if (!std::isfinite(x))
             throw Error(deck.where(at) + ": " + head + " must be a finite " +
                         with_unit(s.type == ParamType::real_list ? "list of real numbers" : "real number", s) +
@@ -600,8 +601,8 @@ ParamValue checked(const Deck& deck, const ParamSpec& s, const toml::node& n, co
             if (!v) throw wrong_type(n);
             const std::string& x = v->get();
             if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), x) == s.choices.end())
-                throw Error(deck.where(n) + ": " + head + " = \"" + escape(x) + "\" is not one of: " +
-                            join_names(s.choices) + did_you_mean(x, s.choices));
+                throw Error(deck.where(n) + ": " + head + " = \"" + escape(x) +
+                            "\" is not one of: " + join_names(s.choices) + did_you_mean(x, s.choices));
             return x;
         }
         case ParamType::real_list: {
@@ -678,7 +679,8 @@ namespace {
 std::string key_text(std::string_view k) {
     bool bare = !k.empty();
     for (char c : k)
-        bare = bare && ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-');
+        bare = bare &&
+               ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-');
     return bare ? std::string(k) : "\"" + escape(std::string(k)) + "\"";
 }
 

@@ -41,9 +41,7 @@ ParamList newton_keys() {
     p.real("abs_tol", "N/m", "converged when ‖R‖ ≤ abs_tol (residual per unit depth)").fallback(1e-11).positive();
     p.real("rel_tol", "1", "converged when ‖R‖ ≤ rel_tol ‖R₀‖").fallback(1e-10).positive();
     p.integer("max_iterations", "1", "iteration limit per solve").fallback(std::int64_t{50}).range(1, int_max);
-    p.integer("divergence_window", "1", "fail when ‖R_k‖ > ‖R_{k−window}‖")
-        .fallback(std::int64_t{4})
-        .range(1, int_max);
+    p.integer("divergence_window", "1", "fail when ‖R_k‖ > ‖R_{k−window}‖").fallback(std::int64_t{4}).range(1, int_max);
     p.string("jacobian", "time steps: a fresh exact Jacobian every iteration, or reuse the last factorisation")
         .fallback(std::string("exact"))
         .one_of({"exact", "reuse"});
@@ -93,8 +91,9 @@ ParamList traction_keys() {
 
 ParamList flow_keys() {
     ParamList p;
-    p.string("facets", "facet group the coupling lives on (and loads with its pressure); needed by a coupling "
-                       "that loads a surface, optional for one that does not (a vocal tract)")
+    p.string("facets",
+             "facet group the coupling lives on (and loads with its pressure); needed by a coupling "
+             "that loads a surface, optional for one that does not (a vocal tract)")
         .fallback(std::string());
     return p;
 }
@@ -108,8 +107,9 @@ ParamList contact_keys() {
         .fallback(std::vector<double>{0.0, 1.0});
     p.real("plane_at", "m", "plane position c when plane_from is empty (0: the plane through the origin)")
         .fallback(0.0);
-    p.string("plane_from", "constant published by another block that gives c, e.g. a flow's \"y_contact_m\"; "
-                           "overrides plane_at")
+    p.string("plane_from",
+             "constant published by another block that gives c, e.g. a flow's \"y_contact_m\"; "
+             "overrides plane_at")
         .fallback(std::string());
     return p;
 }
@@ -186,7 +186,8 @@ std::vector<Section> build_table() {
                      contact_keys()));
     t.back().plugin_kind = Kind::contact;
     t.push_back(make("model", table, C::keys, "model-wide choices", model_keys()));
-    t.push_back(make("output", table, C::keys, "what is written besides summary.json and timeseries.csv", output_keys()));
+    t.push_back(
+        make("output", table, C::keys, "what is written besides summary.json and timeseries.csv", output_keys()));
     t.push_back(make("postprocess", array, C::plugin, "a postprocessor observing the static state and every step"));
     t.back().plugin_kind = Kind::postprocessor;
     t.push_back(make("failure", table, C::keys, "what a failed time step does", failure_keys()));

@@ -54,9 +54,9 @@ struct Section {
     std::string name;  ///< the deck's top-level key: "mesh", "region"
     SectionShape shape = SectionShape::table;
     SectionContent content = SectionContent::keys;
-    std::string doc;       ///< one line
+    std::string doc;        ///< one line
     bool required = false;  ///< a deck without it is refused
-    ParamList params;      ///< the keys the kernel reads (a plugin section's besides the plugin's)
+    ParamList params;       ///< the keys the kernel reads (a plugin section's besides the plugin's)
     std::vector<SubTable> sub_tables;
     std::optional<Kind> plugin_kind;  ///< the kind of a plugin section (content == plugin)
     std::vector<StringListKey> string_lists;

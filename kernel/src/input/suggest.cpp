@@ -31,8 +31,7 @@ static std::size_t osa_distance(const std::string& a, const std::string& b) {
     return d[n][m];
 }
 
-std::vector<std::string> closest_names(const std::string& word, const std::vector<std::string>& candidates,
-                                       int max) {
+std::vector<std::string> closest_names(const std::string& word, const std::vector<std::string>& candidates, int max) {
     if (max <= 0 || word.empty()) return {};
     const std::string w = lower(word);
     const std::size_t limit = std::max<std::size_t>(2, w.size() / 3);
@@ -52,8 +51,8 @@ std::vector<std::string> closest_names(const std::string& word, const std::vecto
         const std::string cl = lower(c);
         const std::size_t dist = osa_distance(w, cl);
         const bool near = dist <= limit && dist < std::max(w.size(), cl.size());
-        const bool prefix = w.size() >= 3 && cl.size() >= 3 &&
-                            (cl.compare(0, w.size(), w) == 0 || w.compare(0, cl.size(), cl) == 0);
+        const bool prefix =
+            w.size() >= 3 && cl.size() >= 3 && (cl.compare(0, w.size(), w) == 0 || w.compare(0, cl.size(), cl) == 0);
         if (near || prefix) hits.push_back({dist, k, &c});
     }
     std::stable_sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {

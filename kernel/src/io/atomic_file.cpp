@@ -16,9 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string reason(int err) {
-    return err != 0 ? std::generic_category().message(err) : std::string("unknown error");
-}
+std::string reason(int err) { return err != 0 ? std::generic_category().message(err) : std::string("unknown error"); }
 
 [[noreturn]] void fail(const std::string& what, const fs::path& path, int err) {
     throw Error("cannot " + what + " '" + path.string() + "': " + reason(err));
@@ -98,7 +96,8 @@ AtomicStream::~AtomicStream() = default;  // ofstream closes and flushes; .parti
 
 std::ostream& AtomicStream::out() {
     if (committed_)
-        throw Error("output file '" + path_.string() + "' was already committed; nothing more "
+        throw Error("output file '" + path_.string() +
+                    "' was already committed; nothing more "
                     "can be written to it");
     return stream_;
 }

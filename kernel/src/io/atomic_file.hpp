@@ -41,8 +41,7 @@ public:
     static constexpr std::size_t default_buffer_bytes = std::size_t{1} << 20;
 
     /// Opens `path.partial` for writing; throws vfsim::Error naming it on failure.
-    explicit AtomicStream(std::filesystem::path path,
-                          std::size_t buffer_bytes = default_buffer_bytes);
+    explicit AtomicStream(std::filesystem::path path, std::size_t buffer_bytes = default_buffer_bytes);
     /// Closes without publishing; see the class comment.
     ~AtomicStream();
     AtomicStream(const AtomicStream&) = delete;

@@ -28,12 +28,10 @@ public:
     }
     /// The object representation of a number (host byte order: a hash, not a file format).
     template <class T>
-        requires std::is_arithmetic_v<T>
-    void value(T x) {
-        bytes(&x, sizeof x);
-    }
+    requires std::is_arithmetic_v<T>
+    void value(T x) { bytes(&x, sizeof x); }
     template <class T>
-        requires std::is_arithmetic_v<T>
+    requires std::is_arithmetic_v<T>
     void values(const std::vector<T>& v) {
         value(static_cast<std::uint64_t>(v.size()));
         bytes(v.data(), v.size() * sizeof(T));

@@ -115,10 +115,14 @@ std::string Summary::to_json() const {
         std::visit(
             [&out](const auto& v) {
                 using T = std::decay_t<decltype(v)>;
-                if constexpr (std::is_same_v<T, double>) append_json_double(out, v);
-                else if constexpr (std::is_same_v<T, std::int64_t>) out += std::to_string(v);
-                else if constexpr (std::is_same_v<T, std::string>) append_json_string(out, v);
-                else out += v ? "true" : "false";
+                if constexpr (std::is_same_v<T, double>)
+                    append_json_double(out, v);
+                else if constexpr (std::is_same_v<T, std::int64_t>)
+                    out += std::to_string(v);
+                else if constexpr (std::is_same_v<T, std::string>)
+                    append_json_string(out, v);
+                else
+                    out += v ? "true" : "false";
             },
             value);
         out += i + 1 < entries_.size() ? ",\n" : "\n";

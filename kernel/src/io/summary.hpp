@@ -44,8 +44,7 @@ public:
     /// Any integer type other than bool is stored as int64; throws vfsim::Error when an
     /// unsigned value does not fit.
     template <std::integral T>
-        requires(!std::same_as<T, bool>)
-    void set(const std::string& key, T value) {
+    requires(!std::same_as<T, bool>) void set(const std::string& key, T value) {
         if constexpr (std::is_unsigned_v<T> && sizeof(T) >= sizeof(std::int64_t)) {
             if (value > static_cast<T>(std::numeric_limits<std::int64_t>::max()))
                 throw Error("summary value for '" + key + "' is too large for a 64-bit integer");
@@ -58,9 +57,9 @@ public:
     const Value& get(const std::string& key) const;
     /// A double, or an int64 converted to double; throws vfsim::Error if missing or not a number.
     double get_double(const std::string& key) const;
-    std::int64_t get_int(const std::string& key) const;  ///< throws unless an int64
+    std::int64_t get_int(const std::string& key) const;           ///< throws unless an int64
     const std::string& get_string(const std::string& key) const;  ///< throws unless a string
-    bool get_bool(const std::string& key) const;  ///< throws unless a bool
+    bool get_bool(const std::string& key) const;                  ///< throws unless a bool
 
     /// Entries in insertion order.
     const std::vector<std::pair<std::string, Value>>& entries() const { return entries_; }

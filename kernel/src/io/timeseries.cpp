@@ -15,17 +15,14 @@ namespace {
 constexpr std::size_t chars_per_value = 32;
 
 void check_columns(const std::filesystem::path& path, const std::vector<std::string>& columns) {
-    if (columns.empty())
-        throw Error("timeseries '" + path.string() + "' needs at least one column");
+    if (columns.empty()) throw Error("timeseries '" + path.string() + "' needs at least one column");
     std::unordered_set<std::string> seen;
     for (const auto& c : columns) {
         if (c.empty() || c.find_first_of(",\"\r\n") != std::string::npos)
             throw Error("timeseries '" + path.string() + "': column name '" + c +
                         "' is not valid; names must be non-empty and contain no comma, "
                         "double quote or line break");
-        if (!seen.insert(c).second)
-            throw Error("timeseries '" + path.string() + "': column '" + c +
-                        "' appears twice");
+        if (!seen.insert(c).second) throw Error("timeseries '" + path.string() + "': column '" + c + "' appears twice");
     }
 }
 
@@ -37,8 +34,7 @@ std::string header_line(const std::vector<std::string>& columns) {
 
 }  // namespace
 
-TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path,
-                                   std::vector<std::string> columns)
+TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, std::vector<std::string> columns)
     : columns_(std::move(columns)) {
     check_columns(path, columns_);
     line_.resize(columns_.size() * chars_per_value);
@@ -72,9 +68,8 @@ void TimeseriesWriter::put(const char* data, std::size_t n) {
 
 void TimeseriesWriter::append(std::span<const double> row) {
     if (row.size() != columns_.size())
-        throw Error("timeseries '" + path().string() + "': a row has " +
-                    std::to_string(row.size()) + " values but the file has " +
-                    std::to_string(columns_.size()) + " columns");
+        throw Error("timeseries '" + path().string() + "': a row has " + std::to_string(row.size()) +
+                    " values but the file has " + std::to_string(columns_.size()) + " columns");
     append(row.data());
 }
 

@@ -93,8 +93,7 @@ void scalar_array(std::string& out, std::string_view name, const std::vector<dou
 }
 
 template <class F>
-void int_array(std::string& out, const char* type, std::string_view name, std::size_t n,
-               F value) {
+void int_array(std::string& out, const char* type, std::string_view name, std::size_t n, F value) {
     open_array(out, type, name, 1);
     for (std::size_t i = 0; i < n; ++i) {
         out += i % 12 == 0 ? "          " : " ";
@@ -111,13 +110,11 @@ std::string step_file_name(int step) {
 }
 
 template <class T>
-void check_arrays(const std::vector<std::pair<std::string, const std::vector<T>*>>& arrays,
-                  std::size_t expected, const char* what, std::set<std::string>& names,
-                  const fs::path& file) {
+void check_arrays(const std::vector<std::pair<std::string, const std::vector<T>*>>& arrays, std::size_t expected,
+                  const char* what, std::set<std::string>& names, const fs::path& file) {
     for (const auto& [name, data] : arrays) {
         std::string where = "field output '" + file.string() + "': " + what + " '" + name + "'";
-        if (name.empty()) throw Error("field output '" + file.string() + "': a " + what +
-                                      " has an empty name");
+        if (name.empty()) throw Error("field output '" + file.string() + "': a " + what + " has an empty name");
         if (data == nullptr) throw Error(where + " has no data (null pointer)");
         if (data->size() != expected)
             throw Error(where + " has " + std::to_string(data->size()) + " values but needs " +
@@ -140,13 +137,13 @@ std::string vtu_document(const Mesh& mesh, const FieldData& f, double time) {
     out += "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
     out += "  <UnstructuredGrid>\n";
     out += "    <FieldData>\n";
-    out += "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-           "format=\"ascii\">\n        ";
+    out +=
+        "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+        "format=\"ascii\">\n        ";
     append_exact(out, time);
     out += "\n      </DataArray>\n";
     out += "    </FieldData>\n";
-    out += "    <Piece NumberOfPoints=\"" + std::to_string(np) + "\" NumberOfCells=\"" +
-           std::to_string(nc) + "\">\n";
+    out += "    <Piece NumberOfPoints=\"" + std::to_string(np) + "\" NumberOfCells=\"" + std::to_string(nc) + "\">\n";
 
     out += "      <PointData>\n";
     for (const auto& [name, data] : f.point_vectors) vec3_array(out, name, *data, planar);
@@ -190,8 +187,7 @@ VtuSeries::VtuSeries(const std::filesystem::path& out_dir, std::vector<Entry> pr
     std::error_code ec;
     fs::create_directories(out_dir_ / "fields", ec);
     if (ec)
-        throw Error("cannot create field output directory '" + (out_dir_ / "fields").string() +
-                    "': " + ec.message());
+        throw Error("cannot create field output directory '" + (out_dir_ / "fields").string() + "': " + ec.message());
     // A valid collection from the start (empty, or the restarted run's earlier steps): never a
     // stale one from an earlier run.
     write_pvd();
@@ -199,19 +195,16 @@ VtuSeries::VtuSeries(const std::filesystem::path& out_dir, std::vector<Entry> pr
 
 void VtuSeries::write(int step, double time, const Mesh& mesh, const FieldData& f) {
     if (finished_)
-        throw Error("field output '" + pvd_.string() + "' was finished; step " +
-                    std::to_string(step) + " came too late");
+        throw Error("field output '" + pvd_.string() + "' was finished; step " + std::to_string(step) +
+                    " came too late");
     if (step < 0)
-        throw Error("field output '" + pvd_.string() + "': step numbers must be >= 0, got " +
-                    std::to_string(step));
+        throw Error("field output '" + pvd_.string() + "': step numbers must be >= 0, got " + std::to_string(step));
     const std::string name = step_file_name(step);
     const fs::path file = out_dir_ / "fields" / name;
-    if (!std::isfinite(time))
-        throw Error("field output '" + file.string() + "': the time is not finite");
+    if (!std::isfinite(time)) throw Error("field output '" + file.string() + "': the time is not finite");
     if (mesh.cell_tag.size() != mesh.cells.size())
-        throw Error("field output '" + file.string() + "': the mesh has " +
-                    std::to_string(mesh.cells.size()) + " cells but " +
-                    std::to_string(mesh.cell_tag.size()) + " cell tags");
+        throw Error("field output '" + file.string() + "': the mesh has " + std::to_string(mesh.cells.size()) +
+                    " cells but " + std::to_string(mesh.cell_tag.size()) + " cell tags");
     write_vtu(file, time, mesh, f);
 
     std::string rel = "fields/" + name;

@@ -29,11 +29,10 @@ struct FieldData {
 /// A time series of .vtu files plus their .pvd collection.
 ///
 /// Each .vtu holds the reference mesh (points always 3D, z = 0 in 2D; triangles as VTK type 5
-/// or tetrahedra as VTK type 10), an Int32 cell array "region" with each cell's physical tag, the FieldData arrays, and the
-/// time as a field-data "TimeValue". Values are ASCII with 10 significant digits ("%.9e").
-/// Files from an earlier run in the same directory are not removed, only overwritten.
-/// One VTU file (ASCII VTK XML UnstructuredGrid) written atomically; `time` goes into its
-/// TimeValue field (s). Arrays are checked for length and unique names.
+/// or tetrahedra as VTK type 10), an Int32 cell array "region" with each cell's physical tag, the FieldData arrays, and
+/// the time as a field-data "TimeValue". Values are ASCII with 10 significant digits ("%.9e"). Files from an earlier
+/// run in the same directory are not removed, only overwritten. One VTU file (ASCII VTK XML UnstructuredGrid) written
+/// atomically; `time` goes into its TimeValue field (s). Arrays are checked for length and unique names.
 void write_vtu(const std::filesystem::path& file, double time, const Mesh& mesh, const FieldData& f);
 
 class VtuSeries {

@@ -150,15 +150,22 @@ public:
             if (s[0] != '$')
                 lx_.fail("expected a section header such as $Nodes or $Elements, found '" + std::string(s) + "'");
             std::string name(s.substr(1));
-            if (name == "PhysicalNames") read_physical_names();
-            else if (name == "Entities" && version_ == 4) read_entities();
-            else if (name == "Nodes") read_nodes();
-            else if (name == "Elements") read_elements();
+            if (name == "PhysicalNames")
+                read_physical_names();
+            else if (name == "Entities" && version_ == 4)
+                read_entities();
+            else if (name == "Nodes")
+                read_nodes();
+            else if (name == "Elements")
+                read_elements();
             else if (name == "PartitionedEntities")
                 lx_.fail("partitioned meshes are not supported; save the mesh unpartitioned");
-            else if (name == "MeshFormat") lx_.fail("second $MeshFormat section");
-            else if (name.starts_with("End")) lx_.fail("'" + std::string(s) + "' without a matching opening section");
-            else skip_section(name);
+            else if (name == "MeshFormat")
+                lx_.fail("second $MeshFormat section");
+            else if (name.starts_with("End"))
+                lx_.fail("'" + std::string(s) + "' without a matching opening section");
+            else
+                skip_section(name);
         }
         if (!have_nodes_) lx_.fail("the file has no $Nodes section");
         if (!have_elements_) lx_.fail("the file has no $Elements section");
@@ -208,8 +215,8 @@ private:
         double v = 0;
         auto [end, ec] = std::from_chars(num.data(), num.data() + num.size(), v);
         if (ec != std::errc() || end != num.data() + num.size() || !std::isfinite(v))
-            lx_.fail("expected " + std::string(what) + context() + " as a finite number in $" + section_ +
-                     ", found '" + std::string(t) + "'");
+            lx_.fail("expected " + std::string(what) + context() + " as a finite number in $" + section_ + ", found '" +
+                     std::string(t) + "'");
         return v;
     }
 
@@ -256,10 +263,13 @@ private:
         int file_type = small_int("the file type (0 = ASCII, 1 = binary)");
         small_int("the data size");
         if (file_type != 0)
-            lx_.fail("binary MSH files are not supported; save the mesh as ASCII (gmsh: Mesh.Binary = 0, or "
-                     "-format msh41 without -bin)");
-        if (std::abs(version - 2.2) < 1e-9) version_ = 2;
-        else if (std::abs(version - 4.1) < 1e-9) version_ = 4;
+            lx_.fail(
+                "binary MSH files are not supported; save the mesh as ASCII (gmsh: Mesh.Binary = 0, or "
+                "-format msh41 without -bin)");
+        if (std::abs(version - 2.2) < 1e-9)
+            version_ = 2;
+        else if (std::abs(version - 4.1) < 1e-9)
+            version_ = 4;
         else
             lx_.fail("unsupported MSH version " + fmt(version) +
                      "; vfsim reads ASCII MSH 2.2 and 4.1 (gmsh -format msh22 or -format msh41)");
@@ -527,8 +537,8 @@ private:
                 seen += n;
             }
             if (seen != total)
-                lx_.fail("the $Elements header announces " + std::to_string(total) +
-                         " elements but its blocks hold " + std::to_string(seen));
+                lx_.fail("the $Elements header announces " + std::to_string(total) + " elements but its blocks hold " +
+                         std::to_string(seen));
         }
         expect_end();
         have_elements_ = true;
@@ -550,8 +560,8 @@ private:
     std::string section_;
     long long entries_ = 0, entry_ = 0;
     bool have_nodes_ = false, have_elements_ = false, have_entities_ = false;
-    std::unordered_map<long long, int> node_index_;  // file node id → 0-based index
-    std::vector<int> node_line_;                     // line each node id was read from
+    std::unordered_map<long long, int> node_index_;   // file node id → 0-based index
+    std::vector<int> node_line_;                      // line each node id was read from
     std::map<std::pair<int, int>, int> entity_phys_;  // (dim, entity tag) → first physical tag
     Vec3 lo_, hi_;
     double max_abs_z_ = 0;

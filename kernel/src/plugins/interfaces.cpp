@@ -2,8 +2,8 @@
 // one vtable and one type_info, inside libvfsim_kernel (so RTTI and exceptions work across
 // the plugin boundary).
 #include <vfsim/contact.hpp>
-#include <vfsim/error.hpp>
 #include <vfsim/coupling.hpp>
+#include <vfsim/error.hpp>
 #include <vfsim/material.hpp>
 #include <vfsim/plugin.hpp>
 #include <vfsim/postprocessor.hpp>

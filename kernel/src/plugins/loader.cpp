@@ -5,8 +5,8 @@
 #include <set>
 #include <sstream>
 
-#include <boost/dll/shared_library.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
 #include <vfsim/error.hpp>
 #include <vfsim/plugin.hpp>
 

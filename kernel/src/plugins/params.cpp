@@ -38,8 +38,8 @@ std::string ParamSpec::range_text() const {
     return s;
 }
 
-static ParamList& add(ParamList& l, std::vector<ParamSpec>& specs, const std::string& name,
-                      ParamType t, const std::string& unit, const std::string& doc) {
+static ParamList& add(ParamList& l, std::vector<ParamSpec>& specs, const std::string& name, ParamType t,
+                      const std::string& unit, const std::string& doc) {
     for (const auto& s : specs)
         if (s.name == name) throw Error("parameter '" + name + "' is declared twice");
     ParamSpec s;

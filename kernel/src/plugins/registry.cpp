@@ -21,8 +21,8 @@ void Registry::insert_entry(TypeEntry e) {
     auto key = std::make_pair(e.kind, e.name);
     auto it = entries_.find(key);
     if (it != entries_.end())
-        throw Error(std::string("duplicate ") + to_string(e.kind) + " type '" + e.name +
-                    "': registered by " + it->second.library + " and again by " + e.library);
+        throw Error(std::string("duplicate ") + to_string(e.kind) + " type '" + e.name + "': registered by " +
+                    it->second.library + " and again by " + e.library);
     entries_.emplace(std::move(key), std::move(e));
 }
 
@@ -42,8 +42,8 @@ const TypeEntry& Registry::find_or_throw(Kind kind, const std::string& name) con
     if (const TypeEntry* e = find(kind, name)) return *e;
     std::string valid;
     for (const auto& n : names(kind)) valid += (valid.empty() ? "" : ", ") + n;
-    throw Error(std::string("unknown ") + to_string(kind) + " type '" + name + "'; valid " +
-                to_string(kind) + " types: " + (valid.empty() ? "(none loaded)" : valid));
+    throw Error(std::string("unknown ") + to_string(kind) + " type '" + name + "'; valid " + to_string(kind) +
+                " types: " + (valid.empty() ? "(none loaded)" : valid));
 }
 
 std::vector<const TypeEntry*> Registry::entries() const {

@@ -17,7 +17,7 @@ constexpr std::uint32_t byte_order_mark = 0x01020304u;
 class Writer {
 public:
     template <class T>
-        requires std::is_trivially_copyable_v<T>
+    requires std::is_trivially_copyable_v<T>
     void pod(const T& x) {
         const auto* p = reinterpret_cast<const char*>(&x);
         out_.append(p, sizeof x);
@@ -43,8 +43,7 @@ public:
     Reader(const std::string& bytes, std::size_t begin, std::size_t end, const std::filesystem::path& file)
         : s_(bytes), pos_(begin), end_(end), file_(file) {}
     template <class T>
-        requires std::is_trivially_copyable_v<T>
-    T pod() {
+    requires std::is_trivially_copyable_v<T> T pod() {
         T x;
         need(sizeof x);
         std::memcpy(&x, s_.data() + pos_, sizeof x);

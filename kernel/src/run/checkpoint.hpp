@@ -46,9 +46,9 @@ struct Checkpoint {
     double t = 0;  ///< s
     Vector u, v, a;
 
-    Vector u_static;                               ///< m, the static state the couplings were set up on
-    std::vector<std::vector<double>> pressures;    ///< Pa per node, each pressure term, for the next step
-    std::vector<double> signals;                   ///< the signals of this level, by slot
+    Vector u_static;                             ///< m, the static state the couplings were set up on
+    std::vector<std::vector<double>> pressures;  ///< Pa per node, each pressure term, for the next step
+    std::vector<double> signals;                 ///< the signals of this level, by slot
 
     NewtonCache newton_cache;
     KluSnapshot klu;

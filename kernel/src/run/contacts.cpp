@@ -35,8 +35,8 @@ void ContactBlocks::place_planes(System& sys, const SignalBus& constants) const 
     for (const ContactBlock& b : blocks_) {
         const double c = b.plane_from.empty() ? b.plane_at : constants.value(b.constant);
         if (!std::isfinite(c))
-            throw Error(b.context + ": the contact plane position " + (b.plane_from.empty() ? "" : "from '" + b.plane_from + "' ") +
-                        "is not finite");
+            throw Error(b.context + ": the contact plane position " +
+                        (b.plane_from.empty() ? "" : "from '" + b.plane_from + "' ") + "is not finite");
         sys.contacts()[b.term].plane = c;
     }
 }
@@ -78,8 +78,8 @@ int ContactBlocks::index(const std::string& name) const {
         if (blocks_[k].name == name) return static_cast<int>(k);
         list += (list.empty() ? "" : ", ") + blocks_[k].name;
     }
-    throw Error("there is no contact block named '" + name + "'; contact blocks of the deck: " +
-                (list.empty() ? "(none)" : list));
+    throw Error("there is no contact block named '" + name +
+                "'; contact blocks of the deck: " + (list.empty() ? "(none)" : list));
 }
 
 }  // namespace vfsim

@@ -21,7 +21,8 @@ Vec3 reference(const System& sys, int n) { return sys.mesh().nodes[n]; }
 std::vector<int> surface_nodes(const System& sys, const CouplingBlock& b) {
     if (b.law->surface_order() == SurfaceOrder::chain) {
         if (sys.dim() != 2)
-            throw Error(b.context + " asks for its surface as a chain of nodes, which only a 2D mesh has; the mesh is " +
+            throw Error(b.context +
+                        " asks for its surface as a chain of nodes, which only a 2D mesh has; the mesh is " +
                         std::to_string(sys.dim()) + "D");
         return order_surface_chain(sys.mesh(), sys.facets(), b.facets, b.group);
     }
@@ -76,7 +77,8 @@ void Couplings::setup(System& sys, const Vector& u, Results& summary, SignalBus&
             if (g.dim == 0)
                 for (int p : msh.points_of(g.name)) {
                     auto it = std::find(s.nodes.begin(), s.nodes.end(), msh.points[p]);
-                    if (it != s.nodes.end()) s.named_points.emplace_back(g.name, static_cast<int>(it - s.nodes.begin()));
+                    if (it != s.nodes.end())
+                        s.named_points.emplace_back(g.name, static_cast<int>(it - s.nodes.begin()));
                 }
         s.body_max_reference = max_ref;
         s.body_max_static = max_static;
@@ -166,8 +168,9 @@ std::vector<std::string> Couplings::save_states() const {
 }
 
 void Couplings::load_states(const std::vector<std::string>& states) {
-    if (states.size() != blocks_.size()) throw Error("the checkpoint holds the state of " + std::to_string(states.size()) +
-                                                     " couplings, but the deck has " + std::to_string(blocks_.size()));
+    if (states.size() != blocks_.size())
+        throw Error("the checkpoint holds the state of " + std::to_string(states.size()) +
+                    " couplings, but the deck has " + std::to_string(blocks_.size()));
     for (size_t i = 0; i < blocks_.size(); ++i) {
         try {
             blocks_[i].law->load_state(states[i]);

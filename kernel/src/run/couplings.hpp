@@ -19,12 +19,12 @@ namespace vfsim {
 struct CouplingBlock {
     std::string context;  ///< "[flow] #1 (bernoulli_separation)", for messages
     std::shared_ptr<Coupling> law;
-    std::string group;          ///< facet group
-    std::vector<int> facets;    ///< its oriented facets (indices into System::facets)
-    int pressure_term = -1;     ///< index into System::pressures when the coupling loads the surface
-    CouplingSurface surface;    ///< filled at setup()
-    std::vector<int> outputs;   ///< bus slots of law->signals()
-    std::vector<int> inputs;    ///< bus slots of law->input_signals()
+    std::string group;         ///< facet group
+    std::vector<int> facets;   ///< its oriented facets (indices into System::facets)
+    int pressure_term = -1;    ///< index into System::pressures when the coupling loads the surface
+    CouplingSurface surface;   ///< filled at setup()
+    std::vector<int> outputs;  ///< bus slots of law->signals()
+    std::vector<int> inputs;   ///< bus slots of law->input_signals()
     // Work arrays of an evaluation (sized once: no allocation in the time loop).
     std::vector<Vec3> x;
     std::vector<double> in_values, out_values;
@@ -48,8 +48,7 @@ public:
     /// Trial evaluation of every coupling at a new level, in deck order, with its signals on
     /// the bus. On a failure every trial of the level is discarded, the bus is as before, and
     /// `why` names the coupling.
-    bool evaluate(const System& sys, const Vector& u, int step, double t, double dt, SignalBus& bus,
-                  std::string& why);
+    bool evaluate(const System& sys, const Vector& u, int step, double t, double dt, SignalBus& bus, std::string& why);
     /// Accept the level: commit each coupling's state and put its pressures on its facets.
     void commit(System& sys);
 

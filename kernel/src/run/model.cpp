@@ -9,10 +9,10 @@
 
 #include <vfsim/error.hpp>
 
+#include "input/sections.hpp"
 #include "input/suggest.hpp"
 #include "mesh/gmsh_reader.hpp"
 #include "run/deck_tables.hpp"
-#include "input/sections.hpp"
 
 namespace vfsim {
 
@@ -215,8 +215,9 @@ void ModelReader::read_dirichlet() {
             throw Error(deck_.where(t) + ": " + ctx + " needs exactly one of 'facets' or 'points'");
         const bool facets = !v.string("facets").empty();
         const std::string group = facets ? v.string("facets") : v.string("points");
-        m_.system->constrain(
-            at_node(deck_, *t.get(facets ? "facets" : "points"), [&] { return msh.nodes_of(group, facets ? msh.dim - 1 : 0); }), c);
+        m_.system->constrain(at_node(deck_, *t.get(facets ? "facets" : "points"),
+                                     [&] { return msh.nodes_of(group, facets ? msh.dim - 1 : 0); }),
+                             c);
     }
 }
 
@@ -316,8 +317,8 @@ void ModelReader::read_contacts() {
         b.plane_at = v.real("plane_at");
         // [n_x, n_y] or [n_x, n_y, n_z]; in 2D n_z must be 0, in 3D two entries mean n_z = 0.
         const auto& nv = v.real_list("normal");
-        const Vec3 normal = nv.size() == 2 || nv.size() == 3 ? Vec3(nv[0], nv[1], nv.size() == 3 ? nv[2] : 0.0)
-                                                             : Vec3::Zero();
+        const Vec3 normal =
+            nv.size() == 2 || nv.size() == 3 ? Vec3(nv[0], nv[1], nv.size() == 3 ? nv[2] : 0.0) : Vec3::Zero();
         if (!(std::abs(normal.norm() - 1.0) < 1e-12) || (sys.dim() == 2 && normal.z() != 0))
             throw Error(deck_.where(*t.get("normal")) + ": 'normal' in " + ctx + " must be a unit vector " +
                         (sys.dim() == 2 ? "[n_x, n_y] in the plane of this 2D mesh" : "[n_x, n_y, n_z]"));
@@ -373,8 +374,8 @@ void ModelReader::check_time_grid() const {
     const RunSettings& s = m_.settings;
     if (!s.dynamic) return;
     if (s.t_end < s.dt)
-        throw Error(deck_.where(*root_.get("time")) + ": [time] t_end = " + fmt(s.t_end) + " s is shorter than dt = " +
-                    fmt(s.dt) + " s");
+        throw Error(deck_.where(*root_.get("time")) + ": [time] t_end = " + fmt(s.t_end) +
+                    " s is shorter than dt = " + fmt(s.dt) + " s");
     // The step counter is an int: refuse a grid it cannot count rather than wrap to 0 steps.
     if (std::round(s.t_end / s.dt) > static_cast<double>(std::numeric_limits<int>::max()))
         throw Error(deck_.where(*root_.get("time")) + ": [time] t_end / dt = " + fmt(s.t_end / s.dt) +

@@ -24,7 +24,7 @@ namespace vfsim {
 struct RunSettings {
     bool dynamic = false;  ///< [time] t_end > 0
     double dt = 0, t_end = 0;
-    int steps = 0;         ///< round(t_end / dt)
+    int steps = 0;  ///< round(t_end / dt)
     double gamma = 0, beta = 0;
     NewtonSettings newton;
     int load_steps = 0;

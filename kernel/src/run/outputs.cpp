@@ -19,8 +19,9 @@ void RunLog::line(const std::string& s) {
 
 void remove_previous_results(const fs::path& out_dir) {
     std::error_code ec;
-    for (const char* f : {"summary.json", "timing.json", "timeseries.csv", "timeseries.csv.partial",
-                          "static_surface.csv", "averages.vtu", "fields.pvd", "checkpoint.bin", "checkpoint.bin.partial"})
+    for (const char* f :
+         {"summary.json", "timing.json", "timeseries.csv", "timeseries.csv.partial", "static_surface.csv",
+          "averages.vtu", "fields.pvd", "checkpoint.bin", "checkpoint.bin.partial"})
         fs::remove(out_dir / f, ec);
     const fs::path fields = out_dir / "fields";
     if (!fs::is_directory(fields, ec)) return;

@@ -280,7 +280,8 @@ int RunSession::time_steps(const Vector& u_static) {
         const auto t_out = Clock::now();
         recorder_.record(s, o.iterations);
         output_s_ += std::chrono::duration<double>(Clock::now() - t_out).count();
-        if (m_.settings.fields_every > 0 && s.step % m_.settings.fields_every == 0) fields_->write(s.step, s.t, s.u, &s.v);
+        if (m_.settings.fields_every > 0 && s.step % m_.settings.fields_every == 0)
+            fields_->write(s.step, s.t, s.u, &s.v);
         if (checkpoint_every_ > 0 && s.step % checkpoint_every_ == 0) write_checkpoint(s, loop);
         progress(n, s);
     }

@@ -33,7 +33,8 @@ Mat3 SystemStepView::elastic_cauchy_stress(int c) const {
 Mat3 SystemStepView::viscous_stress(int c) const {
     const Region& r = sys_.regions()[sys_.cell_region()[c]];
     Mat3 sv = Mat3::Zero();
-    if (r.viscosity && r.viscosity->stress(sys_.strain_rate(c, *v_), sv, nullptr) != Status::ok) return Mat3::Constant(NAN);
+    if (r.viscosity && r.viscosity->stress(sys_.strain_rate(c, *v_), sv, nullptr) != Status::ok)
+        return Mat3::Constant(NAN);
     return sv;
 }
 

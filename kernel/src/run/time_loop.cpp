@@ -20,7 +20,12 @@ std::string residual_history(const NewtonRecord& r) {
 }  // namespace
 
 TimeLoop::TimeLoop(Model& m, SparseMatrix& J, KluSolver& solver, NewtonCache& cache)
-    : m_(m), J_(J), solver_(solver), cache_(cache), newmark_(m.settings.gamma, m.settings.beta), solve_h_(m.settings.dt) {
+    : m_(m),
+      J_(J),
+      solver_(solver),
+      cache_(cache),
+      newmark_(m.settings.gamma, m.settings.beta),
+      solve_h_(m.settings.dt) {
     request_.load = 1.0;  // full eigenstrain and dead loads
     assemble_ = [this](const Vector& u, const Vector& v, const Vector& a, double c_v, double c_a, Vector& R,
                        SparseMatrix* Jp) {
@@ -119,16 +124,16 @@ StepOutcome TimeLoop::advance(DynamicState& s) {
     if (ok && !evaluate_couplings(s, why)) {
         // Every trial of the level is discarded: redo the step in halves (the couplings'
         // loads are those of level n throughout) and evaluate them once more.
-        const std::string coupling_failure = "a coupling failed after step " + std::to_string(level_n.step + 1) +
-                                             " (t = " + fmt(s.t) + " s): " + why;
+        const std::string coupling_failure =
+            "a coupling failed after step " + std::to_string(level_n.step + 1) + " (t = " + fmt(s.t) + " s): " + why;
         ok = false;
         if (rs.cut_step && out.cut_depth == 0) {
             s = level_n;
             out.cut_reason = coupling_failure;
             ok = solid_step(s, true, out) && evaluate_couplings(s, why);
             if (!ok && out.failure.empty())
-                out.failure = "a coupling failed after step " + std::to_string(level_n.step + 1) + " (t = " +
-                              fmt(s.t) + " s), also after the step was cut: " + why;
+                out.failure = "a coupling failed after step " + std::to_string(level_n.step + 1) + " (t = " + fmt(s.t) +
+                              " s), also after the step was cut: " + why;
         } else {
             out.failure = coupling_failure;
         }

@@ -18,10 +18,10 @@ namespace vfsim {
 /// How a step ended.
 struct StepOutcome {
     bool ok = false;
-    int iterations = 0;   ///< linear solves of the step, cut sub-steps included
-    int cut_depth = 0;    ///< 0: not cut
-    std::string cut_reason;  ///< why the nominal step was cut (for the log)
-    std::string failure;     ///< why the step failed (ok = false), a whole sentence
+    int iterations = 0;          ///< linear solves of the step, cut sub-steps included
+    int cut_depth = 0;           ///< 0: not cut
+    std::string cut_reason;      ///< why the nominal step was cut (for the log)
+    std::string failure;         ///< why the step failed (ok = false), a whole sentence
     bool newton_failed = false;  ///< the failure was the solid's Newton (else a coupling's)
 };
 
@@ -33,7 +33,7 @@ public:
 
     long total_iterations = 0;  ///< over the whole run (a restart sets it from its checkpoint)
     long cut_steps = 0;
-    double coupling_s = 0;      ///< wall time spent evaluating the couplings (s)
+    double coupling_s = 0;  ///< wall time spent evaluating the couplings (s)
 
 private:
     NewtonRecord solve(DynamicState& s, double h);
@@ -51,7 +51,7 @@ private:
     Newmark newmark_;
     AssemblyRequest request_;
     DynamicAssemble assemble_;
-    double solve_h_;   ///< Δt of the last solve: another h refreshes a reused Jacobian
+    double solve_h_;  ///< Δt of the last solve: another h refreshes a reused Jacobian
     int step_iterations_ = 0, step_depth_ = 0;
     struct Failed {
         NewtonRecord r;

@@ -89,8 +89,8 @@ void KluSolver::restore(Eigen::SparseMatrix<double, Eigen::ColMajor, int>& A, co
         if (!s.last_values.empty()) {
             std::copy(s.last_values.begin(), s.last_values.end(), A.valuePtr());
             Impl& m = *impl_;
-            if (!klu_refactor(const_cast<int*>(A.outerIndexPtr()), const_cast<int*>(A.innerIndexPtr()),
-                              A.valuePtr(), m.symbolic, m.numeric, &m.common))
+            if (!klu_refactor(const_cast<int*>(A.outerIndexPtr()), const_cast<int*>(A.innerIndexPtr()), A.valuePtr(),
+                              m.symbolic, m.numeric, &m.common))
                 throw Error("KLU could not refactorise the saved Jacobian");
             last_values_ = s.last_values;
         }

@@ -52,8 +52,8 @@ NewtonRecord newton_solve(const NewtonAssemble& assemble, Eigen::VectorXd& x,
             return rec;
         }
         if (k >= s.divergence_window && rec.residuals[k - s.divergence_window] < norm) {
-            rec.failure = "diverging (the residual grew over the last " + std::to_string(s.divergence_window) +
-                          " iterations)";
+            rec.failure =
+                "diverging (the residual grew over the last " + std::to_string(s.divergence_window) + " iterations)";
             return rec;
         }
         if (fresh) {

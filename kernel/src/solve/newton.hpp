@@ -42,9 +42,9 @@ struct NewtonCache {
 
 struct NewtonRecord {
     bool converged = false;
-    int iterations = 0;              ///< number of linear solves
-    std::vector<double> residuals;   ///< ‖R_k‖, k = 0 … iterations
-    std::string failure;             ///< why it failed (empty if converged)
+    int iterations = 0;             ///< number of linear solves
+    std::vector<double> residuals;  ///< ‖R_k‖, k = 0 … iterations
+    std::string failure;            ///< why it failed (empty if converged)
 };
 
 /// The problem: fill R (and J if non-null) at x; return an empty string on success or a

@@ -22,7 +22,8 @@ void Collision::observe(const StepView& s, double*) {
     const int nf = s.num_contact_facets(contact_);
     if (s.step() == 0) {
         if (nf == 0)
-            throw Error("collision: the contact block '" + contact_name_ + "' has no facets, "
+            throw Error("collision: the contact block '" + contact_name_ +
+                        "' has no facets, "
                         "so there are no collisions to measure");
         num_cells_ = s.num_cells();
         facet_slot_.assign(static_cast<size_t>(nf), -1);

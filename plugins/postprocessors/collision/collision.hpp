@@ -52,11 +52,11 @@ private:
     std::string contact_name_;
     int contact_ = -1;
     int num_cells_ = 0;
-    std::vector<int> facet_slot_;      ///< per contact facet: index into the contact cells
-    std::vector<int> slot_cell_;       ///< contact cells (cell ids)
-    std::vector<double> slot_length_;  ///< Σ L_f of each contact cell (m)
-    std::vector<double> slot_force_;   ///< Σ L_f (p_a+p_b)/2 of the current sample (N/m)
-    std::vector<double> slot_sum_;     ///< Σ_{n∈W_A} p_c (Pa)
+    std::vector<int> facet_slot_;             ///< per contact facet: index into the contact cells
+    std::vector<int> slot_cell_;              ///< contact cells (cell ids)
+    std::vector<double> slot_length_;         ///< Σ L_f of each contact cell (m)
+    std::vector<double> slot_force_;          ///< Σ L_f (p_a+p_b)/2 of the current sample (N/m)
+    std::vector<double> slot_sum_;            ///< Σ_{n∈W_A} p_c (Pa)
     long samples_all_ = 0, contact_all_ = 0;  ///< N_t so far, #{A_c > 0} over all samples
     long samples_ = 0, closed_ = 0;           ///< #W_A, #{n ∈ W_A : P > 0}
     double length_sum_ = 0;                   ///< Σ_{n∈W_A} A_c (m)

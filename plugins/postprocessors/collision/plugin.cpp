@@ -15,7 +15,8 @@ vfsim::ParamList collision_params() {
 
 void register_all(vfsim::Registry& r) {
     r.add<vfsim::Postprocessor>(
-        "collision", "closed quotient, collision pressure (mean, max) and contact length from the contact law, second half",
+        "collision",
+        "closed quotient, collision pressure (mean, max) and contact length from the contact law, second half",
         collision_params(),
         [](const vfsim::ParamValues& v) { return std::make_unique<vfsim::post::Collision>(v.string("contact")); });
 }

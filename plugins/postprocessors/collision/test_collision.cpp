@@ -117,7 +117,8 @@ TEST_CASE("collision: a run without contact facets is refused", "[collision]") {
 TEST_CASE("collision: a restarted run reports exactly what an uninterrupted one does", "[collision]") {
     MockStepView v = contact_mesh();
     auto fill = [](MockStepView& s, int n) {
-        for (int i = 0; i < 4; ++i) set(s, i, std::max(0.0, 300 * std::sin(0.4 * n + i)), std::max(0.0, 200 * std::cos(0.3 * n - i)));
+        for (int i = 0; i < 4; ++i)
+            set(s, i, std::max(0.0, 300 * std::sin(0.4 * n + i)), std::max(0.0, 200 * std::cos(0.3 * n - i)));
     };
     auto make = [] { return std::make_unique<Collision>(); };
     auto whole = make();

@@ -22,10 +22,8 @@ class StateWriter {
 public:
     explicit StateWriter(const std::string& tag) { text(tag); }
     template <class T>
-        requires std::is_trivially_copyable_v<T>
-    void pod(const T& v) {
-        out_.append(reinterpret_cast<const char*>(&v), sizeof(T));
-    }
+    requires std::is_trivially_copyable_v<T>
+    void pod(const T& v) { out_.append(reinterpret_cast<const char*>(&v), sizeof(T)); }
     template <class T>
     void vec(const std::vector<T>& v) {
         pod(static_cast<std::uint64_t>(v.size()));
@@ -50,8 +48,7 @@ public:
         if (t != tag) fail("the checkpoint state is '" + t + "', expected '" + tag + "'");
     }
     template <class T>
-        requires std::is_trivially_copyable_v<T>
-    T pod() {
+    requires std::is_trivially_copyable_v<T> T pod() {
         need(sizeof(T));
         T v;
         std::memcpy(&v, in_.data() + pos_, sizeof(T));

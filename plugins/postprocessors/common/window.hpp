@@ -100,8 +100,8 @@ inline RegionCells find_region(const StepView& s, const std::string& region, con
     if (r.cells.empty() || !(r.total_area > 0)) {
         std::string list;
         for (const auto& n : present) list += (list.empty() ? "" : ", ") + n;
-        throw Error(who + ": region '" + region + "' has no cells (of positive area); regions in the mesh: " +
-                    (list.empty() ? "none" : list));
+        throw Error(who + ": region '" + region +
+                    "' has no cells (of positive area); regions in the mesh: " + (list.empty() ? "none" : list));
     }
     return r;
 }

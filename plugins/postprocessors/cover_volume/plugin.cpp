@@ -17,9 +17,8 @@ vfsim::ParamList cover_volume_params() {
 void register_all(vfsim::Registry& r) {
     r.add<vfsim::Postprocessor>(
         "cover_volume", "volume (Σ A J), volume change and fraction, and mass of a region in the static state",
-        cover_volume_params(), [](const vfsim::ParamValues& v) {
-            return std::make_unique<vfsim::post::CoverVolume>(v.string("region"));
-        });
+        cover_volume_params(),
+        [](const vfsim::ParamValues& v) { return std::make_unique<vfsim::post::CoverVolume>(v.string("region")); });
 }
 
 }  // namespace

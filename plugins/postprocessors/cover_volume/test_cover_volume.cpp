@@ -55,7 +55,7 @@ TEST_CASE("cover_volume: homogeneous deformation F = diag(1.1, 1.2) of the stati
 TEST_CASE("cover_volume: J is the in-plane determinant; other regions; bad region", "[cover_volume]") {
     MockStepView v = swollen();
     for (auto& c : v.cells) c.F(2, 2) = 1.05;  // not part of the 2D area
-    v.cells[2].F(0, 1) = 0.3;                    // simple shear of the body: J = 1
+    v.cells[2].F(0, 1) = 0.3;                  // simple shear of the body: J = 1
     SECTION("cover") {
         CoverVolume cv("cover");
         auto r = play(cv, v, 0, 1e-3, [](MockStepView&, int) {});

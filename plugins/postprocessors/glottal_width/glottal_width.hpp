@@ -30,8 +30,8 @@ namespace vfsim::post {
 std::vector<int> find_peaks(const std::vector<double>& x);
 
 struct F0Estimate {
-    double f0_hz = 0;      ///< mean of 1/T_k (Hz), NaN with < 2 peaks
-    double f0_std_hz = 0;  ///< population standard deviation of 1/T_k (Hz), NaN with < 2 peaks
+    double f0_hz = 0;        ///< mean of 1/T_k (Hz), NaN with < 2 peaks
+    double f0_std_hz = 0;    ///< population standard deviation of 1/T_k (Hz), NaN with < 2 peaks
     std::vector<int> peaks;  ///< kept peaks, indices into the signal
 };
 

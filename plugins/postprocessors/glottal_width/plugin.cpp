@@ -11,7 +11,8 @@ vfsim::ParamList glottal_width_params() {
     p.real("peak_fraction", "1", "a peak counts if gw ≥ peak_fraction · max of gw over the window")
         .fallback(0.8)
         .range(0.0, 1.0, /*hi_open=*/false, /*lo_open=*/true);
-    p.string("signal", "the published signal analysed as the glottal width (m)").fallback(std::string("glottal_width_m"));
+    p.string("signal", "the published signal analysed as the glottal width (m)")
+        .fallback(std::string("glottal_width_m"));
     return p;
 }
 

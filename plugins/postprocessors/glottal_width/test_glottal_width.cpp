@@ -31,10 +31,10 @@ TEST_CASE("glottal_width: find_peaks follows scipy semantics", "[glottal_width]"
     CHECK(find_peaks({0, 2, 2, 0}) == std::vector<int>{1});        // even plateau: ⌊(1+2)/2⌋
     CHECK(find_peaks({0, 2, 2, 2, 2, 0}) == std::vector<int>{2});  // ⌊(1+4)/2⌋
     CHECK(find_peaks({0, 1, 1, 2, 0}) == std::vector<int>{3});
-    CHECK(find_peaks({3, 1, 0}).empty());     // the first sample never qualifies
-    CHECK(find_peaks({0, 1, 2}).empty());     // nor the last
-    CHECK(find_peaks({0, 2, 2}).empty());     // a plateau running into the end
-    CHECK(find_peaks({2, 2, 1}).empty());     // a plateau starting at the first sample
+    CHECK(find_peaks({3, 1, 0}).empty());  // the first sample never qualifies
+    CHECK(find_peaks({0, 1, 2}).empty());  // nor the last
+    CHECK(find_peaks({0, 2, 2}).empty());  // a plateau running into the end
+    CHECK(find_peaks({2, 2, 1}).empty());  // a plateau starting at the first sample
     CHECK(find_peaks({1, 1, 1, 1}).empty());
     CHECK(find_peaks({}).empty());
     CHECK(find_peaks({1}).empty());
@@ -67,9 +67,8 @@ TEST_CASE("glottal_width: incommensurate sine gives f0 to 0.1 %", "[glottal_widt
         GlottalWidth gw(0.8);
         MockStepView v;
         const double dt = 5e-5;
-        auto r = play(gw, v, 10000, dt, [&](MockStepView& s, int n) {
-            s.width = 3e-4 + 5e-4 * std::sin(2 * pi * f * n * dt + 0.3);
-        });
+        auto r = play(gw, v, 10000, dt,
+                      [&](MockStepView& s, int n) { s.width = 3e-4 + 5e-4 * std::sin(2 * pi * f * n * dt + 0.3); });
         CAPTURE(f);
         CHECK(std::abs(r.at("f0_hz") / f - 1) < 1e-3);
         CHECK(r.at("f0_std_hz") < 0.01 * f);  // periods differ by at most one sample

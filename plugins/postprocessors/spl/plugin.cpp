@@ -28,15 +28,15 @@ vfsim::ParamList spl_params() {
 
 void register_all(vfsim::Registry& r) {
     r.add<vfsim::Postprocessor>(
-        "spl", "SPL at r on the axis of a baffled piston from the flow rate (paper recipe and true RMS)",
-        spl_params(), [](const vfsim::ParamValues& v) {
+        "spl", "SPL at r on the axis of a baffled piston from the flow rate (paper recipe and true RMS)", spl_params(),
+        [](const vfsim::ParamValues& v) {
             vfsim::post::PistonRadiation air;
             air.length = v.real("L_VF");
             air.distance = v.real("r");
             air.rho = v.real("rho");
             air.c = v.real("c");
             const auto norm = v.string("power_normalisation") == "samples" ? vfsim::post::PowerNormalisation::samples
-                                                                             : vfsim::post::PowerNormalisation::rfft_bins;
+                                                                           : vfsim::post::PowerNormalisation::rfft_bins;
             return std::make_unique<vfsim::post::Spl>(air, v.real("tukey_alpha"), norm, v.string("flow_rate"));
         });
 }

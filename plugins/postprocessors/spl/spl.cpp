@@ -121,7 +121,7 @@ double paper_spl_db(const std::vector<double>& q, double dt, const PistonRadiati
     for (size_t k = 0; k < K; ++k) {
         const double f = static_cast<double>(k) / (M * dt);
         const double P = air.rho * f * std::abs(X[k]) / air.distance;  // |P̂_k| (Pa)
-        S += (k == 0 || k == K - 1 ? 1.0 : 2.0) * P * P;  // K = 1: the one bin once
+        S += (k == 0 || k == K - 1 ? 1.0 : 2.0) * P * P;               // K = 1: the one bin once
     }
     S /= norm == PowerNormalisation::rfft_bins ? static_cast<double>(K) : static_cast<double>(M);
     return spl_from_pressure(std::sqrt(S / static_cast<double>(K)));

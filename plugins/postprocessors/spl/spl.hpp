@@ -62,7 +62,6 @@ enum class FftMethod {
 /// The K = ⌊M/2⌋+1 non-negative-frequency bins X_k = Σ_n x_n e^{−2πikn/M} of a real signal.
 std::vector<std::complex<double>> rfft(const std::vector<double>& x, FftMethod method = FftMethod::automatic);
 
-
 /// Acoustic constants of the piston model (SI).
 struct PistonRadiation {
     double length = 0.02;   ///< L_VF: vocal-fold length turning q (m²/s) into a volume flow (m)
@@ -108,7 +107,7 @@ private:
     PowerNormalisation norm_;
     std::string signal_;
     int slot_ = -1;
-    double dt_ = 0;          ///< s
+    double dt_ = 0;  ///< s
     int total_steps_ = 0;
     std::vector<double> q_;  ///< q_n for n = 0, 1, … (m²/s)
 };

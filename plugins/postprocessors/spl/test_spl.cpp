@@ -73,8 +73,8 @@ double recipe_spl_db(const std::vector<double>& q, double dt, double L, double r
 
 TEST_CASE("spl: Tukey window matches scipy.signal.windows.tukey", "[spl]") {
     // scipy.signal.windows.tukey(11, 0.5)
-    const std::vector<double> expected{0, 0.3454915028125263, 0.9045084971874737, 1, 1, 1, 1, 1,
-                                       0.9045084971874737, 0.3454915028125263, 0};
+    const std::vector<double> expected{0, 0.3454915028125263, 0.9045084971874737, 1, 1, 1, 1,
+                                       1, 0.9045084971874737, 0.3454915028125263, 0};
     const auto w = vfsim::post::tukey_window(11, 0.5);
     REQUIRE(w.size() == expected.size());
     for (size_t i = 0; i < w.size(); ++i) CHECK(w[i] == Approx(expected[i]).margin(1e-15));
@@ -126,7 +126,8 @@ TEST_CASE("spl: the record lengths of the study transform correctly", "[spl]") {
         for (const int k : {0, 1, 16, M / 3, M / 2}) {
             std::complex<double> direct = 0;
             for (int n = 0; n < M; ++n)
-                direct += x[n] * std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>((static_cast<long long>(k) * n) % M) / M);
+                direct += x[n] * std::polar(1.0, -2.0 * std::numbers::pi *
+                                                     static_cast<double>((static_cast<long long>(k) * n) % M) / M);
             CAPTURE(M, k);
             CHECK(std::abs(X[k] - direct) <= 1e-11 * scale);
         }
@@ -134,7 +135,7 @@ TEST_CASE("spl: the record lengths of the study transform correctly", "[spl]") {
 }
 
 TEST_CASE("spl: sine over whole periods matches the closed form, no taper", "[spl]") {
-    const PistonRadiation air;  // L = 0.02 m, r = 1 m, ρ = 1.225 kg/m³
+    const PistonRadiation air;                     // L = 0.02 m, r = 1 m, ρ = 1.225 kg/m³
     const double dt = 5e-5, q0 = 0.15, q1 = 0.12;  // m²/s
     for (const int M : {2000, 2001}) {
         const int k0 = 27;  // bin of the sine
@@ -169,7 +170,8 @@ TEST_CASE("spl: the postprocessor on a run reproduces the recipe by a direct DFT
     auto flow = [&](int n) {
         if (n == 0) return 0.0;
         const double ramp = std::min(1.0, n / 300.0);
-        return ramp * (q0 + q1 * std::sin(2 * pi * f * n * dt)) + (n < 1000 ? 0.05 * std::sin(2 * pi * 420 * n * dt) : 0);
+        return ramp * (q0 + q1 * std::sin(2 * pi * f * n * dt)) +
+               (n < 1000 ? 0.05 * std::sin(2 * pi * 420 * n * dt) : 0);
     };
     std::vector<double> record(total + 1);
     for (int n = 0; n <= total; ++n) record[n] = flow(n);

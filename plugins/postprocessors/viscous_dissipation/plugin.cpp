@@ -15,11 +15,11 @@ vfsim::ParamList viscous_dissipation_params() {
 }
 
 void register_all(vfsim::Registry& r) {
-    r.add<vfsim::Postprocessor>(
-        "viscous_dissipation", "viscous dissipation rate σ_v : ε̇, region (trapezoid) and per-cell means, second half",
-        viscous_dissipation_params(), [](const vfsim::ParamValues& v) {
-            return std::make_unique<vfsim::post::ViscousDissipation>(v.string("region"));
-        });
+    r.add<vfsim::Postprocessor>("viscous_dissipation",
+                                "viscous dissipation rate σ_v : ε̇, region (trapezoid) and per-cell means, second half",
+                                viscous_dissipation_params(), [](const vfsim::ParamValues& v) {
+                                    return std::make_unique<vfsim::post::ViscousDissipation>(v.string("region"));
+                                });
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ Mat3 sym2(double xx, double yy, double xy) {
 }  // namespace
 
 TEST_CASE("viscous_dissipation: σ_v : ε̇ of Kelvin–Voigt is η ε̇:ε̇", "[viscous_dissipation]") {
-    const double eta = 0.5;  // Pa·s
+    const double eta = 0.5;                  // Pa·s
     const Mat3 rate = sym2(3.0, -1.0, 2.0);  // 1/s
     // η(ε̇_xx² + ε̇_yy² + 2ε̇_xy²) = 0.5 (9 + 1 + 8) = 9 W/m³
     CHECK(dissipation_rate(eta * rate, rate) == Approx(9.0).epsilon(1e-15));

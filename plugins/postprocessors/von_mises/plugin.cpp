@@ -16,9 +16,8 @@ vfsim::ParamList von_mises_params() {
 void register_all(vfsim::Registry& r) {
     r.add<vfsim::Postprocessor>(
         "von_mises", "von Mises stress of the total Cauchy stress σ_el + σ_v, region and per-cell means, second half",
-        von_mises_params(), [](const vfsim::ParamValues& v) {
-            return std::make_unique<vfsim::post::VonMises>(v.string("region"));
-        });
+        von_mises_params(),
+        [](const vfsim::ParamValues& v) { return std::make_unique<vfsim::post::VonMises>(v.string("region")); });
 }
 
 }  // namespace

@@ -37,8 +37,9 @@ void register_all(vfsim::Registry& r) {
     vfsim::ParamList p;
     p.real("E", "Pa", "Young's modulus E").fallback(2.5e3).positive();
     p.real("nu", "1", "Poisson ratio ν").fallback(0.4).range(-1.0, 0.5, true, true);
-    r.add<vfsim::Material>("abi_v1_0_svk", "Saint Venant–Kirchhoff built against the ABI 1.0 headers", p,
-                           [](const vfsim::ParamValues& v) { return std::make_unique<Svk>(v.real("E"), v.real("nu")); });
+    r.add<vfsim::Material>(
+        "abi_v1_0_svk", "Saint Venant–Kirchhoff built against the ABI 1.0 headers", p,
+        [](const vfsim::ParamValues& v) { return std::make_unique<Svk>(v.real("E"), v.real("nu")); });
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 //     A_i = max(2(Y_mid − y_i), A_lb),  A_sep = r_sep min_i A_i,  q = sqrt(2Δp/ρ) A_sep,
 //     p_i = p_sub − ½ρq²/A_i²   at EVERY node (the pressure ignores separation)
 //
-// Downstream of the minimum the pressure keeps recovering instead of staying at p_sup. `vfsim conform` must fail "p = p_sup from separation on".
+// Downstream of the minimum the pressure keeps recovering instead of staying at p_sup. `vfsim conform` must fail "p =
+// p_sup from separation on".
 #include <algorithm>
 #include <cmath>
 

@@ -26,11 +26,11 @@ struct FlowGeometry {
 };
 
 struct FlowResult {
-    double q = 0.0;              ///< flow rate per unit depth (m²/s)
-    std::vector<double> p;       ///< nodal pressures (Pa), same order as FlowGeometry::reference
-    std::vector<double> area;    ///< channel width used at each node (m), after clamping
-    int i_min = -1;              ///< index of the minimum area
-    int i_sep = -1;              ///< index of the separation node (-1 if not applicable)
+    double q = 0.0;            ///< flow rate per unit depth (m²/s)
+    std::vector<double> p;     ///< nodal pressures (Pa), same order as FlowGeometry::reference
+    std::vector<double> area;  ///< channel width used at each node (m), after clamping
+    int i_min = -1;            ///< index of the minimum area
+    int i_sep = -1;            ///< index of the separation node (-1 if not applicable)
 };
 
 class Flow {

@@ -23,12 +23,28 @@ namespace vfsim {
 enum class Kind { material, viscosity, surface_law, flow, contact };
 const char* to_string(Kind k);
 
-template <class T> struct KindOf;
-template <> struct KindOf<Material> { static constexpr Kind value = Kind::material; };
-template <> struct KindOf<Viscosity> { static constexpr Kind value = Kind::viscosity; };
-template <> struct KindOf<SurfaceLaw> { static constexpr Kind value = Kind::surface_law; };
-template <> struct KindOf<Flow> { static constexpr Kind value = Kind::flow; };
-template <> struct KindOf<Contact> { static constexpr Kind value = Kind::contact; };
+template <class T>
+struct KindOf;
+template <>
+struct KindOf<Material> {
+    static constexpr Kind value = Kind::material;
+};
+template <>
+struct KindOf<Viscosity> {
+    static constexpr Kind value = Kind::viscosity;
+};
+template <>
+struct KindOf<SurfaceLaw> {
+    static constexpr Kind value = Kind::surface_law;
+};
+template <>
+struct KindOf<Flow> {
+    static constexpr Kind value = Kind::flow;
+};
+template <>
+struct KindOf<Contact> {
+    static constexpr Kind value = Kind::contact;
+};
 
 /// One registered type.
 struct TypeEntry {

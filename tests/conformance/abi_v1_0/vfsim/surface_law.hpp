@@ -20,8 +20,7 @@ using Mat4 = Eigen::Matrix<double, 4, 4>;
 class SurfaceLaw {
 public:
     virtual ~SurfaceLaw();
-    virtual Status facet_force(const Facet& f, const Vec2& ua, const Vec2& ub, Vec4& r,
-                               Mat4* K) const noexcept = 0;
+    virtual Status facet_force(const Facet& f, const Vec2& ua, const Vec2& ub, Vec4& r, Mat4* K) const noexcept = 0;
 };
 
 }  // namespace vfsim
