@@ -8,8 +8,8 @@
 // (`p_sup_from`), which chains the two couplings both ways. The state y is committed on an
 // accepted step only and travels in checkpoints. `fail_at_step = N` makes the first evaluation
 // of level N fail AFTER it has written its trial state — a kernel that committed a failed
-// trial, or did not discard it before redoing the step, would advance y twice, which the test
-// (check_stateful_coupling.py) detects from the time series.
+// trial would advance y twice, which the test (check_stateful_coupling.py) detects from the
+// time series.
 #include <cstring>
 #include <string>
 

@@ -311,6 +311,8 @@ def build_cases():
              [r"\[contact\] \(cubic_penalty\) plane_from reads the constant 'y_contct_m', which no plugin "
               r"publishes; did you mean 'y_contact_m'\? published constants: y_mid_m, y_contact_m, area_lower_bound_m"],
              command="check"))
+    add(Case("contact without a plane", edit(m5_deck, 'plane_from = "y_contact_m"\n', ''), EXIT_INPUT,
+             [r"\[contact\] needs its plane: plane_from = .* or plane_at = <position c in m>"], command="check"))
     add(Case("collision of a contact block that does not exist", edit(m5_deck, "[contact]", '[[postprocess]]\n'
              'type = "collision"\ncontact = "left"\n\n[contact]'), EXIT_INPUT,
              [r"\[\[postprocess\]\] #1 \(collision\): there is no contact block named 'left'; contact blocks of "

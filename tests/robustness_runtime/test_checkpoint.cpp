@@ -78,6 +78,7 @@ Checkpoint sample() {
                  {"static_load_steps", std::int64_t{30}},
                  {"flag", true}};
     c.coupling_states = {std::string("lag\0\x01", 5), ""};
+    c.history = {1.5, -0.0, 1e-300};
     c.post_states = {"", std::string("\0binary\xff", 8)};
     return c;
 }
@@ -117,6 +118,8 @@ TEST_CASE("a checkpoint reads back bit for bit") {
     CHECK(r.fields[1].file == "fields/step_000400.vtu");
     CHECK(r.summary == c.summary);
     CHECK(r.coupling_states == c.coupling_states);
+    REQUIRE(r.history.size() == c.history.size());
+    for (size_t i = 0; i < c.history.size(); ++i) CHECK(same_bits(r.history[i], c.history[i]));
     CHECK(r.post_states == c.post_states);
 }
 

@@ -107,7 +107,7 @@ Instance instance(const TypeEntry& e, const ParamValues& v, int n) {
     const SignalList sig = it.law->signals();
     for (size_t k = 0; k < sig.size(); ++k)
         if (it.q_slot < 0 && sig[k].name.rfind("flow_rate", 0) == 0) it.q_slot = static_cast<int>(k);
-    it.inputs.assign(it.law->input_signals().size(), 0.0);
+    it.inputs.assign(it.law->input_signals().size(), 1e-3);  // non-zero: a lag or a tract moves
     it.signals.assign(sig.size(), NAN);
     return it;
 }

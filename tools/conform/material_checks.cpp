@@ -12,6 +12,8 @@
 // (stretches 0.8–1.25, det F ∈ [0.7, 1.3], F_zz = 1) and two general 3D states; directions:
 // three in-plane and two full 3×3; eigen_load ∈ {1, 0.5} (the deck's full eigenstrain and a
 // load step). SVK loses stability in strong compression: the states stay well above it.
+#include <vector>
+
 #include <Eigen/Geometry>
 
 #include "conform/checks.hpp"
@@ -87,9 +89,17 @@ struct Eval {
     Tensor4 C = Tensor4::Constant(NAN);
 };
 
+/// One evaluation; a law with history gets its initial history (and a scratch for the new).
 Eval eval(const Material& m, const Mat3& F, double load, bool tangent = true) {
     Eval e;
-    e.status = m.stress(StressPoint{F, load}, e.S, tangent ? &e.C : nullptr);
+    StressPoint p{F, load};
+    std::vector<double> h(static_cast<size_t>(std::max(m.history_size(), 0))), h_new(h.size());
+    if (!h.empty()) {
+        m.initial_history(h.data());
+        p.history = h.data();
+        p.history_new = h_new.data();
+    }
+    e.status = m.stress(p, e.S, tangent ? &e.C : nullptr);
     return e;
 }
 

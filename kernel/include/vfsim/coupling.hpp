@@ -25,7 +25,9 @@
 ///
 /// Chaining: `input_signals()` names signals of other plugins. Couplings are evaluated in deck
 /// order; an input published by an earlier coupling has its value of the new level, one
-/// published by a later coupling (or by this one) the value of the previous level. So a flow
+/// published by a later coupling (or by this one) the value of the previous level. The contact
+/// blocks' signals are measured when a level is recorded, after the couplings: a coupling
+/// reads them one level late (NaN at the static level). So a flow
 /// whose downstream pressure comes from a tract fed with the flow rate reads the tract's
 /// pressure of level n while the tract reads the flow rate of level n+1.
 ///
@@ -73,8 +75,9 @@ struct CouplingStep {
 /// What a coupling returns at a level.
 struct CouplingOutput {
     /// Nodal pressure on the surface (Pa, CouplingSurface order, acting against the outward
-    /// normal), applied as a follower load during the next step. Sized by the kernel; left as
-    /// it is by a coupling that loads nothing.
+    /// normal), applied as a follower load during the next step. Sized by the kernel; a
+    /// coupling that loads its surface writes every entry at every evaluate() (the buffer keeps
+    /// no meaning between calls), one that loads nothing leaves it.
     std::vector<double> pressure;
     double* signals = nullptr;  ///< values of signals(), same order (filled by the coupling)
 };

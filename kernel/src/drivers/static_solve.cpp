@@ -23,6 +23,7 @@ StaticResult solve_static(System& sys, Vector& u, int load_steps, SparseMatrix& 
             res.failed_level = k;
             return res;
         }
+        sys.commit_history();  // the materials' history of the converged level
     }
     res.converged = true;
     return res;

@@ -44,10 +44,19 @@ inline double row_dot(const Mat3& M, int i, const G& g) {
         return M(i, 0) * g.x() + M(i, 1) * g.y() + M(i, 2) * g.z();
 }
 
+/// The materials' per-cell history: offsets per cell (null: no law has any), committed values
+/// and where the laws write the values of this assembly.
+struct History {
+    const std::vector<int>* offset = nullptr;
+    const double* committed = nullptr;
+    double* trial = nullptr;
+};
+
 /// Elastic and viscous cell terms of every cell into R and (if K) the tangent values.
 template <int Dim>
 AssemblyStatus assemble(const P1Elements<Dim>& el, const std::vector<Region>& regions,
-                        const std::vector<int>& cell_region, const AssemblyRequest& q, Vector& R, double* K) {
+                        const std::vector<int>& cell_region, const History& history, const AssemblyRequest& q,
+                        Vector& R, double* K) {
     using El = P1Elements<Dim>;
     constexpr int nn = El::cell_nodes, nd = El::cell_dofs, nv = El::voigt;
     constexpr auto pairs = voigt_pairs<Dim>();
@@ -67,6 +76,11 @@ AssemblyStatus assemble(const P1Elements<Dim>& el, const std::vector<Region>& re
         const auto& dof = el.cell_dof[c];
         const double A = el.measure[c];
         sp.F = el.deformation_gradient(c, u);
+        if (history.offset) {
+            const int h = (*history.offset)[c];
+            sp.history = h < 0 ? nullptr : history.committed + h;
+            sp.history_new = h < 0 ? nullptr : history.trial + h;
+        }
         Status s = reg.material->stress(sp, S, K ? &C : nullptr);
         if (s != Status::ok || !S.allFinite()) {
             st.status = s != Status::ok ? s : Status::failed;

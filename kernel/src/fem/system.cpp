@@ -104,13 +104,30 @@ void System::build_facets() {
 }
 
 void System::add_region(Region r) {
+    if (history_offset_.empty()) history_offset_.assign(cell_region_.size(), -1);
+    const int hs = r.material ? r.material->history_size() : 0;
+    if (hs < 0)
+        throw Error("region '" + r.name + "': the material declares " + std::to_string(hs) + " history variables");
     for (int c : r.cells) {
         if (cell_region_[c] >= 0)
             throw Error("cell " + std::to_string(c + 1) + " belongs to region '" + regions_[cell_region_[c]].name +
                         "' and to region '" + r.name + "'");
         cell_region_[c] = static_cast<int>(regions_.size());
+        if (hs == 0) continue;
+        history_offset_[c] = static_cast<int>(history_.size());
+        history_.resize(history_.size() + hs);
+        r.material->initial_history(history_.data() + history_offset_[c]);
     }
+    history_new_ = history_;
     regions_.push_back(std::move(r));
+}
+
+void System::set_history(const std::vector<double>& h) {
+    if (h.size() != history_.size())
+        throw Error("the checkpoint holds " + std::to_string(h.size()) + " history values, the model has " +
+                    std::to_string(history_.size()));
+    history_ = h;
+    history_new_ = h;
 }
 void System::add_surface(SurfaceTerm s) {
     if (!s.law->handles_dimension(mesh_.dim))
@@ -240,7 +257,9 @@ template <int Dim>
 AssemblyStatus System::assemble_terms(const P1Elements<Dim>& el, const AssemblyRequest& q, Vector& R, double* K) {
     const Vector& u = *q.u;
     // Cells: elastic (total Lagrangian, P = F S) and viscous (small strain rate) stress.
-    AssemblyStatus st = cells::assemble(el, regions_, cell_region_, q, R, K);
+    const cells::History history{history_offset_.empty() ? nullptr : &history_offset_, history_.data(),
+                                 history_new_.data()};
+    AssemblyStatus st = cells::assemble(el, regions_, cell_region_, history, q, R, K);
     if (!st.ok()) return st;
     // Surface laws (e.g. a membrane) on facet groups.
     st = facets::surfaces(el, surfaces_, facet_geometry_, u, R, K);

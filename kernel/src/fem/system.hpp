@@ -143,6 +143,16 @@ public:
     const std::vector<char>& constrained() const { return constrained_; }
     /// Region index of each cell (-1 if the cell belongs to no region).
     const std::vector<int>& cell_region() const { return cell_region_; }
+
+    // --- the materials' per-cell history (Material::history_size()) ---
+    /// Committed history of every cell, concatenated (empty when no law has any).
+    const std::vector<double>& history() const { return history_; }
+    /// Committed (and trial) history from a checkpoint; throws vfsim::Error on a wrong size.
+    void set_history(const std::vector<double>& h);
+    /// The values of the last assembly (the converged state of a solve) become the committed ones.
+    void commit_history() { history_ = history_new_; }  // equal sizes: no allocation
+    /// Offset of cell c's history in history() (-1 for a law without).
+    int history_offset(int c) const { return history_offset_.empty() ? -1 : history_offset_[c]; }
     /// Reference area (m², per unit depth) of a triangle or volume (m³) of a tetrahedron.
     double cell_measure(int c) const { return mesh_.dim == 3 ? tet_.measure[c] : tri_.measure[c]; }
     /// Shape-function gradient ∇N_a (1/m) of cell c, a = 0..dim (z = 0 in 2D).
@@ -168,9 +178,11 @@ private:
     std::vector<ContactTerm> contacts_;
     std::vector<char> constrained_;
     std::vector<int> cell_region_;
-    std::vector<Facet> facet_geometry_;  ///< what a surface law gets of each facet
-    P1Elements<2> tri_;                  ///< the elements of a 2D mesh (empty in 3D)
-    P1Elements<3> tet_;                  ///< the elements of a 3D mesh (empty in 2D)
+    std::vector<int> history_offset_;            ///< per cell, into history_ (-1: none)
+    std::vector<double> history_, history_new_;  ///< committed and trial history of every cell
+    std::vector<Facet> facet_geometry_;          ///< what a surface law gets of each facet
+    P1Elements<2> tri_;                          ///< the elements of a 2D mesh (empty in 3D)
+    P1Elements<3> tet_;                          ///< the elements of a 3D mesh (empty in 2D)
     SparseMatrix pattern_, mass_;
     std::vector<int> constrained_row_nz_;   ///< value indices lying in constrained rows
     std::vector<int> constrained_diag_nz_;  ///< diagonal value index per constrained dof

@@ -63,7 +63,20 @@ void check_library(const fs::path& canon) {
     boost::system::error_code bec;
     lib.load(boost::dll::fs::path(canon.string()), boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local,
              bec);
-    if (bec) throw Error("cannot load plugin library '" + canon.string() + "': " + bec.message());
+    if (bec) {
+        // Lazy binding defers functions only: a library whose data refers to a kernel type that
+        // no longer exists (an ABI-1 flow derives from vfsim::Flow) fails here already.
+        const std::string why = bec.message();
+        const bool kernel_symbol = why.find("undefined symbol: _ZTIN5vfsim") != std::string::npos ||
+                                   why.find("undefined symbol: _ZN5vfsim") != std::string::npos ||
+                                   why.find("undefined symbol: _ZTVN5vfsim") != std::string::npos;
+        throw Error("cannot load plugin library '" + canon.string() + "': " + why +
+                    (kernel_symbol ? "; the library needs a vfsim kernel symbol that this kernel (plugin ABI " +
+                                         std::to_string(VFSIM_ABI_MAJOR) + "." + std::to_string(VFSIM_ABI_MINOR) +
+                                         ") does not have: it was built for another plugin ABI (ABI 1 had "
+                                         "vfsim::Flow); rebuild the plugin against this vfsim"
+                                   : std::string()));
+    }
     // The entry point of ABI ≥ 2, or the one of ABI 1 (read only to refuse the library).
     const char* entry_name = lib.has("vfsim_plugin")      ? "vfsim_plugin"
                              : lib.has("vfsim_plugin_v1") ? "vfsim_plugin_v1"
@@ -107,9 +120,9 @@ void PluginManager::load_library(const fs::path& file) {
     registry_->set_current_library(canon.string());
     try {
         info->register_all(*registry_);
-    } catch (const Error&) {
+    } catch (...) {  // any exception: entries made before the throw reference the library's code
         registry_->set_current_library("<kernel>");
-        libs_->libs.push_back(std::move(lib));  // entries made before the throw reference its code
+        libs_->libs.push_back(std::move(lib));
         throw;
     }
     registry_->set_current_library("<kernel>");

@@ -132,6 +132,7 @@ std::string encode_checkpoint(const Checkpoint& c) {
     }
     w.pod(static_cast<std::uint64_t>(c.coupling_states.size()));
     for (const auto& s : c.coupling_states) w.text(s);
+    w.doubles(c.history);
     w.pod(static_cast<std::uint64_t>(c.post_states.size()));
     for (const auto& s : c.post_states) w.text(s);
 
@@ -206,6 +207,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::filesystem::pa
     }
     const auto nc = r.pod<std::uint64_t>();
     for (std::uint64_t i = 0; i < nc; ++i) c.coupling_states.push_back(r.text());
+    c.history = r.doubles();
     const auto np = r.pod<std::uint64_t>();
     for (std::uint64_t i = 0; i < np; ++i) c.post_states.push_back(r.text());
     r.done();

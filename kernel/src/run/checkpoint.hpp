@@ -11,6 +11,7 @@
 //                their constants (a channel's planes) come back as they were
 //   couplings    the nodal pressures of every pressure term for the next step (Pa), the
 //                signals of the level (lagged inputs of a chain), each coupling's save_state()
+//   materials    the committed per-cell history of laws that have one (Material::history_size)
 //   Newton       NewtonCache and the KLU pivot/last matrices (KluSnapshot), so that a restart
 //                factorises and reuses exactly as the uninterrupted run does
 //   counters     Newton iterations, cut steps
@@ -61,6 +62,7 @@ struct Checkpoint {
     std::vector<std::pair<std::string, Summary::Value>> summary;
 
     std::vector<std::string> coupling_states;  ///< Coupling::save_state(), deck order
+    std::vector<double> history;               ///< the materials' committed per-cell history
     std::vector<std::string> post_states;
 };
 

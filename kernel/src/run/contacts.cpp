@@ -26,9 +26,9 @@ void ContactBlocks::add(ContactBlock b, int dim, SignalBus& bus) {
     blocks_.push_back(std::move(b));
 }
 
-void ContactBlocks::resolve(const SignalBus& constants) {
-    for (ContactBlock& b : blocks_)
-        if (!b.plane_from.empty()) b.constant = constants.resolve(b.plane_from, b.context + " plane_from");
+void ContactBlocks::resolve(const SignalBus& constants, int k) {
+    ContactBlock& b = blocks_[k];
+    if (!b.plane_from.empty()) b.constant = constants.resolve(b.plane_from, b.context + " plane_from");
 }
 
 void ContactBlocks::place_planes(System& sys, const SignalBus& constants) const {

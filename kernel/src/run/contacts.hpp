@@ -31,8 +31,8 @@ public:
     /// Add a block whose term is already in the system (of dimension `dim`); publishes its two
     /// signals. Throws vfsim::Error on a second block of the same name.
     void add(ContactBlock b, int dim, SignalBus& bus);
-    /// Resolve `plane_from` names (after every coupling is added).
-    void resolve(const SignalBus& constants);
+    /// Resolve block k's `plane_from` (after every coupling is added); throws vfsim::Error.
+    void resolve(const SignalBus& constants, int k);
     /// Put every plane at its position (after the static state and the couplings' setup).
     void place_planes(System& sys, const SignalBus& constants) const;
     /// Force (N/m) and contact length (m) of every block at displacement u, onto the bus.

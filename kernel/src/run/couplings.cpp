@@ -45,12 +45,11 @@ void Couplings::add(const System& sys, CouplingBlock b, SignalBus& bus, SignalBu
     blocks_.push_back(std::move(b));
 }
 
-void Couplings::resolve_inputs(const SignalBus& bus) {
-    for (CouplingBlock& b : blocks_) {
-        b.inputs.clear();
-        for (const std::string& name : b.law->input_signals()) b.inputs.push_back(bus.resolve(name, b.context));
-        b.in_values.assign(b.inputs.size(), 0.0);
-    }
+void Couplings::resolve_inputs(const SignalBus& bus, int k) {
+    CouplingBlock& b = blocks_[k];
+    b.inputs.clear();
+    for (const std::string& name : b.law->input_signals()) b.inputs.push_back(bus.resolve(name, b.context));
+    b.in_values.assign(b.inputs.size(), 0.0);
 }
 
 void Couplings::gather_positions(const System& sys, const Vector& u, CouplingBlock& b) const {

@@ -37,8 +37,9 @@ public:
     /// coupling asks for is an input error), and its signals published on `bus`, so later
     /// blocks and postprocessors can name them. Throws vfsim::Error.
     void add(const System& sys, CouplingBlock b, SignalBus& bus, SignalBus& constants);
-    /// Resolve every block's input signals (after all blocks are added).
-    void resolve_inputs(const SignalBus& bus);
+    /// Resolve block k's input signals (after all blocks are added); throws vfsim::Error
+    /// listing the published signals.
+    void resolve_inputs(const SignalBus& bus, int k);
 
     /// After the static state u: order each surface, set the couplings up (their static
     /// scalars go to `summary`, their constants to `constants`). Throws vfsim::Error.

@@ -84,6 +84,7 @@ private:
     void read_contacts();
     void read_postprocessors();
     void check_time_grid() const;
+    void resolve_names();
     std::string facets_key(toml::table& t, const std::string& ctx) const;
 
     const Registry& reg_;
@@ -91,6 +92,7 @@ private:
     toml::table& root_;
     Model m_;
     bool reference_density_ = false;
+    std::vector<toml::table*> flow_tables_, contact_tables_;  ///< per block, for the messages
 };
 
 Model ModelReader::read() {
@@ -104,8 +106,7 @@ Model ModelReader::read() {
     read_tractions();
     read_couplings();
     read_contacts();
-    m_.couplings.resolve_inputs(m_.signals);
-    m_.contacts.resolve(m_.constants);
+    resolve_names();
     read_postprocessors();
     check_time_grid();
     if (m_.settings.dynamic) m_.settings.steps = static_cast<int>(std::llround(m_.settings.t_end / m_.settings.dt));
@@ -297,6 +298,7 @@ void ModelReader::read_couplings() {
             m_.couplings.add(sys, std::move(b), m_.signals, m_.constants);
             return 0;
         });
+        flow_tables_.push_back(&t);
     }
 }
 
@@ -307,6 +309,14 @@ void ModelReader::read_contacts() {
         toml::table& t = *contacts[i];
         const std::string ctx = contacts.size() == 1 ? "[contact]" : "[[contact]] #" + std::to_string(i + 1);
         const TypeEntry& e = plugin_entry(deck_, reg_, t, Kind::contact, ctx);
+        // A plane must be given: plane_from, or else plane_at in the deck itself (the default 0 is
+        // written back for the resolved deck, which then names both and stays valid).
+        const toml::node* from = t.get("plane_from");
+        const bool from_given = from && from->value<std::string>() && !from->value<std::string>()->empty();
+        if (!from_given && !t.get("plane_at"))
+            throw Error(deck_.where(t) + ": " + ctx +
+                        " needs its plane: plane_from = \"<constant of another block>\" "
+                        "(e.g. a flow's \"y_contact_m\") or plane_at = <position c in m>");
         // The block's own keys and the law's are validated separately: each set names its context.
         ParamList kernel_keys = deck_section("contact").params;
         ParamValues v = deck_.validate(t, kernel_keys, ctx, plugin_keys(e));
@@ -335,6 +345,7 @@ void ModelReader::read_contacts() {
             m_.contacts.add(std::move(b), sys.dim(), m_.signals);
             return 0;
         });
+        contact_tables_.push_back(&t);
     }
 }
 
@@ -368,6 +379,24 @@ void ModelReader::read_postprocessors() {
         });
         m_.post.push_back(std::move(p));
     }
+}
+
+/// Signals and constants named by the blocks, once every block has published its own (a chain
+/// may name a later coupling's signal). Errors point at the naming key.
+void ModelReader::resolve_names() {
+    auto where = [](toml::table& t, const char* key) -> const toml::node& {
+        return t.get(key) ? *t.get(key) : static_cast<const toml::node&>(t);
+    };
+    for (size_t k = 0; k < flow_tables_.size(); ++k)
+        at_node(deck_, *flow_tables_[k], [&] {
+            m_.couplings.resolve_inputs(m_.signals, static_cast<int>(k));
+            return 0;
+        });
+    for (size_t k = 0; k < contact_tables_.size(); ++k)
+        at_node(deck_, where(*contact_tables_[k], "plane_from"), [&] {
+            m_.contacts.resolve(m_.constants, static_cast<int>(k));
+            return 0;
+        });
 }
 
 void ModelReader::check_time_grid() const {

@@ -35,7 +35,7 @@ int SignalBus::resolve(const std::string& name, const std::string& who) const {
     }
     const auto close = closest_names(name, names);
     throw Error(who + " reads the " + what_ + " '" + name + "', which no plugin publishes" +
-                (close.empty() ? "" : "; did you mean '" + close.front() + "'?") + " published " + what_ +
+                (close.empty() ? ";" : "; did you mean '" + close.front() + "'?") + " published " + what_ +
                 "s: " + (list.empty() ? "(none)" : list));
 }
 

@@ -36,13 +36,6 @@ int Simulation::run(const fs::path& out_dir, bool progress) {
 
 namespace {
 
-std::string residual_history(const NewtonRecord& r) {
-    if (r.residuals.empty()) return "none (the first evaluation failed)";
-    std::string s;
-    for (size_t k = 0; k < r.residuals.size(); ++k) s += (k ? ", " : "") + fmt(r.residuals[k], 4);
-    return s;
-}
-
 /// The state of one run into one folder.
 class RunSession {
 public:
@@ -84,7 +77,7 @@ private:
     LevelRecorder recorder_;
     Vector u_static_;
     int static_iterations_ = 0;
-    double coupling_s_ = 0, output_s_ = 0;  ///< wall time of the coupling and of recording (s)
+    double output_s_ = 0;  ///< wall time of recording and postprocessing (s)
 };
 
 RunSession::RunSession(const Deck& deck, Model& m, const fs::path& out_dir, const RunOptions& opt)
@@ -209,6 +202,7 @@ void RunSession::restore(DynamicState& s, TimeLoop& loop) {
     for (size_t i = 0; i < ck.pressures.size(); ++i) sys_.pressures()[i].nodal_pressure = ck.pressures[i];
     m_.signals.restore(ck.signals);
     m_.couplings.load_states(ck.coupling_states);
+    sys_.set_history(ck.history);
     cache_ = ck.newton_cache;
     solver_.restore(J_, ck.klu);
     loop.total_iterations = static_cast<long>(ck.newton_iterations_total);
@@ -232,6 +226,7 @@ void RunSession::write_checkpoint(const DynamicState& s, const TimeLoop& loop) {
     for (const PressureTerm& p : sys_.pressures()) ck.pressures.push_back(p.nodal_pressure);
     ck.signals = m_.signals.values();
     ck.coupling_states = m_.couplings.save_states();
+    ck.history = sys_.history();
     ck.newton_cache = cache_;
     ck.klu = solver_.snapshot();
     ck.newton_iterations_total = loop.total_iterations;

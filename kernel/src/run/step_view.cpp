@@ -25,6 +25,11 @@ Mat3 SystemStepView::elastic_cauchy_stress(int c) const {
     const Region& r = sys_.regions()[sys_.cell_region()[c]];
     StressPoint p;
     p.F = sys_.deformation_gradient(c, *u_);
+    if (const int h = sys_.history_offset(c); h >= 0) {  // the committed history of the level
+        if (history_scratch_.size() != sys_.history().size()) history_scratch_.resize(sys_.history().size());
+        p.history = sys_.history().data() + h;
+        p.history_new = history_scratch_.data() + h;
+    }
     Mat3 S;
     if (r.material->stress(p, S, nullptr) != Status::ok) return Mat3::Constant(NAN);
     return p.F * S * p.F.transpose() / p.F.determinant();

@@ -51,6 +51,7 @@ private:
     double t_ = 0;
     const Vector* u_ = nullptr;
     const Vector* v_ = nullptr;
+    mutable std::vector<double> history_scratch_;  ///< where a law with history writes (discarded)
 };
 
 }  // namespace vfsim

@@ -8,16 +8,12 @@
 
 namespace vfsim {
 
-namespace {
-
 std::string residual_history(const NewtonRecord& r) {
     if (r.residuals.empty()) return "none (the first evaluation failed)";
     std::string s;
     for (size_t k = 0; k < r.residuals.size(); ++k) s += (k ? ", " : "") + fmt(r.residuals[k], 4);
     return s;
 }
-
-}  // namespace
 
 TimeLoop::TimeLoop(Model& m, SparseMatrix& J, KluSolver& solver, NewtonCache& cache)
     : m_(m),
@@ -47,6 +43,7 @@ NewtonRecord TimeLoop::solve(DynamicState& s, double h) {
     step_iterations_ += r.iterations;
     total_iterations += r.iterations;
     if (!r.converged) cache_.refresh = true;
+    if (r.converged) m_.system->commit_history();  // the materials' history at the solved level
     return r;
 }
 
@@ -78,7 +75,7 @@ std::string TimeLoop::newton_failure(int step, const DynamicState& level_n) cons
 
 bool TimeLoop::solid_step(DynamicState& s, bool cut_now, StepOutcome& out) {
     const RunSettings& rs = m_.settings;
-    const DynamicState level_n = s;
+    const DynamicState& level_n = level_n_;  // set by advance(): the step's start
     bool ok = false;
     if (!cut_now) {
         NewtonRecord r = solve(s, rs.dt);
@@ -118,7 +115,15 @@ StepOutcome TimeLoop::advance(DynamicState& s) {
     const RunSettings& rs = m_.settings;
     StepOutcome out;
     step_iterations_ = 0, step_depth_ = 0;
-    const DynamicState level_n = s;
+    level_n_ = s;  // into the same storage every step: no allocation after the first
+    const DynamicState& level_n = level_n_;
+    // The materials' history of level n, to go back to when the step is redone or fails after a
+    // (sub-)solve committed its own. Copied only when a law has history.
+    if (m_.system->history().size()) history_n_ = m_.system->history();
+    auto back_to_level_n = [&] {
+        s = level_n;
+        if (!history_n_.empty()) m_.system->set_history(history_n_);
+    };
     bool ok = solid_step(s, false, out);
     std::string why;
     if (ok && !evaluate_couplings(s, why)) {
@@ -128,7 +133,7 @@ StepOutcome TimeLoop::advance(DynamicState& s) {
             "a coupling failed after step " + std::to_string(level_n.step + 1) + " (t = " + fmt(s.t) + " s): " + why;
         ok = false;
         if (rs.cut_step && out.cut_depth == 0) {
-            s = level_n;
+            back_to_level_n();
             out.cut_reason = coupling_failure;
             ok = solid_step(s, true, out) && evaluate_couplings(s, why);
             if (!ok && out.failure.empty())
@@ -137,8 +142,9 @@ StepOutcome TimeLoop::advance(DynamicState& s) {
         } else {
             out.failure = coupling_failure;
         }
-        if (!ok) s = level_n;
+        if (!ok) back_to_level_n();
     }
+    if (!ok && out.newton_failed) back_to_level_n();
     out.ok = ok;
     out.iterations = step_iterations_;
     if (!ok) return out;

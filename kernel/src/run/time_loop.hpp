@@ -6,6 +6,8 @@
 // committed when each of them succeeded. A coupling that fails discards every trial of the
 // level; under the cut policy the step is then redone in halves and the couplings evaluated
 // again from their committed state, so a cut step never advances a coupling's state twice.
+// (A coupling failure after a step that Newton already needed cuts for ends the run: the
+// couplings are redone once, at half steps, not recursively.)
 #include <string>
 
 #include "drivers/newmark.hpp"
@@ -14,6 +16,9 @@
 #include "solve/newton.hpp"
 
 namespace vfsim {
+
+/// "r0, r1, …" of a Newton record's residual norms (N/m), for failure messages.
+std::string residual_history(const NewtonRecord& r);
 
 /// How a step ended.
 struct StepOutcome {
@@ -51,7 +56,9 @@ private:
     Newmark newmark_;
     AssemblyRequest request_;
     DynamicAssemble assemble_;
-    double solve_h_;  ///< Δt of the last solve: another h refreshes a reused Jacobian
+    double solve_h_;                 ///< Δt of the last solve: another h refreshes a reused Jacobian
+    DynamicState level_n_;           ///< the level a step starts from (to go back to)
+    std::vector<double> history_n_;  ///< the materials' history at level n (when a law has any)
     int step_iterations_ = 0, step_depth_ = 0;
     struct Failed {
         NewtonRecord r;

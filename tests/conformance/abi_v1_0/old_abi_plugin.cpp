@@ -1,7 +1,9 @@
 // A plugin built against the frozen ABI 1.0 headers of this folder (entry point
 // vfsim_plugin_v1, TypeEntry without `example`, Registry::add calling the 1.0 insert()). The
 // ABI-2 kernel must refuse it at load time with a message naming both majors (test
-// conform_abi_v1_0_refused), without running any of its code but the entry point.
+// conform_abi_v1_0_refused), without registering anything (its static initialisers and the
+// entry point are all that runs). An ABI-1 *flow* cannot even be mapped lazily (its typeinfo
+// refers to vfsim::Flow, which ABI 2 does not have); the loader's message then says so.
 //
 //     S = λ tr(E) I + 2μ E,   E = ½(FᵀF − I),   C = λ I⊗I + 2μ 𝕀   (Pa; E, ν from the defaults)
 #include <vfsim/plugin.hpp>
