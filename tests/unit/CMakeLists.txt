@@ -20,4 +20,4 @@ target_compile_definitions(test_simulation_3d PRIVATE VFSIM_PLUGIN_DIR="${VFSIM_
 vfsim_add_test(test_dof_map SOURCES test_dof_map.cpp LIBS vfsim_kernel_internal)
 # GCC 12 reports a false "may be used uninitialized" when node_vector() is inlined into Catch's
 # expression templates here (the vectors are filled two lines before).
-target_compile_options(test_dof_map PRIVATE -Wno-maybe-uninitialized)
+target_compile_options(test_dof_map PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)  # a GCC-only warning
