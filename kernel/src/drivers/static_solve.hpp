@@ -1,6 +1,6 @@
 #pragma once
 // Static equilibrium by load stepping: for k = 1 … n the load factor ℓ = k/n scales the dead
-// loads and the laws' eigenstrains (swelling); each level is solved by Newton from the
+// loads and the laws' eigenstrains; each level is solved by Newton from the
 // previous one (starting at u = 0). No inertia, no viscosity; pressure and contact are
 // excluded (the static swollen state of the vocal fold is solved without fluid or contact).
 #include <vector>

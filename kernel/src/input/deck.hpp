@@ -58,7 +58,7 @@ public:
     /// one of `extra_keys` (e.g. "type", "cells"), types must match (an integer is accepted for
     /// a real, an array of numbers for a real list), reals must be finite and inside the
     /// declared range, strings one of the declared choices, required keys present. Errors name
-    /// file:line:col, `context` (e.g. "[[region]] #2 material (swelling_svk)") and what would be
+    /// file:line:col, `context` (e.g. "[[region]] #2 material (linear_elastic)") and what would be
     /// valid. Defaults are filled into the returned values and written back into `t`, so the
     /// resolved deck shows every value.
     ParamValues validate(toml::table& t, const ParamList& spec, const std::string& context,

@@ -35,7 +35,7 @@ enum class SectionContent {
     libraries,  ///< [plugins]: the `string_lists` keys, read before validation to load libraries
 };
 
-/// A plugin table inside a section entry, e.g. `material = { type = "swelling_svk", ... }`.
+/// A plugin table inside a section entry, e.g. `material = { type = "linear_elastic", ... }`.
 struct SubTable {
     std::string key;  ///< "material"
     Kind kind;        ///< the kind of plugin its `type` names

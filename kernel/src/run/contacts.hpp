@@ -18,7 +18,7 @@ namespace vfsim {
 
 struct ContactBlock {
     std::string name;        ///< `name` of the block (signal prefix, RunSetup::contact())
-    std::string context;     ///< "[contact] #1 (cubic_penalty)", for messages
+    std::string context;     ///< "[[contact]] #1 (<type>)", for messages
     int term = -1;           ///< index into System::contacts()
     double plane_at = 0;     ///< c (m) when plane_from is empty
     std::string plane_from;  ///< constant that gives c

@@ -17,7 +17,7 @@ namespace vfsim {
 
 /// One [flow] block: a coupling on a facet group.
 struct CouplingBlock {
-    std::string context;  ///< "[flow] #1 (bernoulli_separation)", for messages
+    std::string context;  ///< "[[flow]] #1 (<type>)", for messages
     std::shared_ptr<Coupling> law;
     std::string group;         ///< facet group
     std::vector<int> facets;   ///< its oriented facets (indices into System::facets)

@@ -14,7 +14,7 @@ public:
     /// `what` names the kind of value in messages ("signal", "constant").
     explicit SignalBus(std::string what) : what_(std::move(what)) {}
 
-    /// A slot for `s`, published by `by` (e.g. "[flow] (bernoulli_separation)"). Throws
+    /// A slot for `s`, published by `by` (e.g. "[flow] (<type>)"). Throws
     /// vfsim::Error when the name is already published, naming both publishers.
     int publish(const SignalSpec& s, const std::string& by);
     /// Slot of `name`, or -1.
