@@ -48,7 +48,9 @@ CHECKPOINT_EVERY = 500
 # Steps that only need to be smaller: Δt is 32 × nominal and Newton may take 2 iterations
 # (exact Jacobian) or 4 (the reused one converges linearly).
 NEEDS_CUTS = ["time.t_end=0.03", "time.dt=4e-4"]
-NEEDS_CUTS_ITERATIONS = {"exact": 2, "reuse": 4}
+# A failed modified-Newton solve is redone by plain Newton with the same iteration limit, so
+# reuse needs cuts exactly where exact Newton does.
+NEEDS_CUTS_ITERATIONS = {"exact": 2, "reuse": 2}
 # Checkpoint layout (run/checkpoint.hpp): magic, version, byte-order mark, payload size, then
 # deck hash, mesh hash, checkpoint interval, step (int64, host order).
 CHECKPOINT_STEP_OFFSET = 8 + 4 + 4 + 8 + 8 + 8 + 8

@@ -218,6 +218,49 @@ TEST_CASE("Newton converges quadratically on a nonlinear system", "[kernel][newt
         CHECK(cache.factorisations - before <= 1);
     }
 
+    SECTION("a modified-Newton failure falls back to plain Newton, which converges") {
+        // A stale factorisation of 3 J(x*) contracts the error only by 2/3 per iteration: with
+        // refresh_ratio 0.9 every such step is accepted, so modified Newton needs ~60
+        // iterations, more than max_iterations = 8; plain Newton from the same guess needs ~4.
+        const Vector x_star = x;
+        Vector y(2);
+        y << x_star[0] + 0.05, x_star[1] - 0.05;
+        NewtonSettings reuse = ns;
+        reuse.reuse_jacobian = true;
+        reuse.refresh_ratio = 0.9;
+        reuse.max_iterations = 8;
+        NewtonRecord plain_only = newton_solve(f, y, J, solver, [&] {
+            NewtonSettings e = reuse;
+            e.reuse_jacobian = false;
+            return e;
+        }());
+        REQUIRE(plain_only.converged);
+        REQUIRE(plain_only.iterations <= reuse.max_iterations);
+        y << x_star[0] + 0.05, x_star[1] - 0.05;
+        NewtonCache cache;
+        Vector R0(2);
+        f(x_star, R0, &J);
+        J *= 3.0;
+        REQUIRE(solver.factor(J));
+        cache.factorised = true, cache.refresh = false;  // the state a previous solve leaves
+        NewtonRecord rr = newton_solve(f, y, J, solver, reuse, &cache);
+        INFO("failure: " << rr.failure);
+        REQUIRE(rr.converged);
+        CHECK(rr.fell_back);
+        CHECK(cache.fallbacks == 1);
+        CHECK((y - x_star).norm() < 1e-12);
+        CHECK(rr.iterations > plain_only.iterations);  // the failed modified-Newton attempt counts
+        CHECK(cache.refresh);                          // the next solve starts with a fresh factorisation
+
+        SECTION("without the fallback condition (a good factorisation) nothing falls back") {
+            y << y[0] + 1e-3, y[1];
+            NewtonRecord again = newton_solve(f, y, J, solver, reuse, &cache);
+            REQUIRE(again.converged);
+            CHECK_FALSE(again.fell_back);
+            CHECK(cache.fallbacks == 1);
+        }
+    }
+
     SECTION("an iteration limit and a divergence are failures with a reason") {
         Vector y(2);
         y << -1.0, 1.0;

@@ -18,7 +18,17 @@ foreach(case v1.00_m0.00 v1.30_m-0.80)
   set_tests_properties(validation_reference_transient_${case} PROPERTIES TIMEOUT 300 COST 10)
 endforeach()
 
+# The deck as shipped (reused Jacobian) on a case beyond the reference's, v = 1.3, m' = -1.6,
+# against the same deck with exact Newton (about 20 s): reuse must not give up where exact
+# Newton converges (it once stopped there at t = 0.154 s with "diverging").
+add_test(NAME validation_reuse_vs_exact_v1.30_m-1.60
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reference.py
+          $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${VFSIM_VALIDATION_WORK_DIR}
+          --part reuse-vs-exact --v 1.3 --m-slope -1.6)
+set_tests_properties(validation_reuse_vs_exact_v1.30_m-1.60 PROPERTIES TIMEOUT 400 COST 20)
+
 set_tests_properties(validation_reference_static
   validation_reference_transient_v1.00_m0.00 validation_reference_transient_v1.30_m-0.80
+  validation_reuse_vs_exact_v1.30_m-1.60
   PROPERTIES LABELS validation SKIP_RETURN_CODE 77)
 set_tests_properties(validation_reference_static PROPERTIES TIMEOUT 120)

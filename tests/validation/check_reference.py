@@ -11,6 +11,9 @@ WORK_DIR     one output folder per case is (re)created here: <case> for the stat
                         before (mesh read correctly) and after the static swelling solve
              transient: the full 0.5 s run per case (10 000 steps); glottal width and flow
                         rate series vs *_series.csv (reported), f0 and amplitude (checked)
+             reuse-vs-exact: the deck as shipped (reused Jacobian) and with jacobian = "exact" at
+                        --v and --m-slope (default 1.3, -1.6): both complete, and the results
+                        agree within the reference tolerances
 --case       only this case of cases.json (default: all)
 --record-baseline FILE
              write every numeric summary.json value (and the static surface) of the runs into
@@ -285,6 +288,39 @@ def check_transient(name: str, case: dict, args, shared: str) -> bool:
     return table.ok
 
 
+# Keys of summary.json compared between the shipped (reused-Jacobian) and the exact-Jacobian
+# run, with the reference tolerances above (and 0.1 dB for SPL, as shared/reference/README.md).
+REUSE_KEYS = ("f0_hz", "glottal_width_amplitude_m", "prephonatory_gap_m", "closed_quotient",
+              "collision_pressure_mean_pa", "contact_length_mean_m", "spl_db")
+REUSE_TOL = dict(TOL, spl_db=("abs", 0.1))
+
+
+def check_reuse_vs_exact(v: float, m: float, args, shared: str) -> bool:
+    """The validation deck as shipped (jacobian = "reuse", policy = "stop") must complete a case
+    that exact Newton completes, with the same results within the reference tolerances."""
+    deck = reference_deck(args.source_dir)
+    case = {"v": v, "m_slope": m}
+    name = f"v{v:.2f}_m{m:.2f}"
+    table = Table()
+    runs = {}
+    for jac in ("reuse", "exact"):
+        out = os.path.join(args.work_dir, f"{name}_{jac}")
+        sets = case_sets(case, shared, deck) + ([] if jac == "reuse" else ["newton.jacobian=exact"])
+        proc, wall = post.run_vfsim(args.vfsim, deck, out, sets)
+        print(f"== {name}, jacobian = {jac}: exit {proc.returncode}, {wall:.1f} s, output {out}")
+        if proc.returncode != post.EXIT_OK:
+            table.fail(f"vfsim run ({jac})", f"exit {proc.returncode}")
+            print(post.describe_command(proc))
+            continue
+        runs[jac] = post.read_json(os.path.join(out, "summary.json"))
+    if len(runs) == 2:
+        for key in REUSE_KEYS:
+            table.compare(key, runs["exact"][key], runs["reuse"][key], tol=REUSE_TOL[key])
+        table.compare("newton_fallbacks", 0, runs["reuse"].get("newton_fallbacks", 0), tol=("none", 0.0), gate=False)
+    table.print(f"{name}: the shipped deck (reuse) against exact Newton")
+    return table.ok
+
+
 # ---------------------------------------------------------------------------------------------
 
 def main() -> int:
@@ -292,7 +328,9 @@ def main() -> int:
     ap.add_argument("vfsim")
     ap.add_argument("source_dir")
     ap.add_argument("work_dir")
-    ap.add_argument("--part", choices=("static", "transient"), required=True)
+    ap.add_argument("--part", choices=("static", "transient", "reuse-vs-exact"), required=True)
+    ap.add_argument("--v", type=float, default=1.3, help="reuse-vs-exact: swelling ratio v")
+    ap.add_argument("--m-slope", type=float, default=-1.6, help="reuse-vs-exact: m_slope")
     ap.add_argument("--case", help="only this case of cases.json")
     ap.add_argument("--record-baseline", metavar="FILE", help="record the runs' values into FILE")
     args = ap.parse_args()
@@ -300,6 +338,10 @@ def main() -> int:
     shared = post.locate_shared(args.source_dir)
     if shared is None:
         return post.missing_shared_exit(f"validation ({args.part})", args.source_dir)
+    if args.part == "reuse-vs-exact":
+        ok = check_reuse_vs_exact(args.v, args.m_slope, args, shared)
+        print("PASS" if ok else "FAIL", f"reuse vs exact at v = {args.v}, m' = {args.m_slope}")
+        return 0 if ok else 1
     cases = post.read_json(os.path.join(shared, "reference", "cases.json"))
     if args.case:
         if args.case not in cases:

@@ -108,6 +108,7 @@ std::string encode_checkpoint(const Checkpoint& c) {
     w.pod(static_cast<std::uint8_t>(c.newton_cache.factorised));
     w.pod(static_cast<std::uint8_t>(c.newton_cache.refresh));
     w.pod(static_cast<std::int64_t>(c.newton_cache.factorisations));
+    w.pod(static_cast<std::int64_t>(c.newton_cache.fallbacks));
     w.doubles(c.klu.pivot_values), w.doubles(c.klu.last_values);
     w.pod(static_cast<std::int64_t>(c.klu.full)), w.pod(static_cast<std::int64_t>(c.klu.refactor));
     w.pod(c.newton_iterations_total), w.pod(c.cut_steps);
@@ -181,6 +182,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::filesystem::pa
     c.newton_cache.factorised = r.pod<std::uint8_t>() != 0;
     c.newton_cache.refresh = r.pod<std::uint8_t>() != 0;
     c.newton_cache.factorisations = static_cast<long>(r.pod<std::int64_t>());
+    c.newton_cache.fallbacks = static_cast<long>(r.pod<std::int64_t>());
     c.klu.pivot_values = r.doubles(), c.klu.last_values = r.doubles();
     c.klu.full = static_cast<int>(r.pod<std::int64_t>()), c.klu.refactor = static_cast<int>(r.pod<std::int64_t>());
     c.newton_iterations_total = r.pod<std::int64_t>(), c.cut_steps = r.pod<std::int64_t>();

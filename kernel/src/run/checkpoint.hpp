@@ -38,7 +38,7 @@
 namespace vfsim {
 
 struct Checkpoint {
-    static constexpr std::uint32_t format_version = 2;  // 2: couplings and signals (ABI 2)
+    static constexpr std::uint32_t format_version = 3;  // 2: couplings and signals (ABI 2); 3: Newton fallbacks
 
     std::uint64_t deck_hash = 0, mesh_hash = 0;
     std::int64_t checkpoint_every = 0;  ///< the interval of the run that wrote it (0: none)

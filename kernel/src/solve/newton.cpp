@@ -6,9 +6,11 @@
 
 namespace vfsim {
 
-NewtonRecord newton_solve(const NewtonAssemble& assemble, Eigen::VectorXd& x,
-                          Eigen::SparseMatrix<double, Eigen::ColMajor, int>& J, KluSolver& solver,
-                          const NewtonSettings& s, NewtonCache* cache) {
+namespace {
+
+NewtonRecord iterate(const NewtonAssemble& assemble, Eigen::VectorXd& x,
+                     Eigen::SparseMatrix<double, Eigen::ColMajor, int>& J, KluSolver& solver, const NewtonSettings& s,
+                     NewtonCache* cache) {
     NewtonRecord rec;
     NewtonCache local;
     const bool reuse = s.reuse_jacobian && cache;
@@ -17,9 +19,10 @@ NewtonRecord newton_solve(const NewtonAssemble& assemble, Eigen::VectorXd& x,
     Eigen::VectorXd& x_prev = c.previous;
     R.resize(x.size());
     bool last_step_stale = false;  // the last update used a reused (not fresh) Jacobian
+    bool revisit = false;          // back at an iterate whose residual is recorded already
     using clock = std::chrono::steady_clock;
     auto seconds_since = [](clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); };
-    for (int k = 0;; ++k) {
+    for (;;) {
         const bool fresh = !reuse || c.refresh || !c.factorised;
         auto t0 = clock::now();
         std::string err = assemble(x, R, fresh ? &J : nullptr);
@@ -27,18 +30,22 @@ NewtonRecord newton_solve(const NewtonAssemble& assemble, Eigen::VectorXd& x,
         const double norm = err.empty() ? R.norm() : INFINITY;
         // A reused Jacobian whose update did not contract enough (or led to an inadmissible
         // state) is undone: back to the previous iterate, with a fresh Jacobian there.
+        // The undone update is not an iteration: the history stays that of x_prev, so the
+        // divergence window and the iteration limit count Newton iterates only.
         if (last_step_stale && !(norm <= s.refresh_ratio * rec.residuals.back())) {
             x = x_prev;
             c.refresh = true;
             last_step_stale = false;
-            --k;
+            revisit = true;
             continue;
         }
         if (!err.empty()) {
             rec.failure = err;
             return rec;
         }
-        rec.residuals.push_back(norm);
+        if (!revisit) rec.residuals.push_back(norm);
+        revisit = false;
+        const int k = static_cast<int>(rec.residuals.size()) - 1;  // iterate index: ‖R_k‖ = norm
         if (!std::isfinite(norm)) {
             rec.failure = "the residual norm is not finite";
             return rec;
@@ -83,6 +90,31 @@ NewtonRecord newton_solve(const NewtonAssemble& assemble, Eigen::VectorXd& x,
             return rec;
         }
     }
+}
+
+}  // namespace
+
+NewtonRecord newton_solve(const NewtonAssemble& assemble, Eigen::VectorXd& x,
+                          Eigen::SparseMatrix<double, Eigen::ColMajor, int>& J, KluSolver& solver,
+                          const NewtonSettings& s, NewtonCache* cache) {
+    const bool reuse = s.reuse_jacobian && cache;
+    if (!reuse) return iterate(assemble, x, J, solver, s, cache);
+    // Modified Newton must never fail a solve that plain Newton converges: on any failure,
+    // start again from the same guess with a fresh Jacobian at every iteration.
+    cache->initial = x;
+    NewtonRecord rec = iterate(assemble, x, J, solver, s, cache);
+    if (rec.converged) return rec;
+    x = cache->initial;
+    NewtonSettings exact = s;
+    exact.reuse_jacobian = false;
+    NewtonRecord again = iterate(assemble, x, J, solver, exact, cache);
+    ++cache->fallbacks;
+    cache->refresh = true;  // the next solve starts from a fresh factorisation
+    again.fell_back = true;
+    again.iterations += rec.iterations;
+    if (!again.converged)
+        again.failure += " (with a fresh Jacobian every iteration, after modified Newton failed: " + rec.failure + ")";
+    return again;
 }
 
 }  // namespace vfsim

@@ -35,9 +35,10 @@ struct NewtonCache {
     bool factorised = false;
     bool refresh = true;
     long factorisations = 0;  ///< Jacobian assemblies + factorisations so far
+    long fallbacks = 0;       ///< solves that modified Newton failed and plain Newton redid
     // Wall-clock seconds spent so far, for the benchmark's breakdown.
     double assembly_s = 0, factor_s = 0, solve_s = 0;
-    Eigen::VectorXd residual, previous;  ///< workspace, kept to avoid allocating per solve
+    Eigen::VectorXd residual, previous, initial;  ///< workspace, kept to avoid allocating per solve
 };
 
 struct NewtonRecord {
@@ -45,6 +46,7 @@ struct NewtonRecord {
     int iterations = 0;             ///< number of linear solves
     std::vector<double> residuals;  ///< ‖R_k‖, k = 0 … iterations
     std::string failure;            ///< why it failed (empty if converged)
+    bool fell_back = false;         ///< modified Newton failed; the result is plain Newton's
 };
 
 /// The problem: fill R (and J if non-null) at x; return an empty string on success or a
@@ -53,7 +55,9 @@ using NewtonAssemble = std::function<std::string(const Eigen::VectorXd& x, Eigen
                                                  Eigen::SparseMatrix<double, Eigen::ColMajor, int>* J)>;
 
 /// Solve in place from the initial guess x. J must already have the problem's pattern.
-/// With s.reuse_jacobian, `cache` (required then) carries the factorisation state across calls.
+/// With s.reuse_jacobian, `cache` (required then) carries the factorisation state across calls,
+/// and a failed modified-Newton solve is redone from the same guess by plain Newton (a fresh
+/// Jacobian every iteration), so reuse never fails a solve that exact Newton converges.
 NewtonRecord newton_solve(const NewtonAssemble& assemble, Eigen::VectorXd& x,
                           Eigen::SparseMatrix<double, Eigen::ColMajor, int>& J, KluSolver& solver,
                           const NewtonSettings& s, NewtonCache* cache = nullptr);
