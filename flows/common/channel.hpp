@@ -56,6 +56,15 @@ inline ChannelParameters read_channel_params(const ParamValues& v) {
     c.half_gap = v.real("half_gap");
     c.contact_offset = v.real("contact_offset");
     c.y_max_static = v.string("y_max_from") == "swollen";
+    // Y_c below y_max puts the contact plane inside the fold before anything moves: the first
+    // step would fail as an inadmissible state without saying why.
+    if (c.contact_offset > c.half_gap) {
+        std::ostringstream m;
+        m << "contact_offset = " << c.contact_offset << " m is larger than half_gap = " << c.half_gap
+          << " m: the contact plane Y_c = Y_mid − contact_offset would lie below the fold's highest node "
+             "(inside the fold at rest). Use contact_offset < half_gap (the study: 3e-5 < 3e-4)";
+        throw Error(m.str());
+    }
     return c;
 }
 

@@ -209,6 +209,15 @@ def part_deck_params(args, check: Checks) -> None:
     for deck in shipped_decks(args.source_dir):
         rel = os.path.relpath(deck, args.source_dir)
         sets = list(PARAM_SETS)
+        if "v" not in load_toml(deck).get("params", {}):
+            # Not a swelling deck (e.g. the cantilever): the same --set is then a typo and
+            # must be refused, not silently added as an unused value.
+            proc = post.subprocess.run([args.vfsim, "check", deck, "--set", PARAM_SETS[0]],
+                                       capture_output=True, text=True)
+            check(proc.returncode == 1 and "has no 'v' in [params]" in proc.stderr,
+                  f"{rel}: has no params.v, and --set {PARAM_SETS[0]} is refused (exit {proc.returncode})")
+            rows.append((rel, "no params.v", "-", "-", "-"))
+            continue
         if rel == REFERENCE_DECK:
             if shared is None:
                 status = post.missing_shared_exit(f"{rel} in deck_params", args.source_dir)

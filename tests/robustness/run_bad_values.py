@@ -173,6 +173,7 @@ class Case:
     mesh: Optional[str] = None  # written as mesh.msh next to the deck
     command: str = "run"
     check: Optional[Callable[[str], None]] = None  # extra check of a successful run's output folder
+    extra: List[str] = field(default_factory=list)  # further command-line arguments (e.g. --set)
 
 
 def out_of_range(name: str, ctx: str, value: str, rng: str) -> str:
@@ -318,6 +319,67 @@ def build_cases():
              [r"\[\[postprocess\]\] #1 \(collision\): there is no contact block named 'left'; contact blocks of "
               r"the deck: contact"], command="check"))
 
+    # --- models that are wrong but would run (run/model_checks.hpp) -------------------------
+    # A body free to move: no Dirichlet at all, one component only, an island of the mesh.
+    no_support = edit(strip_deck, '[[dirichlet]]\nfacets = "fixed"\n', '')
+    add(Case("no [[dirichlet]]: a rigid body", no_support, EXIT_INPUT,
+             [r"deck\.toml: the model can move as a rigid body: the mesh is free in 3 of its 3 rigid motions "
+              r"\(translation in x, translation in y and a rotation in the x-y plane\).*No \[\[dirichlet\]\] block "
+              r"fixes any of its nodes"], mesh=strip, command="check"))
+    add(Case("[[dirichlet]] fixing only x: free in y", edit(strip_deck, 'facets = "fixed"\n',
+             'facets = "fixed"\ncomponents = "x"\n'), EXIT_INPUT,
+             [r"the mesh is free in 2 of its 3 rigid motions \(translation in y and a rotation in the x-y plane\).*"
+              r"components = \"xy\""],
+             mesh=strip, command="check"))
+    island_nodes = STRIP_NODES + [(9, 5, 0), (10, 6, 0), (11, 5, 1)]
+    add(Case("a disconnected island", strip_deck, EXIT_INPUT,
+             [r"the part of the mesh that holds node 9 at \(0\.005, 0\) m \(3 of 11 nodes, not connected to "
+              r"the rest\) is free in 3 of its 3 rigid motions"],
+             mesh=strip_mesh(nodes=island_nodes, triangles=STRIP_TRIANGLES + [(13, 9, 10, 11)]), command="check"))
+    add(Case("an orphan node (in no triangle)", strip_deck, EXIT_INPUT,
+             [AT_MESH_FILE + r": mesh '{mesh}': node 9 at \(0\.004, 0\.002\) m belongs to no triangle: it would "
+              r"have no stiffness"], mesh=strip_mesh(nodes=STRIP_NODES + [(9, 4, 2)]), command="check"))
+    add(Case("a triangle given twice", strip_deck, EXIT_INPUT,
+             [AT_MESH_FILE + r": mesh '{mesh}': triangle 13 \(nodes 1, 2, 6\) repeats triangle 7: a cell given "
+              r"twice counts twice"], mesh=strip_mesh(triangles=STRIP_TRIANGLES + [(13, 1, 2, 6)]), command="check"))
+    add(Case("a flow on the clamped wall", edit(strip_deck, 'facets = "pressure"', 'facets = "fixed"'), EXIT_INPUT,
+             ['{at:separation"\nfacets = |"fixed"}' + r": \[flow\] \(bernoulli_separation\) loads facets 'fixed', whose "
+              r"nodes are all fixed by \[\[dirichlet\]\]: it would have no effect"], mesh=strip, command="check"))
+    add(Case("a mesh scaled by 1e-30: the tolerance is met by u = 0", edit(strip_deck, "scale = 1e-3", "scale = 1e-33"),
+             EXIT_INPUT, [r"deck\.toml: \[newton\] abs_tol = 1e-11 N/m is not small against this "
+                          r"model's force scale [0-9.e+-]+ N/m.*Check \[mesh\] scale"], mesh=strip, command="check"))
+    add(Case("Newmark gamma < 1/2", edit(strip_deck, "[[dirichlet]]", "[newmark]\ngamma = 0.4\n\n[[dirichlet]]"),
+             EXIT_INPUT, [r"{at:0.4}: " + out_of_range("gamma", r"\[newmark\]", "0.4", "[0.5, 1]")], mesh=strip,
+             command="check"))
+    add(Case("Newmark beta absurd", edit(strip_deck, "[[dirichlet]]", "[newmark]\nbeta = 1e6\n\n[[dirichlet]]"),
+             EXIT_INPUT, [r"{at:1e6}: " + out_of_range("beta", r"\[newmark\]", "1e+06", "(0, 1]")], mesh=strip,
+             command="check"))
+    add(Case("Newmark beta < gamma/2", edit(strip_deck, "[[dirichlet]]",
+                                             "[newmark]\ngamma = 0.6\nbeta = 0.2\n\n[[dirichlet]]"),
+             EXIT_INPUT, [r"{line:[newmark]}: \[newmark\] beta = 0\.2 is below gamma/2 = 0\.3: the scheme is then "
+                          r"only conditionally stable"], mesh=strip, command="check"))
+    add(Case("contact plane below the fold (contact_offset > half_gap)", edit(m5_deck, "r_sep = 1.2\n",
+             "r_sep = 1.2\ncontact_offset = 4e-4\n"), EXIT_INPUT,
+             [r"\[flow\] \(bernoulli_separation\).*contact_offset = 0\.0004 m is larger than half_gap = 0\.0003 m: "
+              r"the contact plane .* \(inside the fold at rest\)"], command="check"))
+
+    # --- a --set of a named value the deck does not have is a typo, not a new value ---------
+    for cmd in ("check", "run"):
+        add(Case(f"{cmd} --set params.V (the deck has v)", m5_deck, EXIT_INPUT,
+                 [r"unknown named value in override '--set params\.V=1\.0': the deck .*deck\.toml has no 'V' in "
+                  r"\[params\]; did you mean 'v'\? Its named values: nu, v"],
+                 command=cmd, extra=["--set", "params.V=1.0"]))
+
+    # --- everything the run can know before the first step is checked by `check` -----------
+    glottal = '[[postprocess]]\ntype = "glottal_width"\n\n'
+    add(Case("a postprocessor given twice", edit(m5_deck, "[contact]", glottal + glottal + "[contact]"), EXIT_INPUT,
+             [r"\[\[postprocess\]\] #2 \(glottal_width\) repeats \[\[postprocess\]\] #1 \(glottal_width\) with "
+              r"the same parameters"], command="check"))
+    add(Case("two probes with one column name", edit(m5_deck, "[[dirichlet]]",
+             '[output]\nprobes = "separation-inf, separation-inf"\n\n[[dirichlet]]'), EXIT_INPUT,
+             [r"the timeseries column 'u_x_separation-inf_m' would be written twice: by \[output\] probes "
+              r"\('separation-inf'\) and by \[output\] probes"], command="check"))
+
 
 # ---------------------------------------------------------------------------------------------
 # Running
@@ -358,7 +420,7 @@ def run_case(c: Case, folder: str):
         with open(mesh_path, "w") as f:
             f.write(c.mesh)
     out = os.path.join(folder, "out")
-    argv = [args.vfsim, c.command, deck_path] + (["-o", out, "-q"] if c.command == "run" else [])
+    argv = [args.vfsim, c.command, deck_path] + (["-o", out, "-q"] if c.command == "run" else []) + c.extra
     env = dict(os.environ)
     env.pop("VFSIM_PLUGIN_PATH", None)
     r = subprocess.run(argv, capture_output=True, text=True, env=env, timeout=300)

@@ -41,7 +41,7 @@ class Checks:
 FILL = {
     "plugins": {},
     "newmark": {},
-    "traction": [{"facets": "fixed", "value": [0.0, 0.0]}],
+    "traction": [{"facets": "pressure", "value": [0.0, 0.0]}],
     "model": {},
     "failure": {},
 }

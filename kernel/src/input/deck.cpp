@@ -311,6 +311,20 @@ void Deck::apply_override(const std::string& text) {
     if (parsed.size() != 1 || !parsed.contains("v")) throw bad("the value is not a single TOML value");
     toml::node& new_value = *parsed.get("v");
 
+    // Every other section is validated against its keys, [params] is not (its names are the
+    // user's): a misspelt named value would only add an unused one and the run would be for
+    // the old value. An override may change a named value, never invent one.
+    if (parts.front() == "params" && parts.size() >= 2) {
+        std::vector<std::string> names;
+        const toml::table* pt = root_["params"].as_table();
+        if (pt)
+            for (auto&& [k, v] : *pt) names.emplace_back(k.str());
+        if (!pt || !pt->contains(parts[1]))
+            throw Error("unknown named value in override '" + origin + "': the deck " + file_.string() + " has no '" +
+                        parts[1] + "' in [params]" + did_you_mean(parts[1], names) +
+                        " Its named values: " + (names.empty() ? std::string("(none)") : join_names(names)));
+    }
+
     // Walk (creating missing tables) to the parent of the last component.
     toml::node* cur = &root_;
     std::string walked;

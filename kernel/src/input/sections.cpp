@@ -31,8 +31,12 @@ ParamList time_keys() {
 
 ParamList newmark_keys() {
     ParamList p;
-    p.real("gamma", "1", "Newmark γ (½ = no numerical damping)").fallback(0.5).positive();
-    p.real("beta", "1", "Newmark β (¼ = average acceleration)").fallback(0.25).positive();
+    // Unconditional stability needs γ ≥ ½ and β ≥ γ/2 (the pair is checked by the model);
+    // γ > ½ damps, and beyond 1 the scheme is only first-order and absurdly dissipative.
+    p.real("gamma", "1", "Newmark γ (½ = no numerical damping; > ½ damps)").fallback(0.5).range(0.5, 1.0);
+    p.real("beta", "1", "Newmark β (¼ = average acceleration); needs β ≥ γ/2")
+        .fallback(0.25)
+        .range(0.0, 1.0, false, true);
     return p;
 }
 

@@ -13,6 +13,7 @@
 #include "input/suggest.hpp"
 #include "mesh/gmsh_reader.hpp"
 #include "run/deck_tables.hpp"
+#include "run/model_checks.hpp"
 
 namespace vfsim {
 
@@ -68,7 +69,8 @@ std::vector<std::string> plugin_keys(const TypeEntry& e) {
 /// Builds a Model from a deck, one member function per section.
 class ModelReader {
 public:
-    ModelReader(const Registry& reg, Deck& deck) : reg_(reg), deck_(deck), root_(deck.root()) {}
+    ModelReader(const Registry& reg, Deck& deck, const BuildOptions& opt)
+        : reg_(reg), deck_(deck), root_(deck.root()), opt_(opt) {}
     Model read();
 
 private:
@@ -86,10 +88,14 @@ private:
     void check_time_grid() const;
     void resolve_names();
     std::string facets_key(toml::table& t, const std::string& ctx) const;
+    void check_moves(const toml::table& t, const std::vector<int>& facets, const std::string& ctx,
+                     const std::string& what) const;
+    void check_built();
 
     const Registry& reg_;
     Deck& deck_;
     toml::table& root_;
+    const BuildOptions opt_;
     Model m_;
     bool reference_density_ = false;
     std::vector<toml::table*> flow_tables_, contact_tables_;  ///< per block, for the messages
@@ -111,7 +117,41 @@ Model ModelReader::read() {
     check_time_grid();
     if (m_.settings.dynamic) m_.settings.steps = static_cast<int>(std::llround(m_.settings.t_end / m_.settings.dt));
     m_.system->finalize();
+    check_built();
     return std::move(m_);
+}
+
+/// A block that loads (or holds a law on) facets whose nodes are all fixed does nothing: it is
+/// almost surely placed on the wrong group (e.g. a flow on the clamped wall).
+void ModelReader::check_moves(const toml::table& t, const std::vector<int>& facets, const std::string& ctx,
+                              const std::string& what) const {
+    if (facets.empty() || !all_nodes_fixed(*m_.system, facets)) return;
+    const toml::node* f = t.get("facets");
+    const std::string group = f ? f->value<std::string>().value_or("") : "";
+    throw Error(deck_.where(f ? *f : static_cast<const toml::node&>(t)) + ": " + ctx + " " + what + " facets '" +
+                group +
+                "', whose nodes are all fixed by [[dirichlet]]: it would have no effect. Name the facet group "
+                "of the moving surface");
+}
+
+/// The checks that need the whole model: rigid motions, the tolerance against the model's
+/// force scale, and the timeseries columns.
+void ModelReader::check_built() {
+    System& sys = *m_.system;
+    if (opt_.require_supports) check_supports(sys, deck_.file().string());
+    // An absolute tolerance is in N/m: for a mesh far smaller (or softer) than intended it
+    // may be met by u = 0 itself, and the run would "converge" without solving anything.
+    const double scale = residual_scale(sys);
+    const double tol = m_.settings.newton.abs_tol;
+    if (std::isfinite(scale) && !(tol < 1e-6 * scale)) {
+        const toml::node* nt = root_["newton"].as_table() ? root_["newton"].as_table()->get("abs_tol") : nullptr;
+        throw Error((nt ? deck_.where(*nt) : deck_.file().string()) + ": [newton] abs_tol = " + fmt(tol) +
+                    " N/m is not small against this model's force scale " + fmt(scale) +
+                    " N/m (largest stiffness × mesh extent): the solve would stop without solving. Check [mesh] "
+                    "scale (m per mesh unit) and the materials' moduli, or set abs_tol ≤ " +
+                    fmt(1e-10 * scale));
+    }
+    check_timeseries_columns(m_, deck_.file().string());
 }
 
 void ModelReader::check_sections() const {
@@ -134,6 +174,10 @@ void ModelReader::read_mesh() {
     fs::path file = v.string("file");
     if (file.is_relative()) file = deck_.dir() / file;
     Mesh mesh = at_node(deck_, *t->get("file"), [&] { return read_gmsh(file, v.real("scale")); });
+    at_node(deck_, *t->get("file"), [&] {
+        check_mesh_topology(mesh);
+        return 0;
+    });
     m_.system = std::make_unique<System>(std::move(mesh));
 }
 
@@ -147,6 +191,14 @@ void ModelReader::read_settings() {
     }
     ParamValues v = deck_.validate(section(deck_, root_, "newmark"), deck_section("newmark").params, "[newmark]");
     s.gamma = v.real("gamma"), s.beta = v.real("beta");
+    if (s.beta < s.gamma / 2) {
+        const toml::node* nm = root_.get("newmark");
+        throw Error(deck_.where(nm ? *nm : static_cast<const toml::node&>(root_)) +
+                    ": [newmark] beta = " + fmt(s.beta) + " is below gamma/2 = " + fmt(s.gamma / 2) +
+                    ": the scheme is then only conditionally stable and the time step is not checked against "
+                    "it; use beta ≥ gamma/2 (beta = (gamma + 1/2)²/4 damps the highest frequencies most), e.g. "
+                    "gamma = 0.5, beta = 0.25");
+    }
     v = deck_.validate(section(deck_, root_, "newton"), deck_section("newton").params, "[newton]");
     s.newton.abs_tol = v.real("abs_tol");
     s.newton.rel_tol = v.real("rel_tol");
@@ -232,6 +284,7 @@ void ModelReader::read_surfaces() {
         SurfaceTerm s;
         s.name = v.string("facets");
         s.facets = at_node(deck_, *t.get("facets"), [&] { return m_.system->facet_group(s.name); });
+        check_moves(t, s.facets, ctx, "holds its law on");
         toml::table* lt = table_at(deck_, t, "law", ctx);
         if (!lt) throw Error(deck_.where(t) + ": " + ctx + " needs a law = { type = \"...\", ... }");
         s.law = make_plugin<SurfaceLaw>(deck_, reg_, *lt, ctx + " law");
@@ -257,6 +310,7 @@ void ModelReader::read_tractions() {
         TractionTerm tt;
         tt.name = v.string("facets");
         tt.facets = at_node(deck_, *t.get("facets"), [&] { return sys.facet_group(tt.name); });
+        check_moves(t, tt.facets, ctx, "loads");
         tt.nodal_traction.assign(sys.mesh().nodes.size(), Vec3::Zero());
         const Vec3 value(val[0], val[1], dim == 3 ? val[2] : 0.0);
         for (int n : sys.mesh().nodes_of(tt.name, dim - 1)) tt.nodal_traction[n] = value;
@@ -286,6 +340,7 @@ void ModelReader::read_couplings() {
         if (b.group.empty() && b.law->loads_surface())
             throw Error(deck_.where(t) + ": " + b.context + " loads a surface and needs facets = \"<facet group>\"");
         if (!b.group.empty()) b.facets = at_node(deck_, *t.get("facets"), [&] { return sys.facet_group(b.group); });
+        if (b.law->loads_surface()) check_moves(t, b.facets, b.context, "loads");
         if (b.law->loads_surface()) {
             PressureTerm pt;
             pt.name = b.group;
@@ -338,6 +393,7 @@ void ModelReader::read_contacts() {
         ct.name = facets_key(t, ctx);
         ct.law = make_plugin<Contact>(deck_, reg_, t, ctx, block_keys);
         ct.facets = at_node(deck_, *t.get("facets"), [&] { return sys.facet_group(ct.name); });
+        check_moves(t, ct.facets, b.context, "acts on");
         ct.normal = normal;
         b.term = static_cast<int>(sys.contacts().size());
         sys.add_contact(std::move(ct));
@@ -373,11 +429,18 @@ void ModelReader::read_postprocessors() {
         const std::string ctx = "[[postprocess]] #" + std::to_string(i + 1);
         auto p = make_plugin<Postprocessor>(deck_, reg_, *post[i], ctx, deck_section("postprocess").own_keys());
         const std::string who = ctx + " (" + post[i]->get("type")->value<std::string>().value_or("") + ")";
+        // The same block twice writes the same summary keys and fields: the second would
+        // silently overwrite the first.
+        for (size_t j = 0; j < i; ++j)
+            if (*post[j] == *post[i])
+                throw Error(deck_.where(*post[i]) + ": " + who + " repeats " + m_.post_context[j] +
+                            " with the same parameters: its results would overwrite the other's; remove one");
         at_node(deck_, *post[i], [&] {
             p->setup(ModelSetup(m_, who));
             return 0;
         });
         m_.post.push_back(std::move(p));
+        m_.post_context.push_back(who);
     }
 }
 
@@ -414,6 +477,8 @@ void ModelReader::check_time_grid() const {
 
 }  // namespace
 
-Model build_model(const Registry& reg, Deck& deck) { return ModelReader(reg, deck).read(); }
+Model build_model(const Registry& reg, Deck& deck, const BuildOptions& options) {
+    return ModelReader(reg, deck, options).read();
+}
 
 }  // namespace vfsim

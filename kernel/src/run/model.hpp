@@ -55,6 +55,7 @@ struct Model {
     std::vector<Probe> probes;
     std::vector<TractionPhase> traction_phases;
     std::vector<std::shared_ptr<Postprocessor>> post;
+    std::vector<std::string> post_context;  ///< "[[postprocess]] #2 (<type>)" per postprocessor
 
     /// Switch the dead loads to the static (false) or the dynamic (true) phase.
     void set_traction_phase(bool dynamic_phase);
@@ -63,7 +64,15 @@ struct Model {
 /// Read `[plugins]` of a deck and load what it names (before the deck can be validated).
 void load_deck_plugins(PluginManager& pm, Deck& deck);
 
-/// Validate the deck and build the model; throws vfsim::Error with file:line:col.
-Model build_model(const Registry& reg, Deck& deck);
+/// What build_model() may allow beyond a model for `vfsim run`.
+struct BuildOptions {
+    /// Refuse a model whose Dirichlet constraints leave a rigid motion free (run/model_checks.hpp).
+    /// Off for analyses where a free body is meaningful (the rigid modes of a modal analysis).
+    bool require_supports = true;
+};
+
+/// Validate the deck and build the model; throws vfsim::Error with file:line:col. Also refuses
+/// models that are wrong but would run (run/model_checks.hpp).
+Model build_model(const Registry& reg, Deck& deck, const BuildOptions& options = {});
 
 }  // namespace vfsim

@@ -3,7 +3,10 @@
 #include <iostream>
 #include <sstream>
 
+#include <vfsim/error.hpp>
+
 #include "io/atomic_file.hpp"
+#include "run/model_checks.hpp"
 
 namespace vfsim {
 
@@ -52,18 +55,8 @@ void FieldWriter::write(int step, double t, const Vector& u, const Vector* v) {
 }
 
 LevelRecorder::LevelRecorder(Model& m, SystemStepView& view) : m_(m), view_(view) {
-    columns_ = {"t_s", "newton_iterations"};
-    for (int k = 0; k < m.signals.size(); ++k) columns_.push_back(m.signals.spec(k).name);
-    for (const Probe& p : m.probes)
-        for (const char* c : {"x", "y", "z"}) {
-            if (c[0] == 'z' && m.system->dim() != 3) break;
-            columns_.push_back(std::string("u_") + c + "_" + p.name + "_m");
-        }
-    for (const auto& p : m.post) {
-        const auto c = p->columns();
-        post_columns_.push_back(c.size());
-        columns_.insert(columns_.end(), c.begin(), c.end());
-    }
+    for (const auto& [name, by] : timeseries_columns(m)) columns_.push_back(name);
+    for (const auto& p : m.post) post_columns_.push_back(p->columns().size());
     row_.assign(columns_.size(), 0.0);
 }
 
@@ -103,9 +96,19 @@ void LevelRecorder::observe_static(const Vector& u) {
     }
 }
 
+void RunResults::claim(const std::string& name, const char* what) {
+    auto [it, fresh] = written_.emplace(std::string(what) + " " + name, who_);
+    if (!fresh && it->second != who_)
+        throw Error(who_ + " writes the " + what + " '" + name + "', which " + it->second +
+                    " wrote already; give one of the blocks other parameters or remove it");
+}
+
 void finish_postprocessors(Model& m, Summary& summary, const fs::path& out_dir) {
     RunResults results(summary);
-    for (auto& p : m.post) p->finish(results);
+    for (size_t i = 0; i < m.post.size(); ++i) {
+        results.writer(m.post_context[i]);
+        m.post[i]->finish(results);
+    }
     if (results.fields().empty()) return;
     FieldData fd;
     for (const auto& [name, values] : results.fields()) fd.cell_scalars.emplace_back(name, &values);

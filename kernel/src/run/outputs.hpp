@@ -4,6 +4,7 @@
 // columns), the ParaView fields, static_surface.csv, and the postprocessors' end results.
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,14 +33,24 @@ private:
 class RunResults final : public Results {
 public:
     explicit RunResults(Summary& s) : summary_(s) {}
-    void scalar(const std::string& key, double value) override { summary_.set(key, value); }
+    /// The block whose results follow ("[[postprocess]] #2 (<type>)"): a key or field that
+    /// another block wrote already is an error naming both, never a silent overwrite.
+    void writer(const std::string& who) { who_ = who; }
+    void scalar(const std::string& key, double value) override {
+        claim(key, "summary key");
+        summary_.set(key, value);
+    }
     void cell_field(const std::string& name, const std::vector<double>& values) override {
+        claim(name, "field");
         fields_.emplace_back(name, values);
     }
     const std::vector<std::pair<std::string, std::vector<double>>>& fields() const { return fields_; }
 
 private:
+    void claim(const std::string& name, const char* what);
     Summary& summary_;
+    std::string who_;
+    std::map<std::string, std::string> written_;  ///< name → the block that wrote it
     std::vector<std::pair<std::string, std::vector<double>>> fields_;
 };
 

@@ -290,6 +290,7 @@ int RunSession::interrupted(int sig, const DynamicState& s, const TimeLoop& loop
     summary_.set("newton_iterations_total", loop.total_iterations);
     summary_.set("cut_steps", loop.cut_steps);
     summary_.set("jacobian_factorisations", cache_.factorisations);
+    summary_.set("newton_fallbacks", cache_.fallbacks);
     const std::string msg = "interrupted at step " + std::to_string(s.step) + " (t = " + fmt(s.t) +
                             " s); resume with: " + resume_command(deck_, out_dir_);
     summary_.set("interrupted_by", signal_name(sig));
@@ -304,6 +305,7 @@ int RunSession::failed(const StepOutcome& o, const DynamicState& s, const TimeLo
     summary_.set("newton_iterations_total", loop.total_iterations);
     summary_.set("newton_failures", o.newton_failed ? 1 : 0);
     summary_.set("cut_steps", loop.cut_steps);
+    summary_.set("newton_fallbacks", cache_.fallbacks);
     summary_.set("failure", o.failure);
     // No checkpoint here: the solver state has moved on through the rejected attempts, so one
     // of level n would not continue as this run did. The last periodic one does (a restart
@@ -326,6 +328,8 @@ int RunSession::completed(const DynamicState& s, const TimeLoop& loop) {
     summary_.set("newton_failures", 0);
     summary_.set("cut_steps", loop.cut_steps);
     summary_.set("jacobian_factorisations", cache_.factorisations);
+    // Solves where modified Newton failed and plain Newton (fresh Jacobians) converged instead.
+    summary_.set("newton_fallbacks", cache_.fallbacks);
     finish_postprocessors(m_, summary_, out_dir_);
     // Where the time went (bench/run_bench.py reads it).
     timing_.set("assembly_s", cache_.assembly_s);
