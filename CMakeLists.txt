@@ -18,6 +18,20 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(VFSIM_PLUGIN_SUBDIR lib/vfsim/plugins)
 set(VFSIM_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/${VFSIM_PLUGIN_SUBDIR})
 
+# The version `vfsim --version`, run.log and summary.json report: the project version and, when
+# the source is a git checkout, `git describe` at configure time (empty otherwise).
+set(VFSIM_GIT_DESCRIBE "")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty
+                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                  OUTPUT_VARIABLE VFSIM_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE vfsim_git_result ERROR_QUIET)
+  if(NOT vfsim_git_result EQUAL 0)
+    set(VFSIM_GIT_DESCRIBE "")
+  endif()
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(tomlplusplus 3 REQUIRED)

@@ -10,8 +10,12 @@
 // The kernel (vfsim::kernel_internal) ...
 #include "input/deck.hpp"
 #include "input/sections.hpp"
+#include "io/io_error.hpp"
+#include "io/printable.hpp"
 #include "plugins/loader.hpp"
+#include "run/deck_check.hpp"
 #include "run/simulation.hpp"
+#include "version.hpp"
 // ... and the tools on top of it (tools/).
 #include "conform/conform.hpp"
 #include "docs/describe.hpp"
@@ -30,8 +34,11 @@ commands:
                       --restart             continue from DIR/checkpoint.bin (same deck, mesh
                                             and --set options; refused otherwise); the result
                                             is bitwise that of an uninterrupted run
-  check DECK [--set key=value]...
+  check DECK [--set key=value]... [--no-deck-plugins]
                       load the plugins and validate the whole deck, then stop
+                      --no-deck-plugins  do not load the libraries the deck's [plugins] names
+                                         (a deck is code: they run when loaded); check what
+                                         does not need them and list what was skipped
   plugins             list the loaded plugin libraries and their types
   describe NAME       print the parameters of a plugin type or a kernel section (such as
                       "mesh" or "[[region]]") as Markdown; without NAME, every section and
@@ -45,17 +52,24 @@ commands:
   sweep STUDY.toml [-o DIR] [-j N]
                       run a parameter study: every case in parallel, then DIR/study.csv
   help                this text
+  --version           the version of this build
 
 Plugins are searched next to the executable (../lib/vfsim/plugins), then in the folders of
 VFSIM_PLUGIN_PATH, then in the deck's [plugins] paths; [plugins] load adds libraries by path.
+A deck is code: its [plugins] libraries run native code when loaded, also under check.
+VFSIM_NO_DECK_PLUGINS=1 forbids them for every command (check then works as --no-deck-plugins).
 SIGINT or SIGTERM during the time steps stops after the current step with the results so far,
 a checkpoint and the command that resumes the run (a second signal ends it at once).
 Exit status: 0 success, 1 input error (also a refused restart), 2 usage error, 3 solver
-failure (results up to the last good step are written), 4 interrupted by SIGINT/SIGTERM.
+failure (results up to the last good step are written), 4 interrupted by SIGINT/SIGTERM,
+6 output error (a write failed, e.g. disk full; or -o is a file or a non-empty folder that
+is not a vfsim run folder), 7 another run is writing into the output folder now.
 )";
 
 struct Args {
     std::string command, target, out;
+    bool out_given = false;  ///< -o was given (maybe as ""), as opposed to the default folder
+    bool no_deck_plugins = false;
     std::vector<std::string> overrides;
     bool quiet = false;
     int checkpoint_every = 0;
@@ -85,8 +99,12 @@ Args parse(int argc, char** argv) {
             if (i + 1 >= argc) throw std::invalid_argument("option " + s + " needs a value");
             return argv[++i];
         };
-        if (s == "-o" || s == "--output")
+        if (s == "-o" || s == "--output") {
             a.out = value();
+            a.out_given = true;
+            if (a.out.empty()) throw std::invalid_argument("option " + s + " needs a folder, got an empty name");
+        } else if (s == "--no-deck-plugins")
+            a.no_deck_plugins = true;
         else if (s == "--set")
             a.overrides.push_back(value());
         else if (s.rfind("--set=", 0) == 0)
@@ -140,6 +158,32 @@ std::string usage_text() {
     return u;
 }
 
+/// An error message for the terminal: the bytes of a bad file it quotes are escaped.
+void print_error(const std::exception& e) { std::cerr << "vfsim: error: " << vfsim::printable(e.what(), true) << "\n"; }
+
+int cmd_check(vfsim::PluginManager& pm, vfsim::Deck& deck, const Args& args) {
+    const bool allow = !args.no_deck_plugins && !vfsim::deck_plugins_forbidden_by_environment();
+    const vfsim::DeckCheck r = vfsim::check_deck(pm, deck, allow);
+    if (allow) {
+        std::cout << "vfsim: " << args.target << " is valid\n";
+        return 0;
+    }
+    const char* why = args.no_deck_plugins ? "--no-deck-plugins" : "VFSIM_NO_DECK_PLUGINS is set";
+    for (const std::string& e : r.not_loaded) std::cout << "vfsim: not loaded (" << why << "): [plugins] " << e << "\n";
+    if (r.complete) {
+        std::cout << "vfsim: " << args.target << " is valid"
+                  << (r.not_loaded.empty() ? "" : " (its types are all in the default plugins)") << "\n";
+        return 0;
+    }
+    for (const std::string& k : r.skipped)
+        std::cout << "vfsim: skipped: " << vfsim::printable(k, true) << ": no loaded plugin has it\n";
+    std::cout << "vfsim: " << args.target
+              << ": checked without the deck's plugin libraries: the kernel sections and the mesh are valid; the "
+                 "model (the skipped types and what uses them) is not checked. `vfsim check "
+              << args.target << "` loads the libraries (native code) and checks everything\n";
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -158,6 +202,10 @@ int main(int argc, char** argv) {
         std::cout << usage_text();
         return 0;
     }
+    if (args.command == "--version" || args.command == "version") {
+        std::cout << "vfsim " << vfsim::version_string() << "\n";
+        return 0;
+    }
     try {
         vfsim::PluginManager pm;
         pm.load_default_folders();
@@ -165,15 +213,15 @@ int main(int argc, char** argv) {
         if (args.command == "describe") return vfsim::describe_command(pm, args.target);
         if (args.command == "run" || args.command == "check") {
             if (args.target.empty()) throw std::invalid_argument(args.command + " needs a deck file");
+            if (args.command == "check" && (args.checkpoint_every > 0 || args.restart || args.out_given))
+                throw std::invalid_argument("-o, --checkpoint-every and --restart belong to 'run'");
+            if (args.command == "run" && args.no_deck_plugins)
+                throw std::invalid_argument("--no-deck-plugins belongs to 'check' (a run needs the deck's plugins)");
             vfsim::Deck deck = vfsim::Deck::load(args.target, args.overrides);
+            if (args.command == "check") return cmd_check(pm, deck, args);
+            vfsim::refuse_deck_plugins_if_forbidden(deck);
             vfsim::load_deck_plugins(pm, deck);
-            if (args.command == "check" && (args.checkpoint_every > 0 || args.restart))
-                throw std::invalid_argument("--checkpoint-every and --restart belong to 'run'");
             vfsim::Simulation sim(pm, std::move(deck));
-            if (args.command == "check") {
-                std::cout << "vfsim: " << args.target << " is valid\n";
-                return 0;
-            }
             std::filesystem::path out =
                 args.out.empty() ? std::filesystem::path("results") / std::filesystem::path(args.target).stem()
                                  : std::filesystem::path(args.out);
@@ -185,13 +233,16 @@ int main(int argc, char** argv) {
         }
         throw std::invalid_argument("unknown command '" + args.command + "'");
     } catch (const std::invalid_argument& e) {
-        std::cerr << "vfsim: " << e.what() << "\n\n" << usage_text();
+        std::cerr << "vfsim: " << vfsim::printable(e.what(), true) << "\n\n" << usage_text();
         return vfsim::exit_usage;
-    } catch (const vfsim::Error& e) {
-        std::cerr << "vfsim: error: " << e.what() << "\n";
-        return vfsim::exit_input_error;
-    } catch (const std::exception& e) {
-        std::cerr << "vfsim: error: " << e.what() << "\n";
+    } catch (const vfsim::OutputBusy& e) {
+        print_error(e);
+        return vfsim::exit_output_busy;
+    } catch (const vfsim::OutputError& e) {
+        print_error(e);
+        return vfsim::exit_output_error;
+    } catch (const std::exception& e) {  // vfsim::Error and anything else: the input
+        print_error(e);
         return vfsim::exit_input_error;
     }
 }

@@ -14,6 +14,8 @@ target_link_libraries(vfsim_kernel
   PRIVATE Boost::filesystem tomlplusplus::tomlplusplus SuiteSparse::KLU ${CMAKE_DL_LIBS})
 target_compile_definitions(vfsim_kernel PRIVATE
   VFSIM_PLUGIN_SUBDIR="${VFSIM_PLUGIN_SUBDIR}" VFSIM_VERSION="${PROJECT_VERSION}")
+# Only version.cpp sees the git description: a new commit recompiles one file.
+set_source_files_properties(src/version.cpp PROPERTIES COMPILE_DEFINITIONS VFSIM_GIT_DESCRIBE="${VFSIM_GIT_DESCRIBE}")
 target_compile_features(vfsim_kernel PUBLIC cxx_std_20)
 set_target_properties(vfsim_kernel PROPERTIES EXPORT_NAME kernel)
 vfsim_warnings(vfsim_kernel)

@@ -2,8 +2,10 @@
 #include "harness.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <streambuf>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 
 #include "input/deck.hpp"
 #include "input/sections.hpp"
+#include "io/printable.hpp"
 #include "mesh/gmsh_reader.hpp"
 
 namespace vfsim::fuzz {
@@ -119,7 +122,19 @@ void check_resolved(const Deck& d) {
         throw std::logic_error("fuzz invariant violated: the resolved deck is not valid TOML (" +
                                std::string(e.description()) + "):\n" + text);
     }
-    require(back == d.root() || has_nan(d.root()), "the resolved deck reads back to the same tree:\n" + text);
+    // The resolved deck names the deck's file paths absolute (it runs from the run's folder):
+    // those must be absolute, everything else the same tree.
+    toml::table mine = d.root();
+    for (toml::table* t : {&back, &mine}) {
+        if (toml::table* mesh = (*t)["mesh"].as_table()) {
+            if (t == &back)
+                if (auto f = mesh->get("file") ? mesh->get("file")->value<std::string>() : std::nullopt)
+                    require(f->empty() || f->front() == '/', "the resolved deck's mesh file is absolute: " + *f);
+            mesh->erase("file");
+        }
+        t->erase("plugins");
+    }
+    require(back == mine || has_nan(d.root()), "the resolved deck reads back to the same tree:\n" + text);
 }
 
 void deck_attempt(const std::string& text, const std::vector<std::string>& overrides) {
@@ -133,15 +148,44 @@ void deck_attempt(const std::string& text, const std::vector<std::string>& overr
 
 }  // namespace
 
-void mesh_input(const std::uint8_t* data, std::size_t size) {
-    std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+namespace {
+
+// A stream that cannot seek, as a pipe: the reader then does not know the size, so only its
+// own limits (line length, the reserve cap) bound its memory.
+class PipeBuf : public std::streambuf {
+public:
+    PipeBuf(const char* data, std::size_t size) {
+        char* p = const_cast<char*>(data);
+        setg(p, p, p + size);
+    }
+};
+
+// A message of the reader never carries a raw control byte of the input into the terminal.
+void check_message(const Error& e) {
+    for (const char c : std::string(e.what()))
+        require(c == '\n' || c == '\t' || (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f),
+                "no raw control byte in the message: " + printable(e.what()));
+}
+
+void mesh_attempt(std::istream& in) {
     Mesh m;
     try {
         m = parse_gmsh(in, "fuzz.msh", 1.0);
-    } catch (const Error&) {
+    } catch (const Error& e) {
+        check_message(e);
         return;
     }
     check_mesh(m);
+}
+
+}  // namespace
+
+void mesh_input(const std::uint8_t* data, std::size_t size) {
+    std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+    mesh_attempt(in);
+    PipeBuf pipe(reinterpret_cast<const char*>(data), size);
+    std::istream piped(&pipe);
+    mesh_attempt(piped);
 }
 
 void deck_input(const std::uint8_t* data, std::size_t size) {

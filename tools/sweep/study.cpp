@@ -17,6 +17,7 @@
 #include <vfsim/error.hpp>
 
 #include "input/suggest.hpp"
+#include "io/text_input.hpp"
 
 namespace vfsim::sweep {
 
@@ -231,15 +232,10 @@ Study load_study(const fs::path& file) {
     const Reader rd(file);
     const std::string& name = rd.file();
 
-    std::error_code ec;
-    if (fs::is_directory(file, ec)) throw Error("cannot read study file '" + name + "': it is a directory");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error("cannot read study file '" + name + "': " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
+    const std::string text = read_text_input(file, "study file");  // bounded: not /dev/zero
     toml::table root;
     try {
-        root = toml::parse(text.str(), name);
+        root = toml::parse(text, name);
     } catch (const toml::parse_error& e) {
         throw Error(position(e.source(), name) + ": TOML syntax error: " + std::string(e.description()));
     }
@@ -253,6 +249,7 @@ Study load_study(const fs::path& file) {
     fs::path deck_path(*deck_text);
     if (deck_path.is_relative()) deck_path = (file.has_parent_path() ? file.parent_path() : fs::path(".")) / deck_path;
     st.deck = deck_path.lexically_normal();
+    std::error_code ec;
     if (!fs::is_regular_file(st.deck, ec))
         rd.fail(*deck, "the base deck '" + *deck_text + "' (resolved relative to the study file: '" + st.deck.string() +
                            "') does not exist or is not a file");
@@ -334,11 +331,11 @@ Study load_study(const fs::path& file) {
     // an unused value, and every case would silently run the same deck.
     std::vector<std::string> params;
     try {
-        const toml::table deck_root = toml::parse_file(st.deck.string());
+        const toml::table deck_root = toml::parse(read_text_input(st.deck, "deck"), st.deck.string());
         if (const auto* pt = deck_root["params"].as_table())
             for (auto&& [k, v] : *pt) params.emplace_back(k.str());
-    } catch (const toml::parse_error&) {
-        params.clear();  // the cases' check reports the deck's syntax error with its position
+    } catch (const std::exception&) {  // a syntax error, or not a readable deck
+        params.clear();                // the cases' check reports the deck's syntax error with its position
     }
     auto check_param = [&](const std::string& key, const toml::node& where) {
         if (key.rfind("params.", 0) != 0 || key.find('.', 7) != std::string::npos) return;

@@ -43,7 +43,12 @@
 
 #include "input/deck.hpp"
 #include "io/atomic_file.hpp"
+#include "io/io_error.hpp"
+#include "io/printable.hpp"
+#include "io/text_input.hpp"
 #include "plugins/loader.hpp"
+#include "run/deck_check.hpp"
+#include "run/run_folder.hpp"
 #include "run/simulation.hpp"
 #include "sweep/ranks.hpp"
 #include "sweep/study.hpp"
@@ -251,7 +256,7 @@ bool case_toml_matches(const fs::path& file, const fs::path& deck, const Case& c
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) return false;
     try {
-        const toml::table t = toml::parse_file(file.string());
+        const toml::table t = toml::parse(read_text_input(file, "case file"), file.string());
         if (t["deck"].value<std::string>() != deck.string()) return false;
         const toml::array* set = t["set"].as_array();
         if (!set || set->size() != c.overrides.size()) return false;
@@ -264,11 +269,13 @@ bool case_toml_matches(const fs::path& file, const fs::path& deck, const Case& c
 }
 
 std::string read_summary_text(const fs::path& dir) {
-    std::ifstream in(dir / "summary.json", std::ios::binary);
-    if (!in) return "";
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    std::error_code ec;
+    if (!fs::is_regular_file(dir / "summary.json", ec)) return "";
+    try {
+        return read_text_input(dir / "summary.json", "summary");  // bounded
+    } catch (const Error&) {
+        return "";  // unreadable or absurdly long: no finished run
+    }
 }
 
 std::optional<Record> parse_summary(const std::string& text) {
@@ -299,8 +306,9 @@ std::string check_case(const Study& st, const Case& c) {
         PluginManager pm;  // a fresh one per case: a deck's [plugins] must not leak into the next
         pm.load_default_folders();
         Deck deck = Deck::load(st.deck, c.overrides);
-        load_deck_plugins(pm, deck);
-        Simulation sim(pm, std::move(deck));
+        // VFSIM_NO_DECK_PLUGINS: the deck's own libraries are not loaded (a deck is code);
+        // the check covers what does not need them.
+        check_deck(pm, deck, !deck_plugins_forbidden_by_environment());
         return "";
     } catch (const std::exception& e) {
         return e.what();
@@ -486,7 +494,11 @@ public:
                 continue;
             }
             const std::string why = check_case(st_, *j.c);
+            // A case folder is a run folder (the run refuses a foreign one): never one that
+            // holds something else, and marked before case.toml and case.log go in.
+            if (!fs::exists(j.dir / "case.toml")) RunFolder::check_usable(j.dir);
             fs::create_directories(j.dir);
+            RunFolder::mark(j.dir);
             remove_stale_summary(j.dir);
             write_file_atomic(j.dir / "case.toml", case_toml(deck_abs_, *j.c));
             if (!why.empty()) {
@@ -655,7 +667,7 @@ private:
             if (fd < 0) throw Error("cannot create '" + file.string() + "': " + std::strerror(errno));
             lock_fds_.push_back(fd);
             if (::flock(fd, how | LOCK_NB) == 0) return;
-            if (errno == EWOULDBLOCK) throw Error(busy + " (it holds " + file.string() + ")");
+            if (errno == EWOULDBLOCK) throw OutputBusy(busy + " (it holds " + file.string() + ")");
             throw Error("cannot lock '" + file.string() + "': " + std::strerror(errno) +
                         " (the sweep needs flock(2) on its output folder; on a cluster file system, mount it "
                         "with flock support or use a folder on one that has it)");
@@ -672,7 +684,9 @@ private:
         // Parts of different splits (--shard 0/2 beside 0/4) share cases: lock each case too.
         for (std::size_t i = 0; i < jobs_.size(); ++i)
             if (is_mine(i)) {
+                if (!fs::exists(jobs_[i].dir / "case.toml")) RunFolder::check_usable(jobs_[i].dir);
                 fs::create_directories(jobs_[i].dir);
+                RunFolder::mark(jobs_[i].dir);
                 lock(jobs_[i].dir / ".case.lock", LOCK_EX,
                      "another vfsim sweep (a part of another split of the study) is running case " + jobs_[i].c->name +
                          " in '" + opt_.out.string() + "'");
@@ -816,10 +830,14 @@ int sweep_command(int argc, char** argv) {
         if (opt.check) return check_only(st);
         return Sweep(opt, std::move(st), ranks.get(), child_mask).run();
     } catch (const std::exception& e) {
-        std::cerr << "vfsim: error: " << e.what() << "\n";
+        std::cerr << "vfsim: error: " << printable(e.what(), true) << "\n";
+        // The output side has the run's exit statuses: 7 busy, 6 cannot write.
+        const int code = dynamic_cast<const OutputBusy*>(&e)    ? exit_output_busy
+                         : dynamic_cast<const OutputError*>(&e) ? exit_output_error
+                                                                : exit_input_error;
         // The other ranks would wait for this one in a collective for ever.
-        if (ranks && ranks->size() > 1) ranks->abort(exit_input_error);
-        return exit_input_error;
+        if (ranks && ranks->size() > 1) ranks->abort(code);
+        return code;
     }
 }
 

@@ -3,10 +3,14 @@
 namespace vfsim {
 
 StaticResult solve_static(System& sys, Vector& u, int load_steps, SparseMatrix& J, KluSolver& solver,
-                          const NewtonSettings& settings) {
+                          const NewtonSettings& settings, const std::function<bool()>& stop) {
     StaticResult res;
     u.setZero(sys.num_dofs());
     for (int k = 1; k <= load_steps; ++k) {
+        if (stop && stop()) {
+            res.stopped_level = k;
+            return res;
+        }
         AssemblyRequest q;
         q.load = static_cast<double>(k) / load_steps;
         q.with_pressure = false;

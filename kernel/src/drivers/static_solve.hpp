@@ -3,6 +3,7 @@
 // loads and the laws' eigenstrains; each level is solved by Newton from the
 // previous one (starting at u = 0). No inertia, no viscosity; pressure and contact are
 // excluded (the static swollen state of the vocal fold is solved without fluid or contact).
+#include <functional>
 #include <vector>
 
 #include "fem/system.hpp"
@@ -13,10 +14,13 @@ namespace vfsim {
 struct StaticResult {
     bool converged = false;
     int failed_level = -1;             ///< 1-based load level that failed
+    int stopped_level = -1;            ///< 1-based load level not started because `stop` said so
     std::vector<NewtonRecord> levels;  ///< one record per load level
 };
 
+/// `stop` (optional) is asked before each load level; when it returns true the solve ends
+/// unconverged with `stopped_level` set (an interrupt: SIGINT/SIGTERM during the static solve).
 StaticResult solve_static(System& sys, Vector& u, int load_steps, SparseMatrix& J, KluSolver& solver,
-                          const NewtonSettings& settings);
+                          const NewtonSettings& settings, const std::function<bool()>& stop = {});
 
 }  // namespace vfsim

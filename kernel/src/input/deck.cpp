@@ -20,6 +20,8 @@
 #include <vfsim/error.hpp>
 
 #include "input/suggest.hpp"
+#include "io/io_error.hpp"
+#include "io/text_input.hpp"
 
 namespace fs = std::filesystem;
 
@@ -226,14 +228,8 @@ bool in_range(double x, const ParamSpec& s) {
 // Loading
 
 Deck Deck::load(const fs::path& file, const std::vector<std::string>& overrides) {
-    std::error_code ec;
-    if (fs::is_directory(file, ec)) throw Error("cannot read deck '" + file.string() + "': it is a directory");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error("cannot read deck '" + file.string() + "': " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw Error("cannot read deck '" + file.string() + "': read error");
-    return parse(text.str(), file.string(), overrides);
+    // Bounded: a deck path to /dev/zero or an endless pipe is refused, not read for ever.
+    return parse(read_text_input(file, "deck"), file.string(), overrides);
 }
 
 Deck Deck::parse(const std::string& text, const std::string& source_name, const std::vector<std::string>& overrides) {
@@ -749,14 +745,41 @@ void emit_table(std::ostream& os, const toml::table& t, const std::string& path)
 
 }  // namespace
 
+namespace {
+
+// The file paths of a deck ([mesh] file, [plugins] load and paths) are relative to the deck's
+// folder; the resolved deck is written elsewhere (into the run's folder), so it names them
+// absolute and runs again from wherever it is.
+void absolute_paths(toml::table& root, const fs::path& deck_dir) {
+    const auto absolute = [&](toml::node& n) {
+        toml::value<std::string>* v = n.as_string();
+        if (!v || v->get().empty()) return;
+        const fs::path p(v->get());
+        if (p.is_absolute()) return;
+        std::error_code ec;
+        const fs::path a = fs::absolute(deck_dir / p, ec);
+        if (!ec) *v = a.lexically_normal().string();
+    };
+    if (toml::table* mesh = root["mesh"].as_table())
+        if (toml::node* f = mesh->get("file")) absolute(*f);
+    if (toml::table* plugins = root["plugins"].as_table())
+        for (const char* key : {"load", "paths"})
+            if (toml::array* a = (*plugins)[key].as_array())
+                for (toml::node& e : *a) absolute(e);
+}
+
+}  // namespace
+
 std::string Deck::resolved_text(bool provenance) const {
+    toml::table root = root_;
+    absolute_paths(root, dir());
     std::ostringstream body;
     if (provenance) {
         body << "# Resolved deck: every ${...} substituted and every default filled in.\n";
         body << "# Source: " << comment_text(file_.string()) << "\n";
         for (const std::string& o : overrides_) body << "# " << comment_text(set_prefix + o) << "\n";
     }
-    emit_table(body, root_, "");
+    emit_table(body, root, "");
     return body.str();
 }
 
@@ -769,7 +792,7 @@ void Deck::write_resolved(const fs::path& path) const {
     const auto fail = [&](const std::string& why) {
         std::error_code ec;
         fs::remove(tmp, ec);
-        return Error("cannot write resolved deck '" + path.string() + "': " + why);
+        return OutputError("cannot write resolved deck '" + path.string() + "': " + why);
     };
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -777,7 +800,7 @@ void Deck::write_resolved(const fs::path& path) const {
         const std::string s = resolved_text();
         out.write(s.data(), static_cast<std::streamsize>(s.size()));
         out.close();
-        if (!out) throw fail("write error");
+        if (!out) throw fail(errno ? std::strerror(errno) : "write error");
     }
     std::error_code ec;
     fs::rename(tmp, path, ec);

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <system_error>
 
-#include <vfsim/error.hpp>
+#include "io/io_error.hpp"
 
 namespace vfsim {
 
@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 std::string reason(int err) { return err != 0 ? std::generic_category().message(err) : std::string("unknown error"); }
 
 [[noreturn]] void fail(const std::string& what, const fs::path& path, int err) {
-    throw Error("cannot " + what + " '" + path.string() + "': " + reason(err));
+    throw OutputError("cannot " + what + " '" + path.string() + "': " + reason(err));
 }
 
 // Some file systems (pipes, certain FUSE/network mounts) refuse fsync; that is no reason to
@@ -96,9 +96,9 @@ AtomicStream::~AtomicStream() = default;  // ofstream closes and flushes; .parti
 
 std::ostream& AtomicStream::out() {
     if (committed_)
-        throw Error("output file '" + path_.string() +
-                    "' was already committed; nothing more "
-                    "can be written to it");
+        throw OutputError("output file '" + path_.string() +
+                          "' was already committed; nothing more "
+                          "can be written to it");
     return stream_;
 }
 

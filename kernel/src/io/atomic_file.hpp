@@ -19,7 +19,7 @@ namespace vfsim {
 ///
 /// The bytes go to `path` + ".tmp-<pid>" in the same directory, are fsync'ed, and the temporary
 /// is renamed onto `path` (the directory is then fsync'ed, best effort). On any failure the
-/// temporary is removed and vfsim::Error names the path and the system's reason (strerror).
+/// temporary is removed and vfsim::OutputError (io/io_error.hpp) names the path and the system's reason (strerror).
 /// The directory must exist. Two threads of one process must not write the same path at once
 /// (they would share the temporary name); different paths are fine.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);

@@ -5,7 +5,12 @@
 #include <string>
 #include <unordered_set>
 
+#include <cerrno>
+#include <cstring>
+
 #include <vfsim/error.hpp>
+
+#include "io/io_error.hpp"
 
 namespace vfsim {
 
@@ -58,10 +63,11 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, std::vecto
 
 void TimeseriesWriter::put(const char* data, std::size_t n) {
     std::ostream& out = stream_->out();
+    errno = 0;
     out.write(data, static_cast<std::streamsize>(n));
     if (!out)
-        throw Error("cannot write timeseries '" + stream_->partial_path().string() +
-                    "' (the stream failed; is the disk full?)");
+        throw OutputError("cannot write timeseries '" + stream_->partial_path().string() +
+                          "': " + (errno ? std::strerror(errno) : "the stream failed") + " (is the disk full?)");
     bytes_ += n;
     hash_.bytes(data, n);
 }

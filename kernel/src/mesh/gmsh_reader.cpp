@@ -20,6 +20,9 @@
 
 #include <vfsim/error.hpp>
 
+#include "io/printable.hpp"
+#include "io/text_input.hpp"
+
 namespace vfsim {
 namespace {
 
@@ -81,9 +84,14 @@ public:
     [[noreturn]] void fail_at(int line, const std::string& msg) const { throw Error(where(line) + ": " + msg); }
 
 private:
+    /// No line of a Gmsh file comes near this (names are at most a few hundred bytes): a
+    /// longer one is binary or garbage (/dev/zero, a file of NULs) and is refused before it
+    /// fills memory.
+    static constexpr std::size_t max_line_bytes = std::size_t{1} << 20;
+
     bool next_line() {
         line_start_ += line_.size() + (line_no_ > 0 ? 1 : 0);  // the previous line and its '\n'
-        if (!std::getline(in_, line_)) return false;
+        if (!bounded_getline()) return false;
         ++line_no_;
         toks_.clear();
         pos_ = 0;
@@ -96,6 +104,26 @@ private:
             if (i > b) toks_.emplace_back(b, i - b);
         }
         return true;
+    }
+
+    // std::getline with a length limit: false at end of input with nothing read.
+    bool bounded_getline() {
+        line_.clear();
+        std::streambuf* sb = in_.rdbuf();
+        bool any = false;
+        for (;;) {
+            const int c = sb ? sb->sbumpc() : std::char_traits<char>::eof();
+            if (c == std::char_traits<char>::eof()) {
+                in_.setstate(std::ios::eofbit);
+                return any;
+            }
+            any = true;
+            if (c == '\n') return true;
+            line_.push_back(static_cast<char>(c));
+            if (line_.size() > max_line_bytes)
+                fail_at(line_no_ + 1, "a line longer than " + std::to_string(max_line_bytes >> 20) +
+                                          " MiB: this is not a Gmsh ASCII mesh (binary data, or a corrupt file)");
+        }
     }
 
     std::istream& in_;
@@ -147,8 +175,7 @@ public:
         read_format();
         while (auto t = lx_.next()) {
             std::string_view s = *t;
-            if (s[0] != '$')
-                lx_.fail("expected a section header such as $Nodes or $Elements, found '" + std::string(s) + "'");
+            if (s[0] != '$') lx_.fail("expected a section header such as $Nodes or $Elements, found " + shown_token(s));
             std::string name(s.substr(1));
             if (name == "PhysicalNames")
                 read_physical_names();
@@ -163,7 +190,7 @@ public:
             else if (name == "MeshFormat")
                 lx_.fail("second $MeshFormat section");
             else if (name.starts_with("End"))
-                lx_.fail("'" + std::string(s) + "' without a matching opening section");
+                lx_.fail(shown_token(s) + " without a matching opening section");
             else
                 skip_section(name);
         }
@@ -175,9 +202,7 @@ public:
     }
 
 private:
-    static std::string shown(const std::optional<std::string_view>& t) {
-        return t ? "'" + std::string(*t) + "'" : "end of file";
-    }
+    static std::string shown(const std::optional<std::string_view>& t) { return t ? shown_token(*t) : "end of file"; }
 
     // Position inside the current section, kept as plain numbers so the hot loops build no
     // strings; only a failure turns them into words.
@@ -198,8 +223,8 @@ private:
         long long v = 0;
         auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
         if (ec != std::errc() || end != t.data() + t.size())
-            lx_.fail("expected " + std::string(what) + context() + " as an integer in $" + section_ + ", found '" +
-                     std::string(t) + "'");
+            lx_.fail("expected " + std::string(what) + context() + " as an integer in $" + section_ + ", found " +
+                     shown_token(t));
         if (v < lo || v > hi)
             lx_.fail(std::string(what) + context() + " in $" + section_ + " is " + std::to_string(v) +
                      ", outside the valid range " + std::to_string(lo) + ".." + std::to_string(hi));
@@ -215,8 +240,8 @@ private:
         double v = 0;
         auto [end, ec] = std::from_chars(num.data(), num.data() + num.size(), v);
         if (ec != std::errc() || end != num.data() + num.size() || !std::isfinite(v))
-            lx_.fail("expected " + std::string(what) + context() + " as a finite number in $" + section_ + ", found '" +
-                     std::string(t) + "'");
+            lx_.fail("expected " + std::string(what) + context() + " as a finite number in $" + section_ + ", found " +
+                     shown_token(t));
         return v;
     }
 
@@ -245,8 +270,8 @@ private:
         auto t = lx_.next();
         if (!t) lx_.fail("$" + section_ + " section is truncated: expected " + end + ", found end of file");
         if (*t != end)
-            lx_.fail("expected " + end + " after the entries announced by the $" + section_ + " header, found '" +
-                     std::string(*t) + "' (the header count and the entries disagree)");
+            lx_.fail("expected " + end + " after the entries announced by the $" + section_ + " header, found " +
+                     shown_token(*t) + " (the header count and the entries disagree)");
     }
 
     void skip_section(const std::string& name) {
@@ -288,8 +313,8 @@ private:
             std::string name = lx_.quoted("the physical name");
             for (const auto& g : mesh_.groups)
                 if (g.dim == dim && (g.tag == tag || g.name == name))
-                    lx_.fail("physical group '" + name + "' (dimension " + std::to_string(dim) + ", tag " +
-                             std::to_string(tag) + ") clashes with group '" + g.name + "' (tag " +
+                    lx_.fail("physical group " + shown_token(name) + " (dimension " + std::to_string(dim) + ", tag " +
+                             std::to_string(tag) + ") clashes with group " + shown_token(g.name) + " (tag " +
                              std::to_string(g.tag) + ")");
             mesh_.groups.push_back({name, dim, tag});
         }
@@ -578,11 +603,9 @@ Mesh parse_gmsh(std::istream& in, const std::string& source_name, double scale) 
 }
 
 Mesh read_gmsh(const std::filesystem::path& file, double scale) {
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec))
-        throw Error("cannot open mesh file '" + file.string() + "': it does not exist");
-    if (std::filesystem::is_directory(file, ec))
-        throw Error("cannot open mesh file '" + file.string() + "': it is a directory");
+    // Only a regular file: its size bounds every count and every line (a device such as
+    // /dev/zero or an endless pipe has no size to bound them by).
+    require_regular_file(file, "mesh file", /*allow_fifo=*/false);
     std::ifstream in(file);
     if (!in) throw Error("cannot open mesh file '" + file.string() + "' (check its permissions)");
     return parse_gmsh(in, file.string(), scale);

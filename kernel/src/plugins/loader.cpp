@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -58,6 +59,23 @@ namespace {
 
 /// Refuses a library that is no vfsim plugin, or one of another ABI or build fingerprint,
 /// reading only its entry point (loaded with lazy binding, unloaded again).
+// A folder or a text file handed to dlopen gives only "Bad file descriptor" or an "invalid ELF
+// header": say what the path is instead, before dlopen sees it.
+void require_shared_library(const fs::path& given, const fs::path& canon) {
+    std::error_code ec;
+    const std::string name = "cannot load plugin library '" + given.string() + "'";
+    if (fs::is_directory(canon, ec))
+        throw Error(name + ": it is a directory, not a shared library (.so); [plugins] load takes library files, " +
+                    "[plugins] paths takes folders");
+    if (!fs::is_regular_file(canon, ec)) throw Error(name + ": it is not a regular file, not a shared library (.so)");
+    std::ifstream in(canon, std::ios::binary);
+    char magic[4] = {};
+    in.read(magic, 4);
+    if (!in || magic[0] != 0x7f || magic[1] != 'E' || magic[2] != 'L' || magic[3] != 'F')
+        throw Error(name + ": it is not a shared library (.so): the file does not start with an ELF header " +
+                    "(a text file or a script?)");
+}
+
 void check_library(const fs::path& canon) {
     boost::dll::shared_library lib;
     boost::system::error_code bec;
@@ -105,6 +123,7 @@ void PluginManager::load_library(const fs::path& file) {
     const fs::path canon = fs::canonical(file, ec);
     if (ec) throw Error("cannot load plugin library '" + file.string() + "': file not found");
     if (libs_->paths.count(canon.string())) return;
+    require_shared_library(file, canon);
 
     // Two passes. First the entry point alone, bound lazily, so that a library of another ABI
     // (whose undefined symbols may no longer exist in this kernel) is refused by its version

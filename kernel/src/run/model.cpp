@@ -410,6 +410,16 @@ void ModelReader::check_time_grid() const {
         throw Error(deck_.where(*root_.get("time")) + ": [time] t_end / dt = " + fmt(s.t_end / s.dt) +
                     " steps is more than the " + std::to_string(std::numeric_limits<int>::max()) +
                     " a run can take; raise dt or shorten t_end");
+    // The run takes round(t_end / dt) steps: a t_end between two steps would silently end the
+    // run at another time than the deck says. Refused unless within round-off.
+    const double ratio = s.t_end / s.dt, steps = std::round(ratio);
+    if (std::abs(ratio - steps) > 1e-9 * steps) {
+        const double below = std::floor(ratio) * s.dt, above = std::ceil(ratio) * s.dt;
+        throw Error(deck_.where(*root_.get("time")) + ": [time] t_end = " + fmt(s.t_end) +
+                    " s is not a whole number of time steps dt = " + fmt(s.dt) + " s (t_end / dt = " + fmt(ratio) +
+                    "); the run would end at " + fmt(steps * s.dt) + " s instead. Set t_end to a multiple of dt (" +
+                    fmt(below) + " or " + fmt(above) + " s) or choose a dt that divides it");
+    }
 }
 
 }  // namespace

@@ -1,21 +1,39 @@
 #include "run/outputs.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
+#include "io/io_error.hpp"
+#include "io/printable.hpp"
 
 namespace vfsim {
 
 namespace fs = std::filesystem;
 
-RunLog::RunLog(const fs::path& file, bool append) : out_(file, append ? std::ios::app : std::ios::trunc) {}
+RunLog::RunLog(const fs::path& file, bool append) : file_(file) {
+    errno = 0;
+    out_.open(file, append ? std::ios::app : std::ios::trunc);
+    if (!out_) throw OutputError("cannot write '" + file.string() + "': " + std::strerror(errno));
+}
+
+void RunLog::write(const std::string& s) {
+    errno = 0;
+    out_ << printable(s, true) << "\n";
+    out_.flush();
+    if (!out_)
+        throw OutputError("cannot write '" + file_.string() +
+                          "': " + (errno ? std::strerror(errno) : "the stream failed") + " (is the disk full?)");
+}
 
 void RunLog::line(const std::string& s) {
-    std::cerr << s << "\n";
-    out_ << s << "\n";
-    out_.flush();
+    write(s);  // first: nothing is shown as logged that is not in the log
+    std::cerr << printable(s, true) << "\n";
 }
+
+void RunLog::note(const std::string& s) { write(s); }
 
 void remove_previous_results(const fs::path& out_dir) {
     std::error_code ec;

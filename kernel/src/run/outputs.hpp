@@ -17,14 +17,20 @@
 
 namespace vfsim {
 
-/// run.log, echoed on stderr.
+/// run.log: the run's log. Every line is written and flushed at once, and checked: a log
+/// that cannot be written is an OutputError (exit status 6), never a silent loss.
 class RunLog {
 public:
     /// `append`: a restarted run continues the log of the run it continues.
     RunLog(const std::filesystem::path& file, bool append);
+    /// A message for the user: into run.log, then echoed on stderr (control bytes escaped).
     void line(const std::string& s);
+    /// A line for run.log only (the run's record: settings, sizes, per-step counts).
+    void note(const std::string& s);
 
 private:
+    void write(const std::string& s);
+    std::filesystem::path file_;
     std::ofstream out_;
 };
 

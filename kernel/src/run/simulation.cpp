@@ -2,6 +2,7 @@
 #include "run/simulation.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <optional>
 
@@ -9,14 +10,17 @@
 
 #include "drivers/static_solve.hpp"
 #include "io/atomic_file.hpp"
+#include "io/io_error.hpp"
 #include "io/summary.hpp"
 #include "run/checkpoint.hpp"
 #include "run/deck_tables.hpp"
 #include "run/interrupt.hpp"
 #include "run/outputs.hpp"
 #include "run/restart.hpp"
+#include "run/run_folder.hpp"
 #include "run/step_view.hpp"
 #include "run/time_loop.hpp"
+#include "version.hpp"
 
 namespace vfsim {
 
@@ -53,13 +57,16 @@ private:
     int failed(const StepOutcome& o, const DynamicState& s, const TimeLoop& loop);
     int completed(const DynamicState& s, const TimeLoop& loop);
     void progress(int n, const DynamicState& s);
-    int finish(const std::string& status, int code);
+    void log_header();
+    void log_counts(const DynamicState& s, const TimeLoop& loop);
+    int finish(const std::string& status, int code, const std::string& last_line = {});
 
     const Deck& deck_;
     Model& m_;
     System& sys_;
     const fs::path out_dir_;
     const RunOptions opt_;
+    std::optional<RunFolder> folder_;  ///< the lock on out_dir_, held for the run
     const Clock::time_point t0_ = Clock::now();
     Clock::time_point last_report_ = t0_;
     std::uint64_t deck_hash_ = 0, mesh_hash_ = 0;
@@ -77,6 +84,7 @@ private:
     LevelRecorder recorder_;
     Vector u_static_;
     int static_iterations_ = 0;
+    int log_every_ = 1;    ///< run.log gets the counts every this many steps (about 20 lines a run)
     double output_s_ = 0;  ///< wall time of recording and postprocessing (s)
 };
 
@@ -95,6 +103,12 @@ int RunSession::run() {
     // without the provenance comments, so the same deck reached by another path still matches.
     deck_hash_ = text_hash(deck_.resolved_text(false));
     mesh_hash_ = mesh_hash(sys_.mesh());
+    // The folder first, before anything in it is read or changed: never a foreign folder, and
+    // never two runs at once (the lock is held until this session ends).
+    folder_.emplace(out_dir_);
+    // A file over the size limit (RLIMIT_FSIZE) must fail its write with EFBIG, an OutputError
+    // with the file's name, rather than kill the run by SIGXFSZ.
+    std::signal(SIGXFSZ, SIG_IGN);
     if (opt_.restart) {
         if (!m_.settings.dynamic) throw Error("cannot restart: the deck has no time stepping ([time] t_end = 0)");
         restart_ = read_restart(out_dir_, deck_hash_, mesh_hash_);  // before anything in out_dir changes
@@ -102,14 +116,13 @@ int RunSession::run() {
     checkpoint_every_ = opt_.checkpoint_every > 0 ? opt_.checkpoint_every
                         : restart_                ? static_cast<int>(restart_->ck.checkpoint_every)
                                                   : 0;
-    // A dynamic run stops cleanly on SIGINT/SIGTERM (checked between steps); a static one has
-    // nothing to resume and keeps the default behaviour.
-    std::optional<InterruptGuard> interrupts;
-    if (m_.settings.dynamic) interrupts.emplace();
+    // SIGINT/SIGTERM stop the run cleanly: checked between the static load levels and between
+    // the time steps (a second signal ends the run at once).
+    InterruptGuard interrupts;
 
-    fs::create_directories(out_dir_);
     if (!restart_) remove_previous_results(out_dir_);
     log_.emplace(out_dir_ / "run.log", restart_.has_value());
+    log_header();
     deck_.write_resolved(out_dir_ / "deck.resolved.toml");
     fields_.emplace(out_dir_, sys_.mesh(), sys_.dofs(), restart_ ? &restart_->ck.fields : nullptr);
     if (restart_) {
@@ -118,9 +131,16 @@ int RunSession::run() {
         u_static_ = restart_->ck.u_static;
     } else {
         summary_.set("status", "running");
+        summary_.set("vfsim_version", version_string());
     }
     m_.set_traction_phase(false);
-    if (!restart_ && !static_phase(u_static_)) return finish("failed", exit_solver_failure);
+    if (!restart_ && !static_phase(u_static_)) {
+        if (const int sig = InterruptGuard::signal_received()) {
+            summary_.set("interrupted_by", signal_name(sig));
+            return finish("interrupted", exit_interrupted);
+        }
+        return finish("failed", exit_solver_failure);
+    }
     setup_couplings(u_static_);
     if (!m_.settings.dynamic) return static_only(u_static_);
     return time_steps(u_static_);
@@ -139,10 +159,23 @@ bool RunSession::static_phase(Vector& u) {
 
     NewtonSettings static_newton = m_.settings.newton;
     static_newton.reuse_jacobian = false;  // few solves, strongly nonlinear: always exact
-    StaticResult st = solve_static(sys_, u, m_.settings.load_steps, J_, solver_, static_newton);
+    StaticResult st = solve_static(sys_, u, m_.settings.load_steps, J_, solver_, static_newton,
+                                   [] { return InterruptGuard::signal_received() != 0; });
     for (const auto& r : st.levels) static_iterations_ += r.iterations;
     summary_.set("static_load_steps", m_.settings.load_steps);
     summary_.set("static_newton_iterations", static_iterations_);
+    if (st.stopped_level > 0) {
+        const std::string msg =
+            "interrupted during the static solve, before load level " + std::to_string(st.stopped_level) + " of " +
+            std::to_string(m_.settings.load_steps) +
+            "; nothing to resume (a restart needs a checkpoint of the time steps): run again with " + "vfsim run " +
+            deck_.file().string() + " -o " + out_dir_.string();
+        log_->line("vfsim: " + msg);
+        summary_.set("interruption", msg);
+        return false;
+    }
+    log_->note("vfsim: static solve converged in " + std::to_string(m_.settings.load_steps) + " load levels, " +
+               std::to_string(static_iterations_) + " Newton iterations");
     if (!st.converged) {
         const NewtonRecord& r = st.levels.back();
         const std::string msg = "static solve failed at load level " + std::to_string(st.failed_level) + " of " +
@@ -183,8 +216,9 @@ int RunSession::static_only(const Vector& u) {
     recorder_.observe_static(u);
     finish_postprocessors(m_, summary_, out_dir_);
     summary_.set("steps", 0);
-    log_->line("vfsim: static solve converged (" + std::to_string(static_iterations_) + " Newton iterations)");
-    return finish("completed", exit_ok);
+    return finish(
+        "completed", exit_ok,
+        "vfsim: completed: static solve converged (" + std::to_string(static_iterations_) + " Newton iterations)");
 }
 
 /// The state a restart continues: the level, the couplings, the Newton and KLU state.
@@ -278,6 +312,7 @@ int RunSession::time_steps(const Vector& u_static) {
         if (m_.settings.fields_every > 0 && s.step % m_.settings.fields_every == 0)
             fields_->write(s.step, s.t, s.u, &s.v);
         if (checkpoint_every_ > 0 && s.step % checkpoint_every_ == 0) write_checkpoint(s, loop);
+        if (s.step % log_every_ == 0) log_counts(s, loop);
         progress(n, s);
     }
     return completed(s, loop);
@@ -333,10 +368,11 @@ int RunSession::completed(const DynamicState& s, const TimeLoop& loop) {
     timing_.set("solve_s", cache_.solve_s);
     timing_.set("flow_s", loop.coupling_s);
     timing_.set("output_s", output_s_);
-    log_->line("vfsim: completed " + std::to_string(s.step) + " steps, " + std::to_string(loop.total_iterations) +
-               " Newton iterations" +
-               (loop.cut_steps ? ", " + std::to_string(loop.cut_steps) + " cut steps" : std::string()));
-    return finish("completed", exit_ok);
+    // Said last, once every file is written (finish): a run that fails writing never says so.
+    return finish("completed", exit_ok,
+                  "vfsim: completed " + std::to_string(s.step) + " steps, " + std::to_string(loop.total_iterations) +
+                      " Newton iterations" +
+                      (loop.cut_steps ? ", " + std::to_string(loop.cut_steps) + " cut steps" : std::string()));
 }
 
 /// A progress line on stderr every 2 s, with the ETA.
@@ -351,19 +387,71 @@ void RunSession::progress(int n, const DynamicState& s) {
                  100.0 * (n + 1) / nsteps, el, eta);
 }
 
-int RunSession::finish(const std::string& status, int code) {
+/// run.log's opening: what ran, on what, with which build (not echoed on stderr).
+void RunSession::log_header() {
+    const Mesh& mesh = sys_.mesh();
+    std::error_code ec;
+    log_->note("vfsim " + version_string() + (restart_ ? ": restart" : ": run"));
+    std::string deck = "deck: " + fs::absolute(deck_.file(), ec).lexically_normal().string();
+    for (const std::string& o : deck_.overrides()) deck += " --set " + o;
+    log_->note(deck);
+    log_->note("output: " + fs::absolute(out_dir_, ec).lexically_normal().string());
+    log_->note("mesh: " + mesh.source + ": " + std::to_string(sys_.dim()) + "D, " + std::to_string(mesh.nodes.size()) +
+               " nodes, " + std::to_string(mesh.cells.size()) + " cells, " + std::to_string(mesh.facets.size()) +
+               " facets; " + std::to_string(sys_.num_dofs()) + " unknowns");
+    const RunSettings& rs = m_.settings;
+    if (rs.dynamic) {
+        log_every_ = std::max(1, rs.steps / 20);
+        log_->note("time: dt = " + fmt(rs.dt) + " s, t_end = " + fmt(rs.t_end) + " s, " + std::to_string(rs.steps) +
+                   " steps; " + std::to_string(rs.load_steps) + " static load levels; counts every " +
+                   std::to_string(log_every_) + " steps");
+    } else {
+        log_->note("time: static state only, " + std::to_string(rs.load_steps) + " load levels");
+    }
+}
+
+/// A line of counts in run.log (every log_every_ steps).
+void RunSession::log_counts(const DynamicState& s, const TimeLoop& loop) {
+    const int done = s.step - (restart_ ? static_cast<int>(restart_->ck.step) : 0);
+    const double el = std::chrono::duration<double>(Clock::now() - t0_).count();
+    char wall[32];
+    std::snprintf(wall, sizeof wall, "%.1f", el);
+    log_->note("step " + std::to_string(s.step) + "/" + std::to_string(m_.settings.steps) + " t = " + fmt(s.t) +
+               " s: Newton iterations " + std::to_string(loop.total_iterations) + " in total, cut steps " +
+               std::to_string(loop.cut_steps) + ", Jacobian factorisations " + std::to_string(cache_.factorisations) +
+               "; " + std::to_string(done) + " steps in " + wall + " s");
+}
+
+int RunSession::finish(const std::string& status, int code, const std::string& last_line) {
     summary_.set("status", status);
     timing_.set("wall_time_s", std::chrono::duration<double>(Clock::now() - t0_).count());
     fields_->finish();
     timing_.write(out_dir_ / "timing.json");
     summary_.write(out_dir_ / "summary.json");  // last: a sweep takes it as the sign of a finished run
+    try {
+        if (!last_line.empty()) log_->line(last_line);
+        log_->note("vfsim: status " + status + ", exit status " + std::to_string(code));
+    } catch (const OutputError&) {
+        // The log says less than the summary: take back a "completed" it could not record.
+        std::error_code ec;
+        if (code == exit_ok) fs::remove(out_dir_ / "summary.json", ec);
+        throw;
+    }
     return code;
 }
 
 }  // namespace
 
 int Simulation::run(const fs::path& out_dir, const RunOptions& options) {
-    return RunSession(deck_, model_, out_dir, options).run();
+    try {
+        return RunSession(deck_, model_, out_dir, options).run();
+    } catch (const fs::filesystem_error& e) {
+        // Any file-system failure of the output side is an output error (exit status 6).
+        std::string where = e.path1().string();
+        if (!e.path2().empty()) where += "', '" + e.path2().string();
+        throw OutputError("cannot write the results in '" + out_dir.string() + "': " + e.code().message() + " ('" +
+                          where + "')");
+    }
 }
 
 }  // namespace vfsim

@@ -26,6 +26,10 @@ enum ExitCode {
     exit_usage = 2,           ///< bad command line
     exit_solver_failure = 3,  ///< the static solve, a time step or a coupling failed
     exit_interrupted = 4,     ///< SIGINT/SIGTERM: stopped cleanly after a step, resumable
+    // 5 is `vfsim conform`'s: a conformance check failed (tools/conform/conform.hpp).
+    exit_output_error = 6,  ///< a write failed (disk full, file too large), or the output folder
+                            ///< cannot be used (a file, not a vfsim run folder): OutputError
+    exit_output_busy = 7,   ///< another run is writing into the output folder now: OutputBusy
 };
 
 /// How run() runs.
@@ -43,7 +47,9 @@ public:
     Simulation(PluginManager& plugins, Deck deck);
     ~Simulation();
     /// Solve and write the outputs into out_dir. Returns an ExitCode; throws vfsim::Error on
-    /// bad input, including a checkpoint that does not belong to this deck and mesh.
+    /// bad input, including a checkpoint that does not belong to this deck and mesh, and
+    /// OutputError / OutputBusy (io/io_error.hpp) when out_dir cannot be claimed (run/run_folder.hpp)
+    /// or a write fails. "completed" is written only after every result is.
     int run(const std::filesystem::path& out_dir, const RunOptions& options);
     int run(const std::filesystem::path& out_dir, bool progress);
     const Deck& deck() const { return deck_; }

@@ -1,0 +1,12 @@
+#include "version.hpp"
+
+namespace vfsim {
+
+std::string version_string() {
+    std::string v = VFSIM_VERSION;
+    const std::string git = VFSIM_GIT_DESCRIBE;
+    if (!git.empty()) v += " (git " + git + ")";
+    return v;
+}
+
+}  // namespace vfsim
