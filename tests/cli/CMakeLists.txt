@@ -5,3 +5,9 @@ add_test(NAME cli_bad_input
           $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/abi
           ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set_tests_properties(cli_bad_input PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# Output integrity, bounded readers, messages, the trust model, the run's record (issue 11).
+add_test(NAME cli_trust
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_trust_tests.py
+          $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch_trust)
+set_tests_properties(cli_trust PROPERTIES LABELS "cli;bad-input" TIMEOUT 600)
