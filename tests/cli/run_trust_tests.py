@@ -205,7 +205,7 @@ def check_endless_inputs(folder):
     cases = []
     cases.append((["check", "/dev/zero"], r"cannot read deck '/dev/zero': it is a character device, not a file"))
     cases.append((["check", deck(folder, mesh="/dev/zero", name="zero.toml")],
-                  r"cannot read mesh file '/dev/zero': it is a character device, not a file"))
+                  r"cannot open mesh file '/dev/zero': it is a character device, not a file"))
     fifo = os.path.join(folder, "endless.fifo")
     os.mkfifo(fifo)
     cases.append((["check", deck(folder, mesh=fifo, name="fifo.toml")], r"it is a FIFO \(pipe\), not a file"))

@@ -48,6 +48,7 @@ import time
 import traceback
 
 EXIT_OK, EXIT_INPUT, EXIT_USAGE, EXIT_FAILED = 0, 1, 2, 3
+EXIT_BUSY = 7  # the output folder is in use by another sweep or run (the run's status)
 # Measured times (wall_time_s, assembly_s, ...) are in timing.json, never in a summary or table.
 TIMING_KEY = re.compile(r"^(wall_time_s|assembly_s|factorisation_s|solve_s|flow_s|output_s)$")
 
@@ -428,7 +429,7 @@ def test_shards():
         with open(os.path.join(out, lock), "a") as f:
             fcntl.flock(f, how | fcntl.LOCK_NB)
             code, _, err = run(["sweep", study, "-o", out] + extra)
-            check(code == EXIT_INPUT and message in err, f"{what} is refused (exit {code})")
+            check(code == EXIT_BUSY and message in err, f"{what} is refused (exit {code})")
     code, _, err = run(["sweep", study, "-o", out, "--table", "--shard", "0/2"])
     check(code == EXIT_USAGE and "--table writes the whole table" in err, f"--table with --shard: usage error ({code})")
     for bad in ("2/2", "-1/2", "1", "a/b", "0/0", "1/2x"):

@@ -271,7 +271,15 @@ TEST_CASE("write_resolved round-trips and leaves no temporary file", "[deck]") {
     CHECK(r.root()["mat"]["rho"].value<double>() == 1000.0);
     CHECK(r.root()["mat"]["weights"][0].value<double>() == 1.0);
     CHECK(r.root()["mat"]["model"].value<std::string>() == "linear");
-    // Every value compares equal (the writer's reals read back exactly).
+    // The mesh path is written absolute (the resolved deck runs from the run's folder) ...
+    const auto file = d.root()["mesh"]["file"].value<std::string>();
+    if (file && !file->empty()) {
+        CHECK(r.root()["mesh"]["file"].value<std::string>() ==
+              fs::absolute(d.dir() / *file).lexically_normal().string());
+        r.root()["mesh"].as_table()->erase("file");
+        d.root()["mesh"].as_table()->erase("file");
+    }
+    // ... and every other value compares equal (the writer's reals read back exactly).
     CHECK(r.root() == d.root());
 
     // Overwriting keeps a single file; a missing folder is a readable error.

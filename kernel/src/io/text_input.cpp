@@ -13,12 +13,12 @@ namespace vfsim {
 
 namespace fs = std::filesystem;
 
-void require_regular_file(const fs::path& file, const std::string& what, bool allow_fifo) {
+void require_regular_file(const fs::path& file, const std::string& failure, bool allow_fifo) {
     struct stat st {};
     if (::stat(file.c_str(), &st) != 0) {
         const int err = errno;
-        if (err == ENOENT) throw Error("cannot read " + what + " '" + file.string() + "': it does not exist");
-        throw Error("cannot read " + what + " '" + file.string() + "': " + std::strerror(err));
+        if (err == ENOENT) throw Error(failure + " '" + file.string() + "': it does not exist");
+        throw Error(failure + " '" + file.string() + "': " + std::strerror(err));
     }
     const char* kind = nullptr;
     if (S_ISDIR(st.st_mode))
@@ -31,11 +31,11 @@ void require_regular_file(const fs::path& file, const std::string& what, bool al
         kind = "a socket";
     else if (S_ISFIFO(st.st_mode) && !allow_fifo)
         kind = "a FIFO (pipe)";
-    if (kind) throw Error("cannot read " + what + " '" + file.string() + "': it is " + kind + ", not a file");
+    if (kind) throw Error(failure + " '" + file.string() + "': it is " + kind + ", not a file");
 }
 
 std::string read_text_input(const fs::path& file, const std::string& what, std::size_t max_bytes) {
-    require_regular_file(file, what, /*allow_fifo=*/true);
+    require_regular_file(file, "cannot read " + what, /*allow_fifo=*/true);
     std::ifstream in(file, std::ios::binary);
     if (!in) throw Error("cannot read " + what + " '" + file.string() + "': " + std::strerror(errno));
     std::string text;

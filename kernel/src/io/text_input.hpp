@@ -12,10 +12,10 @@ namespace vfsim {
 /// The most bytes a deck, study or summary file may have (64 MiB: decks are kilobytes).
 inline constexpr std::size_t max_text_input_bytes = std::size_t{64} << 20;
 
-/// Refuses, with vfsim::Error naming `what`, the path and the kind of file, what is not a
-/// regular file: a directory, a character or block device (/dev/zero), a socket, and, unless
-/// `allow_fifo`, a FIFO. A missing file is refused as missing.
-void require_regular_file(const std::filesystem::path& file, const std::string& what, bool allow_fifo);
+/// Refuses, with vfsim::Error "<failure> '<path>': it is ...", what is not a regular file: a
+/// directory, a character or block device (/dev/zero), a socket, and, unless `allow_fifo`, a
+/// FIFO. A missing file is refused as missing. `failure`: "cannot read deck", ...
+void require_regular_file(const std::filesystem::path& file, const std::string& failure, bool allow_fifo);
 
 /// The bytes of `file` (`what`: "deck", "study file", ... for messages). Refuses what
 /// require_regular_file refuses (FIFOs are allowed: `vfsim run <(...)`) and any file longer

@@ -605,7 +605,7 @@ Mesh parse_gmsh(std::istream& in, const std::string& source_name, double scale) 
 Mesh read_gmsh(const std::filesystem::path& file, double scale) {
     // Only a regular file: its size bounds every count and every line (a device such as
     // /dev/zero or an endless pipe has no size to bound them by).
-    require_regular_file(file, "mesh file", /*allow_fifo=*/false);
+    require_regular_file(file, "cannot open mesh file", /*allow_fifo=*/false);
     std::ifstream in(file);
     if (!in) throw Error("cannot open mesh file '" + file.string() + "' (check its permissions)");
     return parse_gmsh(in, file.string(), scale);
