@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Optional, Tuple
 
 EXIT_OK, EXIT_INPUT, EXIT_USAGE, EXIT_SOLVER = 0, 1, 2, 3
+EXIT_OUTPUT = 6  # the output folder cannot be used, or a write failed
 RESULT_FILES = ("summary.json", "timeseries.csv")  # what a (partial or complete) result has
 
 
@@ -430,6 +431,79 @@ def describe_kernel_section():
 def describe_unknown():
     return Case("describe nope", ["describe", "nope"], EXIT_INPUT,
                 stderr=[r"unknown type 'nope'; known types: .*\blinear_elastic\b"])
+
+
+# --- inputs that are not files, messages, the trust model (issue 11; tests/cli/run_trust_tests.py
+# has the checks that need more than one command) ----------------------------------------------
+
+
+@case
+def deck_dev_zero():
+    return Case("deck is /dev/zero: refused, not read", ["check", "/dev/zero"], EXIT_INPUT,
+                stderr=[r"cannot read deck '/dev/zero': it is a character device, not a file"])
+
+
+@case
+def mesh_dev_zero():
+    return Case("mesh is /dev/zero: refused, not read", ["check", "{deck}"], EXIT_INPUT,
+                deck=edit(f'file = "{P["mesh"]}"', 'file = "/dev/zero"'),
+                stderr=[r"{line:file = }: cannot open mesh file '/dev/zero': it is a character device, not a file"])
+
+
+@case
+def mesh_dev_null():
+    return Case("mesh is /dev/null: refused as a device", ["check", "{deck}"], EXIT_INPUT,
+                deck=edit(f'file = "{P["mesh"]}"', 'file = "/dev/null"'),
+                stderr=[r"cannot open mesh file '/dev/null': it is a character device"])
+
+
+@case
+def plugin_load_text_file():
+    return Case("[plugins] load: a text file", ["check", "{deck}"], EXIT_INPUT,
+                deck=lambda: '[plugins]\nload = ["deck.toml"]\n\n' + base_deck(),
+                stderr=[r"{line:load = }: cannot load plugin library '{deck}': it is not a shared library \(\.so\)",
+                        r"does not start with an ELF header"])
+
+
+@case
+def plugin_load_folder():
+    return Case("[plugins] load: a folder", ["check", "{deck}"], EXIT_INPUT,
+                deck=lambda: '[plugins]\nload = ["."]\n\n' + base_deck(),
+                stderr=[r"{line:load = }: cannot load plugin library '[^']*/\.': it is a directory, not a shared library"])
+
+
+@case
+def output_is_a_file():
+    return Case("run -o FILE: refused (exit 6)", RUN + ["-o", "{deck}"], EXIT_OUTPUT, deck=base_deck,
+                stderr=[r"the output folder '{deck}' exists and is not a folder \(it is a file\); choose another -o"])
+
+
+@case
+def output_empty_name():
+    return Case("run -o '': usage error", RUN + ["-o", ""], EXIT_USAGE, deck=base_deck,
+                stderr=[r"option -o needs a folder, got an empty name"])
+
+
+@case
+def t_end_not_a_multiple():
+    return Case("[time] t_end not a whole number of steps", ["check", "{deck}"], EXIT_INPUT,
+                deck=edit("t_end = 2.0e-5", "t_end = 2.1e-5"),
+                stderr=[r"\[time\] t_end = 2\.1e-05 s is not a whole number of time steps dt = 2e-06 s",
+                        r"Set t_end to a multiple of dt \(2e-05 or 2\.2e-05 s\)"])
+
+
+@case
+def check_no_deck_plugins():
+    lib = abi_lib("libvfsim_abi_no_entry.so")
+    return Case("check --no-deck-plugins: the deck's library is not loaded", ["check", "{deck}", "--no-deck-plugins"],
+                EXIT_OK, deck=with_plugins("libvfsim_abi_no_entry.so"),
+                stdout=[r"not loaded \(--no-deck-plugins\): \[plugins\] load " + re.escape(lib),
+                        r"is valid \(its types are all in the default plugins\)"])
+
+
+@case
+def version():
+    return Case("--version", ["--version"], EXIT_OK, stdout=[r"^vfsim \d+\.\d+\.\d+"])
 
 
 # ---------------------------------------------------------------------------------------------
