@@ -11,8 +11,9 @@ SCRATCH_DIR  emptied and refilled with one folder per case (deck, mesh, output f
 Each class of bad value has a case: Poisson ratio ν ≥ 0.5, Young's modulus E ≤ 0, time step
 Δt ≤ 0, t_end < Δt (t_end = 0 means static only and must keep working), swelling ratio
 v ≤ 0, separation ratio r_sep < 1, subglottal pressure p_sub < 0, a flow facet group that is
-not one open chain, inverted (mixed orientation) or zero-area triangles, and duplicate node
-ids. The decks are small bases edited in one place; every base is first shown to pass, so a
+not one open chain, inverted (mixed orientation) or zero-area triangles, duplicate node
+ids, a t_end that is not a whole number of steps, and bytes that are not a mesh (terminal
+control sequences, shown escaped; a file of NULs, refused at its first over-long line). The decks are small bases edited in one place; every base is first shown to pass, so a
 refusal is due to the edit. The meshes with defects are written by hand into the scratch
 folder. Python 3 standard library only.
 """
@@ -295,6 +296,17 @@ def build_cases():
     add(Case("duplicate node id", strip_deck, EXIT_INPUT,
              [AT_MESH_FILE + r": {mesh}:18: duplicate node id 6 in \$Nodes \(first defined at line 17\)"],
              mesh=strip_mesh(nodes=dup)))
+
+    # --- a time grid that does not reach t_end, bytes that are not a mesh (issue 11) -------------
+    add(Case("t_end not a whole number of steps dt", edit(strip_deck, "t_end = 5.0e-5", "t_end = 5.5e-5"), EXIT_INPUT,
+             [r"{line:[time]}: \[time\] t_end = 5\.5e-05 s is not a whole number of time steps dt = 1e-05 s "
+              r"\(t_end / dt = 5\.5\); the run would end at 6e-05 s instead"], mesh=strip_mesh()))
+    add(Case("mesh of terminal control sequences: shown escaped", strip_deck, EXIT_INPUT,
+             [AT_MESH_FILE + r": {mesh}:1: expected \$MeshFormat .*found '\\x1b\[2J\\x1b\]0;x\\x07'"],
+             mesh="\x1b[2J\x1b]0;x\x07\n"))
+    add(Case("mesh of NUL bytes: a line over 1 MiB refused", strip_deck, EXIT_INPUT,
+             [AT_MESH_FILE + r": {mesh}:2: a line longer than 1 MiB: this is not a Gmsh ASCII mesh"],
+             mesh="$MeshFormat\n" + "\0" * ((1 << 20) + 16)))
 
     # --- signals and constants: a name no plugin publishes is refused, listing the published --
     published = r"published signals: glottal_width_m, flow_rate_m2_s, contact_force_n_per_m, contact_length_m"
