@@ -288,12 +288,20 @@ def check_no_deck_plugins(folder):
     expect(r, EXIT_OK, [r"not loaded \(VFSIM_NO_DECK_PLUGINS is set\)"], where="stdout")
     r = run(["run", d, "-o", os.path.join(folder, "out")], env={"VFSIM_NO_DECK_PLUGINS": "1"})
     expect(r, EXIT_INPUT, [r"VFSIM_NO_DECK_PLUGINS is set, so they are not loaded"])
+    # sweep --check: the same switch.
+    study = os.path.join(folder, "study.toml")
+    with open(study, "w") as f:
+        f.write(f'deck = "{d}"\n[grid]\n"time.dt" = [2.0e-6]\n')
+    r = run(["sweep", study, "--check", "--no-deck-plugins"])
+    expect(r, EXIT_OK, [r"1 cases, all valid"])
+    r = run(["sweep", study, "--check"])  # loads the library: refused by its missing entry point
+    expect(r, EXIT_INPUT, [r"is not a vfsim plugin"])
     # A type only a deck library could provide: skipped and named, the rest checked.
-    d2 = deck(folder, extra=f'[plugins]\nload = ["{lib}"]\n').replace("", "")
+    d2 = deck(folder, extra=f'[plugins]\nload = ["{lib}"]\n', name="own_type.toml")
     text = open(d2).read().replace('type = "linear_elastic"', 'type = "from_my_lib"')
     open(d2, "w").write(text)
     r = run(["check", d2, "--no-deck-plugins"])
-    expect(r, EXIT_OK, [r"skipped: .*deck\.toml:\d+:\d+: type 'from_my_lib'",
+    expect(r, EXIT_OK, [r"skipped: .*own_type\.toml:\d+:\d+: type 'from_my_lib'",
                         r"checked without the deck's plugin libraries"], where="stdout")
     bad = text.replace("dt = 2.0e-6", "dt = -1.0")
     open(d2, "w").write(bad)

@@ -60,7 +60,7 @@ namespace fs = std::filesystem;
 using clock = std::chrono::steady_clock;
 
 const char* const usage =
-    "usage: vfsim sweep STUDY.toml [-o DIR] [-j N] [--shard K/N] [--check | --table]\n"
+    "usage: vfsim sweep STUDY.toml [-o DIR] [-j N] [--shard K/N] [--check [--no-deck-plugins] | --table]\n"
     "       mpirun -np R vfsim sweep STUDY.toml [-o DIR] [-j N]\n"
     "\n"
     "Run every case of a parameter study, at most N at once (default: the number of cores), each\n"
@@ -77,11 +77,14 @@ const char* const usage =
     "  --shard K/N  run only the cases i with i mod N = K (0 <= K < N), e.g. one task of a Slurm\n"
     "             job array; writes no table: --table (or a last sweep without --shard) does\n"
     "  --check    check every case's deck and list the cases with their overrides; run nothing\n"
+    "  --no-deck-plugins  with --check: do not load the libraries the deck's [plugins] names\n"
+    "             (a deck is code; as VFSIM_NO_DECK_PLUGINS=1, see vfsim check)\n"
     "  --table    only write study.csv and study.json from the case folders as they are (after\n"
     "             the shards of a job array); cases not finished are \"pending\"\n"
     "\n"
     "Study file: see README.md, \"Parameter studies\". Exit status: 0 all cases completed,\n"
     "1 bad study file (or, with --check, an invalid case), 2 usage error, 3 a case failed,\n"
+    "6 the output folder cannot be written, 7 another sweep is writing into it,\n"
     "128 + signal number when interrupted.\n";
 
 namespace {
@@ -114,9 +117,10 @@ struct Options {
     fs::path study, out;
     unsigned jobs = 0;
     bool help = false;
-    bool check = false;         ///< only check every case's deck and list the cases
-    bool table = false;         ///< only write the table from the case folders; run nothing
-    int shard = 0, shards = 1;  ///< --shard K/N: this process runs the cases i with i % N == K
+    bool check = false;            ///< only check every case's deck and list the cases
+    bool table = false;            ///< only write the table from the case folders; run nothing
+    bool no_deck_plugins = false;  ///< with check: the decks' [plugins] libraries are not loaded
+    int shard = 0, shards = 1;     ///< --shard K/N: this process runs the cases i with i % N == K
 };
 
 unsigned core_count() {
@@ -173,6 +177,8 @@ Options parse_args(int argc, char** argv) {
             o.help = true;
         else if (s == "--check")
             o.check = true;
+        else if (s == "--no-deck-plugins")
+            o.no_deck_plugins = true;
         else if (s == "--table")
             o.table = true;
         else if (s == "-o" || s == "--output")
@@ -196,6 +202,8 @@ Options parse_args(int argc, char** argv) {
     }
     if (o.help) return o;
     if (o.study.empty()) throw std::invalid_argument("sweep needs a study file");
+    if (o.no_deck_plugins && !o.check)
+        throw std::invalid_argument("--no-deck-plugins belongs to --check (the cases' runs need the deck's plugins)");
     if (o.table && (o.check || o.shards > 1))
         throw std::invalid_argument("--table writes the whole table: not with --check or --shard");
     if (o.out.empty()) o.out = fs::path("results") / o.study.stem();
@@ -827,6 +835,8 @@ int sweep_command(int argc, char** argv) {
         }
         if (opt.jobs == 0) opt.jobs = default_jobs(mpi);
         Study st = load_study(opt.study);
+        // The checks of the cases (check_case) read the same switch as every other command.
+        if (opt.no_deck_plugins) ::setenv("VFSIM_NO_DECK_PLUGINS", "1", 1);
         if (opt.check) return check_only(st);
         return Sweep(opt, std::move(st), ranks.get(), child_mask).run();
     } catch (const std::exception& e) {

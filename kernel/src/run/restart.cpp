@@ -7,6 +7,8 @@
 
 #include <vfsim/error.hpp>
 
+#include "io/text_input.hpp"
+
 namespace vfsim {
 
 namespace fs = std::filesystem;
@@ -14,6 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string read_whole_file(const fs::path& p) {
+    require_regular_file(p, "cannot read", /*allow_fifo=*/false);  // its size bounds the read
     std::ifstream in(p, std::ios::binary);
     if (!in) throw Error("cannot read '" + p.string() + "': " + std::strerror(errno));
     std::ostringstream ss;
