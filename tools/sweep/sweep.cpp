@@ -43,7 +43,12 @@
 
 #include "input/deck.hpp"
 #include "io/atomic_file.hpp"
+#include "io/io_error.hpp"
+#include "io/printable.hpp"
+#include "io/text_input.hpp"
 #include "plugins/loader.hpp"
+#include "run/deck_check.hpp"
+#include "run/run_folder.hpp"
 #include "run/simulation.hpp"
 #include "sweep/ranks.hpp"
 #include "sweep/study.hpp"
@@ -55,7 +60,7 @@ namespace fs = std::filesystem;
 using clock = std::chrono::steady_clock;
 
 const char* const usage =
-    "usage: vfsim sweep STUDY.toml [-o DIR] [-j N] [--shard K/N] [--check | --table]\n"
+    "usage: vfsim sweep STUDY.toml [-o DIR] [-j N] [--shard K/N] [--check [--no-deck-plugins] | --table]\n"
     "       mpirun -np R vfsim sweep STUDY.toml [-o DIR] [-j N]\n"
     "\n"
     "Run every case of a parameter study, at most N at once (default: the number of cores), each\n"
@@ -72,11 +77,14 @@ const char* const usage =
     "  --shard K/N  run only the cases i with i mod N = K (0 <= K < N), e.g. one task of a Slurm\n"
     "             job array; writes no table: --table (or a last sweep without --shard) does\n"
     "  --check    check every case's deck and list the cases with their overrides; run nothing\n"
+    "  --no-deck-plugins  with --check: do not load the libraries the deck's [plugins] names\n"
+    "             (a deck is code; as VFSIM_NO_DECK_PLUGINS=1, see vfsim check)\n"
     "  --table    only write study.csv and study.json from the case folders as they are (after\n"
     "             the shards of a job array); cases not finished are \"pending\"\n"
     "\n"
     "Study file: see README.md, \"Parameter studies\". Exit status: 0 all cases completed,\n"
     "1 bad study file (or, with --check, an invalid case), 2 usage error, 3 a case failed,\n"
+    "6 the output folder cannot be written, 7 another sweep is writing into it,\n"
     "128 + signal number when interrupted.\n";
 
 namespace {
@@ -109,9 +117,10 @@ struct Options {
     fs::path study, out;
     unsigned jobs = 0;
     bool help = false;
-    bool check = false;         ///< only check every case's deck and list the cases
-    bool table = false;         ///< only write the table from the case folders; run nothing
-    int shard = 0, shards = 1;  ///< --shard K/N: this process runs the cases i with i % N == K
+    bool check = false;            ///< only check every case's deck and list the cases
+    bool table = false;            ///< only write the table from the case folders; run nothing
+    bool no_deck_plugins = false;  ///< with check: the decks' [plugins] libraries are not loaded
+    int shard = 0, shards = 1;     ///< --shard K/N: this process runs the cases i with i % N == K
 };
 
 unsigned core_count() {
@@ -168,6 +177,8 @@ Options parse_args(int argc, char** argv) {
             o.help = true;
         else if (s == "--check")
             o.check = true;
+        else if (s == "--no-deck-plugins")
+            o.no_deck_plugins = true;
         else if (s == "--table")
             o.table = true;
         else if (s == "-o" || s == "--output")
@@ -191,6 +202,8 @@ Options parse_args(int argc, char** argv) {
     }
     if (o.help) return o;
     if (o.study.empty()) throw std::invalid_argument("sweep needs a study file");
+    if (o.no_deck_plugins && !o.check)
+        throw std::invalid_argument("--no-deck-plugins belongs to --check (the cases' runs need the deck's plugins)");
     if (o.table && (o.check || o.shards > 1))
         throw std::invalid_argument("--table writes the whole table: not with --check or --shard");
     if (o.out.empty()) o.out = fs::path("results") / o.study.stem();
@@ -251,7 +264,7 @@ bool case_toml_matches(const fs::path& file, const fs::path& deck, const Case& c
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) return false;
     try {
-        const toml::table t = toml::parse_file(file.string());
+        const toml::table t = toml::parse(read_text_input(file, "case file"), file.string());
         if (t["deck"].value<std::string>() != deck.string()) return false;
         const toml::array* set = t["set"].as_array();
         if (!set || set->size() != c.overrides.size()) return false;
@@ -264,11 +277,13 @@ bool case_toml_matches(const fs::path& file, const fs::path& deck, const Case& c
 }
 
 std::string read_summary_text(const fs::path& dir) {
-    std::ifstream in(dir / "summary.json", std::ios::binary);
-    if (!in) return "";
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    std::error_code ec;
+    if (!fs::is_regular_file(dir / "summary.json", ec)) return "";
+    try {
+        return read_text_input(dir / "summary.json", "summary");  // bounded
+    } catch (const Error&) {
+        return "";  // unreadable or absurdly long: no finished run
+    }
 }
 
 std::optional<Record> parse_summary(const std::string& text) {
@@ -299,8 +314,9 @@ std::string check_case(const Study& st, const Case& c) {
         PluginManager pm;  // a fresh one per case: a deck's [plugins] must not leak into the next
         pm.load_default_folders();
         Deck deck = Deck::load(st.deck, c.overrides);
-        load_deck_plugins(pm, deck);
-        Simulation sim(pm, std::move(deck));
+        // VFSIM_NO_DECK_PLUGINS: the deck's own libraries are not loaded (a deck is code);
+        // the check covers what does not need them.
+        check_deck(pm, deck, !deck_plugins_forbidden_by_environment());
         return "";
     } catch (const std::exception& e) {
         return e.what();
@@ -486,7 +502,11 @@ public:
                 continue;
             }
             const std::string why = check_case(st_, *j.c);
+            // A case folder is a run folder (the run refuses a foreign one): never one that
+            // holds something else, and marked before case.toml and case.log go in.
+            if (!fs::exists(j.dir / "case.toml")) RunFolder::check_usable(j.dir);
             fs::create_directories(j.dir);
+            RunFolder::mark(j.dir);
             remove_stale_summary(j.dir);
             write_file_atomic(j.dir / "case.toml", case_toml(deck_abs_, *j.c));
             if (!why.empty()) {
@@ -655,7 +675,7 @@ private:
             if (fd < 0) throw Error("cannot create '" + file.string() + "': " + std::strerror(errno));
             lock_fds_.push_back(fd);
             if (::flock(fd, how | LOCK_NB) == 0) return;
-            if (errno == EWOULDBLOCK) throw Error(busy + " (it holds " + file.string() + ")");
+            if (errno == EWOULDBLOCK) throw OutputBusy(busy + " (it holds " + file.string() + ")");
             throw Error("cannot lock '" + file.string() + "': " + std::strerror(errno) +
                         " (the sweep needs flock(2) on its output folder; on a cluster file system, mount it "
                         "with flock support or use a folder on one that has it)");
@@ -672,7 +692,9 @@ private:
         // Parts of different splits (--shard 0/2 beside 0/4) share cases: lock each case too.
         for (std::size_t i = 0; i < jobs_.size(); ++i)
             if (is_mine(i)) {
+                if (!fs::exists(jobs_[i].dir / "case.toml")) RunFolder::check_usable(jobs_[i].dir);
                 fs::create_directories(jobs_[i].dir);
+                RunFolder::mark(jobs_[i].dir);
                 lock(jobs_[i].dir / ".case.lock", LOCK_EX,
                      "another vfsim sweep (a part of another split of the study) is running case " + jobs_[i].c->name +
                          " in '" + opt_.out.string() + "'");
@@ -813,13 +835,19 @@ int sweep_command(int argc, char** argv) {
         }
         if (opt.jobs == 0) opt.jobs = default_jobs(mpi);
         Study st = load_study(opt.study);
+        // The checks of the cases (check_case) read the same switch as every other command.
+        if (opt.no_deck_plugins) ::setenv("VFSIM_NO_DECK_PLUGINS", "1", 1);
         if (opt.check) return check_only(st);
         return Sweep(opt, std::move(st), ranks.get(), child_mask).run();
     } catch (const std::exception& e) {
-        std::cerr << "vfsim: error: " << e.what() << "\n";
+        std::cerr << "vfsim: error: " << printable(e.what(), true) << "\n";
+        // The output side has the run's exit statuses: 7 busy, 6 cannot write.
+        const int code = dynamic_cast<const OutputBusy*>(&e)    ? exit_output_busy
+                         : dynamic_cast<const OutputError*>(&e) ? exit_output_error
+                                                                : exit_input_error;
         // The other ranks would wait for this one in a collective for ever.
-        if (ranks && ranks->size() > 1) ranks->abort(exit_input_error);
-        return exit_input_error;
+        if (ranks && ranks->size() > 1) ranks->abort(code);
+        return code;
     }
 }
 
