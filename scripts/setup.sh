@@ -11,6 +11,7 @@ packages=(
   clang-format                         # the source style (.clang-format): scripts/check-format.sh
   libeigen3-dev                        # dense small tensors, sparse matrices
   libsuitesparse-dev                   # KLU sparse direct LU
+  libspectra-dev                       # Krylov eigensolvers (vfsim modal, onset: shift-invert Lanczos/Arnoldi)
   libboost-dev libboost-filesystem-dev # Boost.DLL plugin loading (needs Boost.Filesystem)
   libtomlplusplus-dev                  # TOML input decks
   catch2                               # unit tests

@@ -1,0 +1,12 @@
+# Analyses about a static state (tools/analysis): modal analysis against closed forms.
+vfsim_add_test(test_modal SOURCES test_modal.cpp ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp
+  LIBS vfsim_kernel_internal vfsim::analysis)
+
+# `vfsim modal` end to end: the CLI on the default deck, and the free vibration of M5 against
+# the modal frequencies (a 0.25 s undamped run without flow, a few seconds).
+foreach(part cli free_vibration)
+  add_test(NAME analysis_modal_${part}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_modal.py
+            $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work_${part} --part ${part})
+  set_tests_properties(analysis_modal_${part} PROPERTIES LABELS analysis TIMEOUT 300)
+endforeach()

@@ -1,0 +1,7 @@
+# analysis/: analyses about a static state beyond time stepping (issue 14). Spectra
+# (header-only, Debian libspectra-dev) provides the Krylov eigensolvers; the linear solves are
+# the kernel's KLU.
+find_package(Spectra 1.0 REQUIRED)
+vfsim_add_tool(analysis analysis_args.cpp static_state.cpp linearised_solid.cpp klu_shift_invert.cpp
+  modal_solver.cpp modal_outputs.cpp modal_command.cpp)
+target_link_libraries(vfsim_analysis PUBLIC Spectra::Spectra)

@@ -1,0 +1,124 @@
+#include "analysis/modal_command.hpp"
+
+#include <chrono>
+#include <iostream>
+
+#include <vfsim/error.hpp>
+
+#include "analysis/analysis_args.hpp"
+#include "analysis/modal_outputs.hpp"
+#include "analysis/static_state.hpp"
+#include "io/summary.hpp"
+#include "run/outputs.hpp"
+#include "run/simulation.hpp"
+
+namespace vfsim::analysis {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+const char* usage = R"(usage: vfsim modal DECK [-n N] [-o DIR] [--set key=value]... [--quiet]
+
+The lowest N (default 10) natural modes K φ = ω² M φ of the solid linearised about the deck's
+static state (the swollen equilibrium `vfsim run` starts from; no flow, no contact), by
+shift-invert Lanczos. Writes DIR (default results/<deck name>-modal): summary.json
+(mode_<k>_frequency_hz, …), modes.csv, modes.pvd + modes/mode_NNN.vtu (ParaView; the time
+slider steps through the modes), deck.resolved.toml, timing.json, run.log.
+Exit status: 0 success, 1 input error, 2 usage error, 3 solver failure.
+)";
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+int run_modal(const AnalysisArgs& args, int modes) {
+    const auto t0 = Clock::now();
+    PluginManager pm;
+    pm.load_default_folders();
+    Deck deck = Deck::load(args.deck, args.overrides);
+    load_deck_plugins(pm, deck);
+    Model m = build_model(pm.registry(), deck);
+    System& sys = *m.system;
+    const fs::path out =
+        args.out.empty() ? fs::path("results") / (fs::path(args.deck).stem().string() + "-modal") : fs::path(args.out);
+    fs::create_directories(out);
+    remove_previous_results(out);
+    remove_previous_modal_results(out);
+    RunLog log(out / "run.log", false);
+    deck.write_resolved(out / "deck.resolved.toml");
+    Summary summary, timing;
+    summary.set("status", "running");
+    summary.set("analysis", "modal");
+    auto finish = [&](const std::string& status, int code) {
+        summary.set("status", status);
+        timing.set("wall_time_s", seconds_since(t0));
+        timing.write(out / "timing.json");
+        summary.write(out / "summary.json");  // last, as for `vfsim run`
+        return code;
+    };
+
+    const auto t_static = Clock::now();
+    const StaticState st = solve_static_state(m);
+    timing.set("static_s", seconds_since(t_static));
+    summary.set("static_newton_iterations", st.newton_iterations);
+    if (!st.converged) {
+        log.line("vfsim: " + st.failure);
+        summary.set("failure", st.failure);
+        return finish("failed", exit_solver_failure);
+    }
+
+    const auto t_modes = Clock::now();
+    const ReducedSolid rs = linearise_solid(sys, st.u);
+    ModalSettings ms;
+    ms.modes = modes;
+    const ModalResult r = solve_modes(rs, ms);
+    timing.set("modal_s", seconds_since(t_modes));
+    summary.set("free_dofs", static_cast<std::int64_t>(rs.free_dofs.size()));
+    summary.set("stiffness_asymmetry", rs.asymmetry);
+    summary.set("shift_rad2_s2", r.shift);
+    summary.set("lanczos_restarts", r.restarts);
+    summary.set("operator_applications", r.operations);
+    if (!r.converged) {
+        log.line("vfsim: modal analysis failed: " + r.failure);
+        summary.set("failure", r.failure);
+        return finish("failed", exit_solver_failure);
+    }
+    summary.set("modes", static_cast<std::int64_t>(r.eigenvalues.size()));
+    for (int k = 0; k < r.eigenvalues.size(); ++k)
+        summary.set("mode_" + std::to_string(k + 1) + "_frequency_hz", frequency_hz(r.eigenvalues[k]));
+    const auto t_out = Clock::now();
+    write_modes_csv(out / "modes.csv", sys, rs, r);
+    write_mode_shapes(out, sys, rs, r, st.u);
+    timing.set("output_s", seconds_since(t_out));
+    log.line("vfsim: " + std::to_string(r.eigenvalues.size()) +
+             " modes, f1 = " + std::to_string(frequency_hz(r.eigenvalues[0])) + " Hz (" + std::to_string(r.restarts) +
+             " Lanczos restarts)");
+    return finish("completed", exit_ok);
+}
+
+}  // namespace
+
+int modal_command(int argc, char** argv) {
+    AnalysisArgs args;
+    int modes = 10;
+    try {
+        args = parse_analysis_args(argc, argv, {"-n", "--modes"});
+        if (args.values.count("-n")) modes = positive_count("-n", args.values["-n"]);
+        if (args.values.count("--modes")) modes = positive_count("--modes", args.values["--modes"]);
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "vfsim: " << e.what() << "\n\n" << usage;
+        return exit_usage;
+    }
+    if (args.help) {
+        std::cout << usage;
+        return exit_ok;
+    }
+    try {
+        return run_modal(args, modes);
+    } catch (const std::exception& e) {
+        std::cerr << "vfsim: error: " << e.what() << "\n";
+        return exit_input_error;
+    }
+}
+
+}  // namespace vfsim::analysis
