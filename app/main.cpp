@@ -14,6 +14,7 @@
 #include "run/simulation.hpp"
 // ... and the tools on top of it (tools/).
 #include "analysis/modal_command.hpp"
+#include "analysis/onset_command.hpp"
 #include "conform/conform.hpp"
 #include "docs/describe.hpp"
 #include "docs/schema.hpp"
@@ -47,6 +48,8 @@ commands:
                       run a parameter study: every case in parallel, then DIR/study.csv
   modal DECK [-n N] [-o DIR] [--set key=value]...
                       the lowest N natural modes about the deck's static state (vfsim modal -h)
+  onset DECK [--p-min P] [--p-max P] [-o DIR] [--set key=value]...
+                      the phonation onset pressure from linear stability (vfsim onset -h)
   help                this text
 
 Plugins are searched next to the executable (../lib/vfsim/plugins), then in the folders of
@@ -150,6 +153,7 @@ int main(int argc, char** argv) {
     if (argc >= 2 && std::strcmp(argv[1], "schema") == 0) return vfsim::schema_command(argc - 2, argv + 2);
     if (argc >= 2 && std::strcmp(argv[1], "plot") == 0) return vfsim::plot_command(argc - 2, argv + 2);
     if (argc >= 2 && std::strcmp(argv[1], "modal") == 0) return vfsim::analysis::modal_command(argc - 2, argv + 2);
+    if (argc >= 2 && std::strcmp(argv[1], "onset") == 0) return vfsim::analysis::onset_command(argc - 2, argv + 2);
     if (argc >= 2 && std::strcmp(argv[1], "sweep") == 0) return vfsim::sweep::sweep_command(argc - 2, argv + 2);
     Args args;
     try {

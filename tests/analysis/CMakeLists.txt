@@ -10,3 +10,7 @@ foreach(part cli free_vibration)
             $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work_${part} --part ${part})
   set_tests_properties(analysis_modal_${part} PROPERTIES LABELS analysis TIMEOUT 300)
 endforeach()
+
+vfsim_add_test(test_coupled_static SOURCES test_coupled_static.cpp LIBS vfsim_kernel_internal vfsim::analysis)
+target_compile_definitions(test_coupled_static PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}")

@@ -1,0 +1,107 @@
+// The flow-loaded static equilibrium (tools/analysis/coupled_static) on the default M5 deck:
+// Newton and Picard reach the same state, the pressures of the equilibrium are the flow
+// plugin's for that shape, Newton converges quadratically, and p_sub = 0 gives the solid's
+// static state.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "analysis/coupled_static.hpp"
+#include "analysis/static_state.hpp"
+#include "plugins/loader.hpp"
+
+using namespace vfsim;
+using namespace vfsim::analysis;
+
+namespace {
+
+struct Loaded {
+    PluginManager pm;
+    std::optional<Deck> deck;
+    std::optional<Model> model;
+    StaticState st;
+};
+
+std::unique_ptr<Loaded> load(const std::vector<std::string>& overrides = {}) {
+    auto l = std::make_unique<Loaded>();
+    l->pm.load_folder(VFSIM_PLUGIN_DIR);
+    l->deck.emplace(Deck::load(std::string(VFSIM_SOURCE_DIR) + "/inputs/decks/m5_swelling.toml", overrides));
+    load_deck_plugins(l->pm, *l->deck);
+    l->model.emplace(build_model(l->pm.registry(), *l->deck));
+    l->st = solve_static_state(*l->model);
+    REQUIRE(l->st.converged);
+    prepare_couplings(*l->model, l->st.u);
+    return l;
+}
+
+std::vector<std::vector<double>> pressures(const System& sys) {
+    std::vector<std::vector<double>> p;
+    for (const PressureTerm& t : sys.pressures()) p.push_back(t.nodal_pressure);
+    return p;
+}
+
+}  // namespace
+
+TEST_CASE("coupled static equilibrium: Newton and Picard agree, the pressures are the flow's", "[coupled]") {
+    auto l = load();
+    Model& m = *l->model;
+    CoupledSettings s;
+    const CoupledResult newton = solve_coupled_static(m, l->st.u, s);
+    INFO(newton.failure);
+    REQUIRE(newton.converged);
+    // The equilibrium's pressures are exactly what the flow plugin gives for that shape.
+    const auto p_eq = pressures(*m.system);
+    std::string why;
+    REQUIRE(apply_flow_pressures(m, newton.u, why));
+    CHECK(pressures(*m.system) == p_eq);
+    double p_max = 0;
+    for (const auto& v : p_eq)
+        for (double x : v) p_max = std::max(p_max, std::abs(x));
+    CHECK(p_max > 10.0);  // Pa: the flow does load the fold (p_sub = 300 Pa)
+    Vector R;
+    REQUIRE(static_residual(*m.system, newton.u, R, nullptr, why));
+    CHECK(R.norm() <= s.abs_tol);
+
+    s.method = CoupledMethod::picard;
+    const CoupledResult picard = solve_coupled_static(m, l->st.u, s);
+    INFO(picard.failure);
+    REQUIRE(picard.converged);
+    const double flow_part = (newton.u - l->st.u).norm();
+    CHECK(flow_part > 1e-3 * l->st.u.norm());  // the flow moves the fold measurably
+    const double diff = (newton.u - picard.u).norm();
+    WARN("Newton " << newton.residuals.size() - 1 << " iterations, Picard " << picard.residuals.size() - 1 << " ("
+                   << picard.solid_newton_iterations
+                   << " solid Newton iterations); |u_N - u_P| / |u_N - u_s| = " << diff / flow_part);
+    CHECK(diff <= 1e-8 * flow_part);
+}
+
+TEST_CASE("coupled static equilibrium: Newton converges quadratically", "[coupled]") {
+    auto l = load();
+    const CoupledResult r = solve_coupled_static(*l->model, l->st.u, CoupledSettings{});
+    REQUIRE(r.converged);
+    const auto& e = r.residuals;
+    std::ostringstream history;
+    for (double x : e) history << x / e[0] << " ";
+    INFO("relative residuals: " << history.str());
+    WARN("Newton relative residuals: " << history.str());
+    REQUIRE(e.size() >= 3);
+    // e_{k+1} ≤ C e_k² (relative to e_0) on every step taken in the asymptotic range, above the
+    // round-off floor; a linearly converging (e.g. block Gauss–Seidel) iteration fails this.
+    int quadratic_steps = 0;
+    for (size_t k = 0; k + 1 < e.size(); ++k) {
+        const double ek = e[k] / e[0], ek1 = e[k + 1] / e[0];
+        if (ek > 1e-2 || ek1 < 1e-12) continue;
+        CHECK(ek1 <= 10.0 * ek * ek);
+        ++quadratic_steps;
+    }
+    CHECK(quadratic_steps >= 1);
+}
+
+TEST_CASE("coupled static equilibrium at p_sub = 0 is the solid's static state", "[coupled]") {
+    auto l = load({"flow.p_sub=0"});
+    const CoupledResult r = solve_coupled_static(*l->model, l->st.u, CoupledSettings{});
+    INFO(r.failure);
+    REQUIRE(r.converged);
+    CHECK((r.u - l->st.u).norm() <= 1e-12 * l->st.u.norm());
+}

@@ -1,0 +1,176 @@
+#include "analysis/onset_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <vfsim/error.hpp>
+
+#include "analysis/analysis_args.hpp"
+#include "analysis/coupled_static.hpp"
+#include "analysis/onset_scan.hpp"
+#include "analysis/static_state.hpp"
+#include "io/atomic_file.hpp"
+#include "io/summary.hpp"
+#include "run/outputs.hpp"
+#include "run/simulation.hpp"
+
+namespace vfsim::analysis {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+const char* usage =
+    R"(usage: vfsim onset DECK [--p-min P] [--p-max P] [--p-step P] [-o DIR] [--set key=value]... [--quiet]
+
+The phonation onset pressure: p_sub (Pa) where the least stable eigenvalue of the fold–flow
+system linearised about its flow-loaded static equilibrium (viscosity, membrane and the flow's
+derivative included, contact excluded) crosses zero. Scans p_sub from --p-min (default 100) to
+--p-max (2500) in steps of --p-step (100), then refines the first bracket to 0.01 Pa. Writes DIR
+(default results/<deck name>-onset): summary.json (onset_pressure_pa, onset_frequency_hz, …),
+scan.csv (growth rate and frequency of the least stable mode per p_sub), deck.resolved.toml,
+timing.json, run.log. Exit status: 0 success (also when no onset lies in the range:
+"onset_found": false), 1 input error, 2 usage error, 3 solver failure (also a state in contact).
+)";
+
+std::string number(double x) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", x);
+    return b;
+}
+
+/// One model per subglottal pressure: the deck reloaded with --set flow.p_sub=p.
+class PressureModels {
+public:
+    PressureModels(PluginManager& pm, const AnalysisArgs& a, const Vector& u_static)
+        : pm_(pm), args_(a), u_static_(u_static) {}
+    Model& at(double p) {
+        model_.reset();
+        deck_.reset();
+        auto sets = args_.overrides;
+        sets.push_back("flow.p_sub=" + number(p));
+        deck_ = std::make_unique<Deck>(Deck::load(args_.deck, sets));
+        model_.emplace(build_model(pm_.registry(), *deck_));
+        prepare_couplings(*model_, u_static_);
+        return *model_;
+    }
+
+private:
+    PluginManager& pm_;
+    const AnalysisArgs& args_;
+    const Vector& u_static_;
+    std::unique_ptr<Deck> deck_;
+    std::optional<Model> model_;
+};
+
+void write_scan_csv(const fs::path& file, const OnsetResult& r) {
+    std::string out = "p_sub_pa,growth_rate_1_s,frequency_hz,newton_iterations,phase,status\n";
+    auto rows = [&](const std::vector<StabilityPoint>& pts, const char* phase) {
+        for (const StabilityPoint& p : pts) {
+            char b[160];
+            std::snprintf(b, sizeof b, "%.10g,%.10e,%.10e,%d,%s,%s\n", p.p_sub, p.growth_rate, p.frequency_hz,
+                          p.newton_iterations, phase, p.ok ? "ok" : "failed");
+            out += b;
+        }
+    };
+    rows(r.scan, "scan");
+    rows(r.refinement, "refine");
+    write_file_atomic(file, out);
+}
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+int run_onset(const AnalysisArgs& args, const OnsetSettings& os) {
+    const auto t0 = Clock::now();
+    PluginManager pm;
+    pm.load_default_folders();
+    Deck deck = Deck::load(args.deck, args.overrides);
+    load_deck_plugins(pm, deck);
+    Model m = build_model(pm.registry(), deck);
+    if (m.couplings.empty()) throw Error(args.deck + ": vfsim onset needs a [flow] block (the deck has none)");
+    const fs::path out =
+        args.out.empty() ? fs::path("results") / (fs::path(args.deck).stem().string() + "-onset") : fs::path(args.out);
+    fs::create_directories(out);
+    remove_previous_results(out);
+    std::error_code ec;
+    fs::remove(out / "scan.csv", ec);
+    RunLog log(out / "run.log", false);
+    deck.write_resolved(out / "deck.resolved.toml");
+    Summary summary, timing;
+    summary.set("status", "running");
+    summary.set("analysis", "onset");
+    auto finish = [&](const std::string& status, int code) {
+        summary.set("status", status);
+        timing.set("wall_time_s", seconds_since(t0));
+        timing.write(out / "timing.json");
+        summary.write(out / "summary.json");
+        return code;
+    };
+    const auto t_static = Clock::now();
+    const StaticState st = solve_static_state(m);
+    timing.set("static_s", seconds_since(t_static));
+    summary.set("static_newton_iterations", st.newton_iterations);
+    if (!st.converged) {
+        log.line("vfsim: " + st.failure);
+        summary.set("failure", st.failure);
+        return finish("failed", exit_solver_failure);
+    }
+    const auto t_scan = Clock::now();
+    PressureModels models(pm, args, st.u);
+    const OnsetResult r = find_onset([&](double p) -> Model& { return models.at(p); }, st.u, os);
+    timing.set("onset_s", seconds_since(t_scan));
+    write_scan_csv(out / "scan.csv", r);
+    summary.set("p_min_pa", os.p_min);
+    summary.set("p_max_pa", os.p_max);
+    summary.set("p_step_pa", os.p_step);
+    summary.set("scan_points", static_cast<std::int64_t>(r.scan.size()));
+    summary.set("refinement_points", static_cast<std::int64_t>(r.refinement.size()));
+    summary.set("onset_found", r.found);
+    if (r.found) {
+        summary.set("onset_pressure_pa", r.p_onset);
+        summary.set("onset_frequency_hz", r.f_onset_hz);
+        summary.set("onset_bracket_lo_pa", r.bracket_lo);
+        summary.set("onset_bracket_hi_pa", r.bracket_hi);
+        log.line("vfsim: onset at p_sub = " + number(r.p_onset) + " Pa, f = " + number(r.f_onset_hz) + " Hz");
+        return finish("completed", exit_ok);
+    }
+    summary.set("failure", r.failure);
+    log.line("vfsim: " + r.failure);
+    const bool failed_point = !r.scan.empty() && !r.scan.back().ok;
+    if (failed_point || !r.refinement.empty()) return finish("failed", exit_solver_failure);
+    return finish("completed", exit_ok);
+}
+
+}  // namespace
+
+int onset_command(int argc, char** argv) {
+    AnalysisArgs args;
+    OnsetSettings os;
+    try {
+        args = parse_analysis_args(argc, argv, {"--p-min", "--p-max", "--p-step"});
+        if (args.values.count("--p-min")) os.p_min = real_value("--p-min", args.values["--p-min"]);
+        if (args.values.count("--p-max")) os.p_max = real_value("--p-max", args.values["--p-max"]);
+        if (args.values.count("--p-step")) os.p_step = real_value("--p-step", args.values["--p-step"]);
+        if (os.p_min < 0 || os.p_max <= os.p_min || os.p_step <= 0)
+            throw std::invalid_argument("need 0 <= --p-min < --p-max and --p-step > 0");
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "vfsim: " << e.what() << "\n\n" << usage;
+        return exit_usage;
+    }
+    if (args.help) {
+        std::cout << usage;
+        return exit_ok;
+    }
+    try {
+        return run_onset(args, os);
+    } catch (const std::exception& e) {
+        std::cerr << "vfsim: error: " << e.what() << "\n";
+        return exit_input_error;
+    }
+}
+
+}  // namespace vfsim::analysis
