@@ -14,3 +14,16 @@ endforeach()
 vfsim_add_test(test_coupled_static SOURCES test_coupled_static.cpp LIBS vfsim_kernel_internal vfsim::analysis)
 target_compile_definitions(test_coupled_static PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}")
+
+vfsim_add_test(test_onset SOURCES test_onset.cpp ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp LIBS vfsim_kernel_internal vfsim::analysis)
+target_compile_definitions(test_onset PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}")
+
+# `vfsim onset` end to end: the CLI, and time runs at 0.9x and 1.1x the onset pressure at
+# v = 1.0 and 1.3 (four 0.15 s runs, about a minute on 2 cores).
+foreach(part cli time_runs)
+  add_test(NAME analysis_onset_${part}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_onset.py
+            $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work_onset_${part} --part ${part})
+  set_tests_properties(analysis_onset_${part} PROPERTIES LABELS analysis TIMEOUT 600)
+endforeach()

@@ -72,7 +72,7 @@ void write_scan_csv(const fs::path& file, const OnsetResult& r) {
     auto rows = [&](const std::vector<StabilityPoint>& pts, const char* phase) {
         for (const StabilityPoint& p : pts) {
             char b[160];
-            std::snprintf(b, sizeof b, "%.10g,%.10e,%.10e,%d,%s,%s\n", p.p_sub, p.growth_rate, p.frequency_hz,
+            std::snprintf(b, sizeof b, "%.17g,%.10e,%.10e,%d,%s,%s\n", p.p_sub, p.growth_rate, p.frequency_hz,
                           p.newton_iterations, phase, p.ok ? "ok" : "failed");
             out += b;
         }

@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""`vfsim onset` end to end (standard library only).
+
+  --part cli        the default deck: outputs, the scan's bracket, exit statuses (usage 2,
+                    input 1, a state in contact 3 with the reason)
+  --part time_runs  at v = 1.0 and 1.3: `vfsim run` at 0.9x and 1.1x the computed onset
+                    pressure (0.15 s, no contact): the glottal width's component at the onset
+                    frequency decays below and grows above the onset, and the early
+                    frequency of the 1.1x run is within 2 % of the onset frequency
+
+usage: check_onset.py VFSIM SOURCE_DIR WORK_DIR --part PART
+"""
+import csv
+import json
+import math
+import pathlib
+import subprocess
+import sys
+
+vfsim, source, work = sys.argv[1], pathlib.Path(sys.argv[2]).resolve(), pathlib.Path(sys.argv[3])
+part = sys.argv[sys.argv.index("--part") + 1]
+deck = source / "inputs" / "decks" / "m5_swelling.toml"
+failures = []
+work.mkdir(parents=True, exist_ok=True)
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+def run(*args):
+    p = subprocess.run([vfsim, *map(str, args)], capture_output=True, text=True)
+    return p.returncode, p.stdout + p.stderr
+
+
+def part_cli():
+    out = work / "onset_cli"
+    rc, log = run("onset", deck, "-o", out, "--quiet")
+    check(rc == 0, f"vfsim onset on the default deck exits 0 (got {rc}: {log[-300:]})")
+    s = json.loads((out / "summary.json").read_text())
+    check(s["status"] == "completed" and s["onset_found"], "summary: completed, onset found")
+    p, f = s["onset_pressure_pa"], s["onset_frequency_hz"]
+    print(f"info onset {p:.3f} Pa, {f:.3f} Hz; timing {json.loads((out / 'timing.json').read_text())}")
+    check(s["onset_bracket_lo_pa"] <= p <= s["onset_bracket_hi_pa"], "the onset lies in the final bracket")
+    check(s["onset_bracket_hi_pa"] - s["onset_bracket_lo_pa"] <= 0.01, "final bracket <= 0.01 Pa")
+    with open(out / "scan.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    lo = [r for r in rows if float(r["p_sub_pa"]) == s["onset_bracket_lo_pa"]]
+    hi = [r for r in rows if float(r["p_sub_pa"]) == s["onset_bracket_hi_pa"]]
+    check(len(lo) == 1 and float(lo[0]["growth_rate_1_s"]) < 0, "growth rate < 0 at the bracket's low end")
+    check(len(hi) == 1 and float(hi[0]["growth_rate_1_s"]) >= 0, "growth rate >= 0 at the bracket's high end")
+    scan = [r for r in rows if r["phase"] == "scan"]
+    check(float(scan[0]["growth_rate_1_s"]) < 0 <= float(scan[-1]["growth_rate_1_s"]),
+          "the scan brackets the sign change")
+    rc, _ = run("onset", deck, "-o", work / "onset_narrow", "--quiet", "--p-min", 50, "--p-max", 120)
+    s2 = json.loads((work / "onset_narrow" / "summary.json").read_text())
+    check(rc == 0 and s2["onset_found"] is False, "no onset below 120 Pa: exit 0, onset_found false")
+    for args, code, what in [
+        (("onset",), 2, "no deck"),
+        (("onset", deck, "--p-min", "abc"), 2, "--p-min abc"),
+        (("onset", deck, "--p-min", "500", "--p-max", "100"), 2, "--p-max below --p-min"),
+        (("onset", source / "no_such_deck.toml"), 1, "missing deck"),
+        (("onset", deck, "--set", "flow.contact_offset=4e-4"), 3, "a state in contact"),
+    ]:
+        rc, log = run(*args, "-o", work / "onset_bad", "--quiet")
+        check(rc == code, f"{what}: exit {code} (got {rc})")
+    s = json.loads((work / "onset_bad" / "summary.json").read_text())
+    check(s["status"] == "failed" and "in contact" in s["failure"], "the contact refusal is in summary.json")
+
+
+def component(t, x, f, t0, t1):
+    """Amplitude of x's component at frequency f over [t0, t1] (Hann window, mean removed)."""
+    seg = [(ti, xi) for ti, xi in zip(t, x) if t0 <= ti < t1]
+    n = len(seg)
+    m = sum(xi for _, xi in seg) / n
+    c = s = 0.0
+    for i, (ti, xi) in enumerate(seg):
+        w = (xi - m) * (0.5 - 0.5 * math.cos(2 * math.pi * i / (n - 1)))
+        c += w * math.cos(2 * math.pi * f * ti)
+        s += w * math.sin(2 * math.pi * f * ti)
+    return 4 * math.hypot(c, s) / n
+
+
+def part_time_runs():
+    for v in ("1.0", "1.3"):
+        out = work / f"onset_v{v}"
+        rc, _ = run("onset", deck, "-o", out, "--quiet", "--set", f"params.v={v}")
+        s = json.loads((out / "summary.json").read_text())
+        check(rc == 0 and s["onset_found"], f"v = {v}: onset found")
+        p, f = s["onset_pressure_pa"], s["onset_frequency_hz"]
+        print(f"info v = {v}: onset {p:.3f} Pa, {f:.3f} Hz")
+        for fac in (0.9, 1.1):
+            run_dir = work / f"run_v{v}_{fac}"
+            rc, log = run("run", deck, "-o", run_dir, "--quiet", "--set", f"params.v={v}", "--set",
+                          f"flow.p_sub={p * fac!r}", "--set", "time.t_end=0.15", "--set", "output.fields_every=0")
+            check(rc == 0, f"v = {v}, {fac} x onset: the run completes (rc {rc})")
+            with open(run_dir / "timeseries.csv") as fh:
+                rows = list(csv.DictReader(fh))[::4]
+            t = [float(r["t_s"]) for r in rows]
+            w = [float(r["glottal_width_m"]) for r in rows]
+            contact = max(float(r["contact_force_n_per_m"]) for r in rows)
+            check(contact == 0.0, f"v = {v}, {fac} x onset: no contact (max force {contact})")
+            a0, a1 = component(t, w, f, 0.0, 0.03), component(t, w, f, 0.075, 0.105)
+            ratio = a1 / a0
+            if fac < 1:
+                check(ratio < 0.9, f"v = {v}, 0.9 x onset: the {f:.1f} Hz component decays ({a0:.3g} -> {a1:.3g} m)")
+            else:
+                check(ratio > 1.1, f"v = {v}, 1.1 x onset: the {f:.1f} Hz component grows ({a0:.3g} -> {a1:.3g} m)")
+                # The early frequency: the peak of the width's spectrum over 0.03-0.15 s, on a
+                # 0.05 Hz grid between 0.5 f and 2 f.
+                grid = [0.5 * f + 0.05 * k for k in range(int(1.5 * f / 0.05))]
+                amps = [component(t, w, g, 0.03, 0.15) for g in grid]
+                f_run = grid[max(range(len(grid)), key=amps.__getitem__)]
+                err = abs(f_run - f) / f
+                check(err < 0.02, f"v = {v}: time run's early frequency {f_run:.2f} Hz vs onset {f:.2f} Hz "
+                                  f"({100 * err:.2f} %)")
+
+
+{"cli": part_cli, "time_runs": part_time_runs}[part]()
+print(f"{len(failures)} failure(s)")
+sys.exit(1 if failures else 0)
