@@ -21,7 +21,7 @@ target_compile_definitions(test_onset PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_D
 
 # `vfsim onset` end to end: the CLI, and time runs at 0.9x and 1.1x the onset pressure at
 # v = 1.0 and 1.3 (four 0.15 s runs, about a minute on 2 cores).
-foreach(part cli time_runs)
+foreach(part cli sweep time_runs)
   add_test(NAME analysis_onset_${part}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_onset.py
             $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work_onset_${part} --part ${part})

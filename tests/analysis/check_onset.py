@@ -3,6 +3,8 @@
 
   --part cli        the default deck: outputs, the scan's bracket, exit statuses (usage 2,
                     input 1, a state in contact 3 with the reason)
+  --part sweep      `vfsim sweep` with command = "onset" over v = 1.0, 1.3: study.csv holds the
+                    single runs' onset pressures
   --part time_runs  at v = 1.0 and 1.3: `vfsim run` at 0.9x and 1.1x the computed onset
                     pressure (0.15 s, no contact): the glottal width's component at the onset
                     frequency decays below and grows above the onset, and the early
@@ -118,6 +120,22 @@ def part_time_runs():
                                   f"({100 * err:.2f} %)")
 
 
-{"cli": part_cli, "time_runs": part_time_runs}[part]()
+def part_sweep():
+    out = work / "onset_sweep"
+    rc, log = run("sweep", source / "tests" / "analysis" / "onset_study.toml", "-o", out, "-j", 1)
+    check(rc == 0, f"vfsim sweep over onset exits 0 (got {rc}: {log[-300:]})")
+    with open(out / "study.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    check(len(rows) == 2 and "onset_pressure_pa" in rows[0], "study.csv: two cases with onset_pressure_pa")
+    for r in rows:
+        v = r.get("v") or r.get("params.v")
+        single = work / f"onset_single_{v}"
+        run("onset", deck, "-o", single, "--quiet", "--set", f"params.v={v}")
+        s = json.loads((single / "summary.json").read_text())
+        check(float(r["onset_pressure_pa"]) == s["onset_pressure_pa"],
+              f"v = {v}: the sweep's onset pressure {r['onset_pressure_pa']} is the single run's")
+
+
+{"cli": part_cli, "time_runs": part_time_runs, "sweep": part_sweep}[part]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)

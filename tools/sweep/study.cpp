@@ -243,7 +243,13 @@ Study load_study(const fs::path& file) {
     } catch (const toml::parse_error& e) {
         throw Error(position(e.source(), name) + ": TOML syntax error: " + std::string(e.description()));
     }
-    rd.known_keys(root, {"deck", "set", "grid", "variant"}, "the study file");
+    rd.known_keys(root, {"deck", "command", "set", "grid", "variant"}, "the study file");
+    if (const toml::node* c = root.get("command")) {
+        const auto v = c->value<std::string>();
+        if (!v || (*v != "run" && *v != "modal" && *v != "onset"))
+            rd.fail(*c, "'command' must be \"run\", \"modal\" or \"onset\"");
+        st.command = *v;
+    }
 
     // deck: relative to the study file's folder.
     const toml::node* deck = root.get("deck");

@@ -5,6 +5,8 @@
 // The study file (TOML):
 //
 //   deck = "../decks/m5_swelling.toml"   # base deck, relative to the study file (required)
+//   command = "run"                      # optional: the command each case runs: "run" (default),
+//                                        # "modal" or "onset" (the analyses of tools/analysis)
 //   set = ["time.t_end=0.5"]             # optional: --set overrides applied to every case
 //   [grid]                               # optional: value lists; keys are --set keys
 //   "params.v" = [1.0, 1.05, 1.10]       # (unquoted dotted keys, params.v = [...], work too)
@@ -64,6 +66,8 @@ struct Study {
     std::vector<GridKey> grid;
     std::vector<Variant> variants;
     std::vector<Case> cases;
+
+    std::string command = "run";  ///< what each case runs: "run", "modal" or "onset"
 };
 
 /// Read and check a study file, and expand its cases. Throws vfsim::Error with file:line:col

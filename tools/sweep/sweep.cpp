@@ -680,7 +680,7 @@ private:
     }
 
     void start(Job& j) {
-        std::vector<std::string> args = {"run", deck_abs_.string(), "-o", fs::absolute(j.dir).string()};
+        std::vector<std::string> args = {st_.command, deck_abs_.string(), "-o", fs::absolute(j.dir).string()};
         for (const std::string& o : j.c->overrides) args.insert(args.end(), {"--set", o});
         args.push_back("--quiet");
         j.start = clock::now();
