@@ -198,3 +198,32 @@ TEST_CASE("the mode shapes are mass-orthonormal and the eigenvalues ascend", "[m
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense{Eigen::MatrixXd(s.K), Eigen::MatrixXd(s.M)};
     for (int i = 0; i < 8; ++i) CHECK(r.eigenvalues[i] == Approx(dense.eigenvalues()[i]).epsilon(1e-9));
 }
+
+TEST_CASE("more modes than free unknowns: all of them, by the dense solver", "[modal]") {
+    auto sys = make_system(testing::structured_rectangle(1.0, 1.0, 1, 1));
+    sys->constrain(sys->mesh().nodes_of("left", 1), {true, true, false});
+    sys->finalize();
+    const ReducedSolid s = linearise_solid(*sys, Vector::Zero(sys->num_dofs()));
+    REQUIRE(s.free_dofs.size() == 4);
+    ModalSettings ms;
+    ms.modes = 10;
+    const ModalResult r = solve_modes(s, ms);
+    REQUIRE(r.converged);
+    REQUIRE(r.eigenvalues.size() == 4);
+    for (int i = 0; i < 4; ++i) {
+        const Eigen::VectorXd res = s.K * r.shapes.col(i) - r.eigenvalues[i] * (s.M * r.shapes.col(i));
+        CHECK(res.norm() < 1e-9 * r.eigenvalues[3]);
+    }
+}
+
+TEST_CASE("a non-symmetric tangent is refused with the reason", "[modal]") {
+    auto sys = make_system(testing::structured_rectangle(1.0, 0.2, 10, 2));
+    sys->constrain(sys->mesh().nodes_of("left", 1), {true, true, false});
+    sys->finalize();
+    ReducedSolid s = linearise_solid(*sys, Vector::Zero(sys->num_dofs()));
+    s.K.coeffRef(0, 1) += 1e-3 * s.K.coeff(0, 0);  // a follower-load-like asymmetry
+    s.asymmetry = SparseMatrix(s.K - SparseMatrix(s.K.transpose())).norm() / s.K.norm();
+    const ModalResult r = solve_modes(s, ModalSettings{});
+    CHECK_FALSE(r.converged);
+    CHECK(r.failure.find("not symmetric") != std::string::npos);
+}
