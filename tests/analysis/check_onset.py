@@ -64,7 +64,8 @@ def part_cli():
         (("onset", deck, "--p-min", "abc"), 2, "--p-min abc"),
         (("onset", deck, "--p-min", "500", "--p-max", "100"), 2, "--p-max below --p-min"),
         (("onset", source / "no_such_deck.toml"), 1, "missing deck"),
-        (("onset", deck, "--set", "flow.contact_offset=4e-4"), 3, "a state in contact"),
+        # Y_c = y_max + 0.05 mm: the swollen fold (v = 1.3) reaches beyond it already at rest.
+        (("onset", deck, "--set", "flow.contact_offset=2.5e-4"), 3, "a state in contact"),
     ]:
         rc, log = run(*args, "-o", work / "onset_bad", "--quiet")
         check(rc == code, f"{what}: exit {code} (got {rc})")

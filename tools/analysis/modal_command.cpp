@@ -8,8 +8,10 @@
 #include "analysis/analysis_args.hpp"
 #include "analysis/modal_outputs.hpp"
 #include "analysis/static_state.hpp"
+#include "io/io_error.hpp"
 #include "io/summary.hpp"
 #include "run/outputs.hpp"
+#include "run/run_folder.hpp"
 #include "run/simulation.hpp"
 
 namespace vfsim::analysis {
@@ -37,11 +39,13 @@ int run_modal(const AnalysisArgs& args, int modes) {
     pm.load_default_folders();
     Deck deck = Deck::load(args.deck, args.overrides);
     load_deck_plugins(pm, deck);
-    Model m = build_model(pm.registry(), deck);
+    BuildOptions free_bodies;
+    free_bodies.require_supports = false;  // a free body's rigid modes are modes at 0 Hz
+    Model m = build_model(pm.registry(), deck, free_bodies);
     System& sys = *m.system;
     const fs::path out =
         args.out.empty() ? fs::path("results") / (fs::path(args.deck).stem().string() + "-modal") : fs::path(args.out);
-    fs::create_directories(out);
+    const RunFolder folder(out);  // claimed (marker + lock) like a run's; refuses a foreign folder
     remove_previous_results(out);
     remove_previous_modal_results(out);
     RunLog log(out / "run.log", false);
@@ -115,6 +119,12 @@ int modal_command(int argc, char** argv) {
     }
     try {
         return run_modal(args, modes);
+    } catch (const OutputBusy& e) {  // the exit statuses of `vfsim run`
+        std::cerr << "vfsim: error: " << e.what() << "\n";
+        return exit_output_busy;
+    } catch (const OutputError& e) {
+        std::cerr << "vfsim: error: " << e.what() << "\n";
+        return exit_output_error;
     } catch (const std::exception& e) {
         std::cerr << "vfsim: error: " << e.what() << "\n";
         return exit_input_error;

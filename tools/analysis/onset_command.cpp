@@ -13,8 +13,10 @@
 #include "analysis/onset_scan.hpp"
 #include "analysis/static_state.hpp"
 #include "io/atomic_file.hpp"
+#include "io/io_error.hpp"
 #include "io/summary.hpp"
 #include "run/outputs.hpp"
+#include "run/run_folder.hpp"
 #include "run/simulation.hpp"
 
 namespace vfsim::analysis {
@@ -94,7 +96,7 @@ int run_onset(const AnalysisArgs& args, const OnsetSettings& os) {
     if (m.couplings.empty()) throw Error(args.deck + ": vfsim onset needs a [flow] block (the deck has none)");
     const fs::path out =
         args.out.empty() ? fs::path("results") / (fs::path(args.deck).stem().string() + "-onset") : fs::path(args.out);
-    fs::create_directories(out);
+    const RunFolder folder(out);  // claimed (marker + lock) like a run's; refuses a foreign folder
     remove_previous_results(out);
     std::error_code ec;
     fs::remove(out / "scan.csv", ec);
@@ -167,6 +169,12 @@ int onset_command(int argc, char** argv) {
     }
     try {
         return run_onset(args, os);
+    } catch (const OutputBusy& e) {  // the exit statuses of `vfsim run`
+        std::cerr << "vfsim: error: " << e.what() << "\n";
+        return exit_output_busy;
+    } catch (const OutputError& e) {
+        std::cerr << "vfsim: error: " << e.what() << "\n";
+        return exit_output_error;
     } catch (const std::exception& e) {
         std::cerr << "vfsim: error: " << e.what() << "\n";
         return exit_input_error;
