@@ -8,7 +8,8 @@ vfsim_add_test(test_conform SOURCES test_conform.cpp LIBS vfsim::conform LABELS 
 # Each shipped law library, one test each (the same function an out-of-tree project uses).
 foreach(lib vfsim_linear_elastic vfsim_swelling_svk vfsim_swelling_neohookean vfsim_kelvin_voigt
             vfsim_epithelium_membrane vfsim_bernoulli_separation vfsim_bernoulli_fixed_separation
-            vfsim_cubic_penalty)
+            vfsim_cubic_penalty vfsim_collision vfsim_cover_volume vfsim_glottal_width vfsim_spl
+            vfsim_viscous_dissipation vfsim_von_mises)
   vfsim_add_conformance_test(${lib})
 endforeach()
 
@@ -27,7 +28,13 @@ set(broken_cases
   "broken_reference_stress|S = 0 at F = I"
   "broken_contact_kink|C2 at 0: p' -> 0"
   "broken_flow_no_separation|p = p_sup from separation on"
-  "broken_surface3d_tangent|3D facets: tangent dr/du")
+  "broken_surface3d_tangent|3D facets: tangent dr/du"
+  # issue 11: defects that only a spread of parameters, a separating channel or the
+  # postprocessor checks see
+  "broken_swollen_tangent|tangent dP/dF vs central differences [parameter spread]"
+  "broken_flow_exit_bernoulli|separation in the diverging channel"
+  "broken_post_nondeterministic|deterministic"
+  "broken_post_no_restart|restart: save_state/load_state continue bitwise")
 foreach(case IN LISTS broken_cases)
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)

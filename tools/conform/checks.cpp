@@ -60,21 +60,34 @@ FdStudy central_study(const std::function<Eigen::VectorXd(double)>& g, const Eig
     return st;
 }
 
-void FdSummary::add(const FdStudy& s, double floor) {
+namespace {
+std::uint64_t seed_value = default_seed;
+}
+
+std::uint64_t suite_seed() { return seed_value; }
+void set_suite_seed(std::uint64_t seed) { seed_value = seed; }
+
+void FdSummary::add(const FdStudy& s, double floor, const std::string& where) {
     ++studies;
-    const double rel = s.best_error() / std::max(s.exact_norm, floor);
-    worst_relative = std::max(worst_relative, std::isnan(rel) ? INFINITY : rel);
+    double rel = s.best_error() / std::max(s.exact_norm, floor);
+    if (std::isnan(rel)) rel = INFINITY;
+    if (rel > worst_relative || worst_at.empty()) worst_at = where;
+    worst_relative = std::max(worst_relative, rel);
     for (double q : s.truncation_ratios()) {
         ++pairs;
+        if (q < ratio_min) ratio_min_at = where;
+        if (q > ratio_max) ratio_max_at = where;
         ratio_min = std::min(ratio_min, q);
         ratio_max = std::max(ratio_max, q);
     }
 }
 
 void FdSummary::rows(const std::string& what, std::vector<CheckResult>& out) const {
+    const bool error_ok = studies > 0 && worst_relative <= fd_tolerance;
     out.push_back(row(what + " vs central differences", "best-h error <= " + sci(fd_tolerance) + " relative",
-                      sci(worst_relative) + " (worst of " + std::to_string(studies) + ")",
-                      studies > 0 && worst_relative <= fd_tolerance));
+                      sci(worst_relative) + " (worst of " + std::to_string(studies) + ")" +
+                          (!error_ok && !worst_at.empty() ? " at " + worst_at : std::string()),
+                      error_ok));
     const std::string name = what + ": FD error order";
     char tol[64];
     std::snprintf(tol, sizeof tol, "ratio/halving in [%g, %g]", fd_ratio_low, fd_ratio_high);
@@ -89,7 +102,11 @@ void FdSummary::rows(const std::string& what, std::vector<CheckResult>& out) con
     }
     char got[96];
     std::snprintf(got, sizeof got, "%.2f..%.2f (%d pairs)", ratio_min, ratio_max, pairs);
-    out.push_back(row(name, tol, got, ratio_min >= fd_ratio_low && ratio_max <= fd_ratio_high));
+    const bool low_ok = ratio_min >= fd_ratio_low, high_ok = ratio_max <= fd_ratio_high;
+    std::string measured = got;
+    if (!low_ok && !ratio_min_at.empty()) measured += ", min at " + ratio_min_at;
+    if (!high_ok && !ratio_max_at.empty()) measured += ", max at " + ratio_max_at;
+    out.push_back(row(name, tol, measured, low_ok && high_ok));
 }
 
 double fitted_exponent(const std::vector<double>& x, const std::vector<double>& y) {

@@ -2,6 +2,7 @@
 // Shared machinery of the conformance checks: central-difference studies with an order test,
 // number formatting, deterministic random samples, and the per-kind check entry points.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <limits>
@@ -58,8 +59,11 @@ struct FdSummary {
     double worst_relative = 0;  ///< max over studies of best error / max(|T·d|, floor)
     double ratio_min = INFINITY, ratio_max = -INFINITY;
     int pairs = 0, studies = 0;
-    /// `floor` is the absolute scale used when |T·d| is tiny (same units as T·d).
-    void add(const FdStudy& s, double floor);
+    /// Where (state, direction) the worst error and the extreme ratios were measured.
+    std::string worst_at, ratio_min_at, ratio_max_at;
+    /// `floor` is the absolute scale used when |T·d| is tiny (same units as T·d); `where`
+    /// names the state and direction of the study, shown for the worst one.
+    void add(const FdStudy& s, double floor, const std::string& where = {});
     void rows(const std::string& what, std::vector<CheckResult>& out) const;
 };
 
@@ -72,8 +76,13 @@ CheckResult reentrancy_row(const std::function<std::vector<double>()>& fn, int t
 /// is exactly zero.
 double fitted_exponent(const std::vector<double>& x, const std::vector<double>& y);
 
-/// A deterministic generator for the samples of every check (fixed seed: reports repeat).
-inline std::mt19937_64 sample_generator() { return std::mt19937_64(0x5eedULL); }
+/// Seed of every sample of the suite: states, directions and parameter sets (`--seed N`;
+/// default 0x5eed = 24301, printed in the report, so a report can always be repeated).
+inline constexpr std::uint64_t default_seed = 0x5eedULL;
+std::uint64_t suite_seed();
+void set_suite_seed(std::uint64_t seed);
+/// A deterministic generator for the samples of every check (the suite's seed).
+inline std::mt19937_64 sample_generator() { return std::mt19937_64(suite_seed()); }
 
 /// Instance of the entry's kind from validated values (throws what the factory throws).
 template <class T>
@@ -90,5 +99,6 @@ void check_viscosity(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_surface_law(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_coupling(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_contact(const TypeEntry& e, const ParamValues& v, TypeReport& r);
+void check_postprocessor(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 
 }  // namespace vfsim::conform

@@ -4,6 +4,7 @@
 #include "conform/conform.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include <vfsim/error.hpp>
 
 #include "conform/checks.hpp"
+#include "conform/spread.hpp"
 #include "input/deck.hpp"
 #include "plugins/loader.hpp"
 
@@ -40,26 +42,6 @@ void insert_param(toml::table& t, const std::string& name, const ParamValue& v) 
             }
         },
         v);
-}
-
-std::string value_text(const ParamValue& v) {
-    std::ostringstream s;
-    std::visit(
-        [&](const auto& x) {
-            using T = std::decay_t<decltype(x)>;
-            if constexpr (std::is_same_v<T, std::string>)
-                s << '"' << x << '"';
-            else if constexpr (std::is_same_v<T, bool>)
-                s << (x ? "true" : "false");
-            else if constexpr (std::is_same_v<T, std::vector<double>>) {
-                s << '[';
-                for (std::size_t i = 0; i < x.size(); ++i) s << (i ? ", " : "") << x[i];
-                s << ']';
-            } else
-                s << x;
-        },
-        v);
-    return s.str();
 }
 
 /// Every parameter carries a doc line and numeric ones a unit (design.md §5).
@@ -97,6 +79,90 @@ ParamValues instantiation_values(const TypeEntry& e) {
     }
 }
 
+namespace {
+
+/// The checks of the entry's kind at the values v, appended to r (an exception of the plugin
+/// becomes a failed row).
+void check_kind(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
+    try {
+        switch (e.kind) {
+            case Kind::material: check_material(e, v, r); break;
+            case Kind::viscosity: check_viscosity(e, v, r); break;
+            case Kind::surface_law: check_surface_law(e, v, r); break;
+            case Kind::coupling: check_coupling(e, v, r); break;
+            case Kind::contact: check_contact(e, v, r); break;
+            case Kind::postprocessor: check_postprocessor(e, v, r); break;
+            default:
+                r.checks.push_back(not_applicable("kind '" + std::string(to_string(e.kind)) + "'",
+                                                  "no conformance checks for this kind yet"));
+                break;
+        }
+    } catch (const std::exception& err) {
+        r.checks.push_back(row("suite completed", "no exception", std::string("threw: ") + err.what(), false));
+    }
+}
+
+/// One row per check of the kind over the parameter sets of the spread: it fails when the check
+/// fails for any set, and then names the first such set (its values) and what was measured.
+struct SpreadRow {
+    std::string name, tolerance, first_failure;
+    int failed = 0, passed = 0;
+};
+
+void check_spread(const TypeEntry& e, const ParamValues& base, TypeReport& r) {
+    const std::string tag = " [parameter spread]";
+    if (!has_spread(e)) {
+        r.checks.push_back(not_applicable("parameter spread", "no parameter with a range or a real value to draw"));
+        return;
+    }
+    auto g = sample_generator();
+    g.discard(10000);
+    const std::vector<ParameterSet> sets = parameter_spread(e, base, spread_sets, g);
+    std::vector<SpreadRow> rows;
+    int accepted = 0;
+    std::string refused;
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+        const std::string id = "set " + std::to_string(k + 1);
+        try {
+            (void)e.make(sets[k].values);
+        } catch (const std::exception& err) {
+            r.notes.push_back(id + ": " + sets[k].text + " (refused by the law: " + err.what() + ")");
+            refused += (refused.empty() ? "" : "; ") + id;
+            continue;
+        }
+        ++accepted;
+        r.notes.push_back(id + ": " + sets[k].text);
+        TypeReport sub;
+        sub.entry = &e;
+        check_kind(e, sets[k].values, sub);
+        for (const CheckResult& c : sub.checks) {
+            if (c.outcome == Outcome::not_applicable) continue;
+            auto it = std::find_if(rows.begin(), rows.end(), [&](const SpreadRow& x) { return x.name == c.name; });
+            if (it == rows.end()) it = rows.insert(rows.end(), SpreadRow{c.name, c.tolerance, {}, 0, 0});
+            if (c.outcome == Outcome::fail) {
+                if (!it->failed++) it->first_failure = id + " (" + sets[k].text + "): " + c.measured;
+            } else {
+                ++it->passed;
+            }
+        }
+    }
+    const int n = static_cast<int>(sets.size());
+    r.checks.push_back(row("parameter spread: sets accepted by the law", "at least half of " + std::to_string(n),
+                           std::to_string(accepted) + " of " + std::to_string(n) +
+                               (refused.empty() ? std::string() : " (refused: " + refused + ")"),
+                           2 * accepted >= n));
+    for (const SpreadRow& x : rows) {
+        const int runs = x.failed + x.passed;
+        r.checks.push_back(row(x.name + tag, x.tolerance,
+                               x.failed ? x.first_failure + "; fails in " + std::to_string(x.failed) + " of " +
+                                              std::to_string(runs) + " sets"
+                                        : "passes in all " + std::to_string(runs) + " sets",
+                               x.failed == 0));
+    }
+}
+
+}  // namespace
+
 TypeReport check_type(const TypeEntry& e) {
     TypeReport r;
     r.entry = &e;
@@ -113,24 +179,21 @@ TypeReport check_type(const TypeEntry& e) {
     for (const ParamSpec& s : e.params.specs())
         if (v.has(s.name))
             r.parameters += (r.parameters.empty() ? "" : ", ") + s.name + " = " + value_text(v.all().at(s.name));
-    try {
-        switch (e.kind) {
-            case Kind::material: check_material(e, v, r); break;
-            case Kind::viscosity: check_viscosity(e, v, r); break;
-            case Kind::surface_law: check_surface_law(e, v, r); break;
-            case Kind::coupling: check_coupling(e, v, r); break;
-            case Kind::contact: check_contact(e, v, r); break;
-            default:
-                // ---- POSTPROCESSOR CHECKS GO HERE --------------------------------------------
-                // (and those of any later kind). Postprocessors have no generic suite yet; the
-                // anchors (§3.5) suggest: declared columns match the CSV header, no mutation of
-                // solver state, identical output on rerun.
-                r.checks.push_back(not_applicable("kind '" + std::string(to_string(e.kind)) + "'",
-                                                  "no conformance checks for this kind yet"));
-                break;
-        }
-    } catch (const std::exception& err) {
-        r.checks.push_back(row("suite completed", "no exception", std::string("threw: ") + err.what(), false));
+    check_kind(e, v, r);
+    // The same checks over parameter sets drawn from the declared ranges (spread.hpp); the
+    // states of the example run are kept for the sets, the notes list only the sets.
+    std::vector<std::string> example_notes;
+    example_notes.swap(r.notes);
+    check_spread(e, v, r);
+    std::vector<std::string> set_notes;
+    set_notes.swap(r.notes);
+    r.notes = example_notes;
+    char seed[96];
+    std::snprintf(seed, sizeof seed, "parameter spread: seed %llu (--seed), %d sets drawn from the declared ranges:",
+                  static_cast<unsigned long long>(suite_seed()), spread_sets);
+    if (has_spread(e)) {
+        r.notes.push_back(seed);
+        for (const std::string& s : set_notes) r.notes.push_back("  " + s);
     }
     return r;
 }
@@ -149,6 +212,7 @@ std::string format_report(const TypeReport& r) {
     o << to_string(r.entry->kind) << " '" << r.entry->name << "'\n";
     if (!r.parameters.empty()) o << "  parameters: " << r.parameters << "\n";
     if (!r.scale.empty()) o << "  scale: " << r.scale << "\n";
+    for (const std::string& n : r.notes) o << "  " << n << "\n";
     o << "  " << pad("check", w0) << "  " << pad("tolerance", w1) << "  " << pad("measured", w2) << "  result\n";
     o << "  " << std::string(w0 + w1 + w2 + 12, '-') << "\n";
     int pass = 0, na = 0;
@@ -165,13 +229,21 @@ std::string format_report(const TypeReport& r) {
 
 namespace {
 
-const char* conform_usage = R"(usage: vfsim conform LIB.so [--type NAME]
+const char* conform_usage = R"(usage: vfsim conform LIB.so [--type NAME] [--seed N]
 
 Loads the plugin library LIB.so (after the default plugin folders, like a run), instantiates
 every type it registers (or only NAME) from its defaults and example values, runs the
-conformance checks of the type's kind and prints a table per type: check, tolerance,
-measured value, pass/FAIL/n/a. Exit status: 0 all checks passed, 5 a check failed,
-1 the library or a type could not be loaded, 2 usage error.
+conformance checks of the type's kind, then runs them again for 6 parameter sets drawn from
+the declared ranges ("[parameter spread]" rows), and prints a table per type: check,
+tolerance, measured value, pass/FAIL/n/a, with the states and parameter sets used.
+Parameter sets (x0 = example value, else default): a real with a finite range [lo, hi] is
+drawn uniformly from its middle 90 %; any other real from x0/2 .. 2 x0 (log-uniform), or
+from [-1, 1] when x0 = 0, inside its declared range; a string with choices takes any of them;
+other parameters keep x0. A set the law refuses is listed; at least half must be accepted.
+--seed N  seed of every sample (states, directions, parameter sets; default 24301), printed
+          in the report: the same seed repeats the same report.
+Exit status: 0 all checks passed, 5 a check failed, 1 the library or a type could not be
+loaded, 2 usage error.
 )";
 
 }  // namespace
@@ -188,6 +260,16 @@ int conform_command(int argc, char** argv) {
             only = argv[++i];
         } else if (a.rfind("--type=", 0) == 0) {
             only = a.substr(7);
+        } else if (a == "--seed" || a.rfind("--seed=", 0) == 0) {
+            const std::string text = a == "--seed" ? (i + 1 < argc ? argv[++i] : "") : a.substr(7);
+            char* end = nullptr;
+            const unsigned long long seed = std::strtoull(text.c_str(), &end, 0);
+            if (text.empty() || !end || *end != '\0' || text[0] == '-') {
+                std::cerr << "vfsim conform: --seed needs a non-negative integer, got '" << text << "'\n\n"
+                          << conform_usage;
+                return 2;
+            }
+            set_suite_seed(seed);
         } else if (!a.empty() && a[0] == '-') {
             std::cerr << "vfsim conform: unknown option " << a << "\n\n" << conform_usage;
             return 2;
@@ -225,7 +307,8 @@ int conform_command(int argc, char** argv) {
         if (types.empty())
             throw Error("plugin library '" + canon + "' registers no type '" + only + "'; it registers: " + names);
 
-        std::cout << "vfsim conform: " << header << "\n\n";
+        std::cout << "vfsim conform: " << header << "\n";
+        std::cout << "vfsim conform: seed " << suite_seed() << " (repeat with --seed " << suite_seed() << ")\n\n";
         int failed = 0;
         for (const TypeEntry* e : types) {
             const TypeReport r = check_type(*e);

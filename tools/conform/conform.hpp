@@ -41,8 +41,9 @@ struct CheckResult {
 /// The checks of one registered type.
 struct TypeReport {
     const TypeEntry* entry = nullptr;
-    std::string parameters;  ///< "E = 2500, nu = 0.4, ..." as instantiated
-    std::string scale;       ///< the law's scale the tolerances refer to
+    std::string parameters;          ///< "E = 2500, nu = 0.4, ..." as instantiated
+    std::string scale;               ///< the law's scale the tolerances refer to
+    std::vector<std::string> notes;  ///< what was sampled (states, parameter sets, seed)
     std::vector<CheckResult> checks;
     int failures() const;
 };

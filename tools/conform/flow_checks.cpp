@@ -299,6 +299,57 @@ void check_coupling(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
             row(sup, "<= 1e-12 P", sci(worst) + " P (i_sep = " + std::to_string(i_sep) + ")", worst <= 1e-12));
     }
 
+    // --- separation in the diverging channel, against the closed form of physics-spec §4:
+    // a jet leaving the narrowest section cannot re-attach in a channel that widens 15-fold,
+    // so the flow separates where the channel is as wide as its jet, A_jet = |q|/sqrt(2|Δp|/ρ)
+    // (A_jet = r_sep A_min for bernoulli_separation, the width at the point or the minimum for
+    // bernoulli_fixed_separation), and the pressure is Bernoulli with A_jet upstream,
+    //     p_i = p_sub − Δp (A_jet/A_i)²  (i < i_sep),   p_i = p_sup  (i ≥ i_sep),
+    // with i_sep where the pressure reaches p_sup, whatever separation point the flow reports.
+    {
+        const std::string where = "separation in the diverging channel (A_sep <= A_exit/2)";
+        const std::string shape = "closed-form p: Bernoulli(A_jet) up to separation, p_sup after";
+        const std::string width = "jet area = channel width at separation (+-1 node)";
+        const double dp = have_bernoulli && have_sup ? p_sub - p_sup : NAN;
+        if (!have_bernoulli || !have_sup || !scaled || !(std::abs(dp) > 0)) {
+            for (const std::string& name : {where, shape, width})
+                out.push_back(not_applicable(name, "needs declared 'p_sub', 'p_sup', 'rho_air' and p_sub != p_sup"));
+        } else {
+            const std::size_t i_min = static_cast<std::size_t>(
+                std::min_element(open.r.area.begin(), open.r.area.end()) - open.r.area.begin());
+            const double A_exit = open.r.area.back();
+            const bool separates = valid_index(i_sep, n) && i_up >= i_min && i_up + 1 < n &&
+                                   std::abs(open.r.p[i_up] - p_sup) <= 1e-12 * P && open.r.area[i_up] <= 0.5 * A_exit;
+            char got[160];
+            std::snprintf(got, sizeof got, "p = p_sup from node %d of %zu, A there = %.3g A_exit", i_sep, n,
+                          valid_index(i_sep, n) ? open.r.area[i_up] / A_exit : NAN);
+            out.push_back(row(where, "p reaches p_sup where A <= A_exit/2", got, separates));
+
+            const double A_jet = std::abs(open.r.q) / std::sqrt(2 * std::abs(dp) / rho);
+            double worst = 0;
+            std::size_t worst_i = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const double ratio = A_jet / open.r.area[i];
+                const double expected = i < i_up ? p_sub - dp * ratio * ratio : p_sup;
+                const double e = std::abs(open.r.p[i] - expected) / P;
+                if (!(e <= worst)) worst = e, worst_i = i;
+            }
+            const char* no_sep = separates ? "" : "; no separation inside the channel";
+            std::snprintf(got, sizeof got, "%s P (worst at node %zu)%s", sci(worst).c_str(), worst_i, no_sep);
+            out.push_back(row(shape, "<= 1e-10 P at every node", got, separates && worst <= 1e-10));
+
+            bool brackets = false;
+            if (separates) {
+                const double lo = i_up > 0 ? std::min(open.r.area[i_up - 1], open.r.area[i_up]) : open.r.area[i_up];
+                const double hi = open.r.area[std::min(i_up + 1, n - 1)];
+                brackets = A_jet >= lo * (1 - 1e-12) && A_jet <= hi * (1 + 1e-12);
+            }
+            std::snprintf(got, sizeof got, "A_jet = %.4g m, A(i_sep) = %.4g m%s", A_jet,
+                          valid_index(i_sep, n) ? open.r.area[i_up] : NAN, no_sep);
+            out.push_back(row(width, "A(i_sep-1) <= A_jet <= A(i_sep+1)", got, brackets));
+        }
+    }
+
     // --- pressure continuity at separation: the jump vanishes under refinement
     const std::string cont = "pressure jump at separation -> 0 (refining)";
     if (!valid_index(i_sep, n) || i_sep == 0 || !scaled) {

@@ -105,6 +105,26 @@ Eval eval(const Material& m, const Mat3& F, double load, bool tangent = true) {
 
 double max_abs(const Mat3& A) { return A.cwiseAbs().maxCoeff(); }
 
+std::string state_label(std::size_t k, double load) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", load);
+    return "F#" + std::to_string(k) + " (eigen_load " + b + ")";
+}
+
+/// "F#1 = [a b c; d e f; g h i] (J = 1.05)" with 4 significant digits.
+std::string state_text(std::size_t k, const Mat3& F) {
+    std::string s = "F#" + std::to_string(k) + " = [";
+    char b[64];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            std::snprintf(b, sizeof b, "%.4g", F(i, j));
+            s += b;
+            s += j < 2 ? " " : (i < 2 ? "; " : "]");
+        }
+    std::snprintf(b, sizeof b, " (J = %.4g)", F.determinant());
+    return s + b;
+}
+
 }  // namespace
 
 void check_material(const TypeEntry& entry, const ParamValues& v, TypeReport& r) {
@@ -130,16 +150,24 @@ void check_material(const TypeEntry& entry, const ParamValues& v, TypeReport& r)
     // --- tangent: dP/dF against central differences of P = F S
     const std::vector<Mat3> Fs = states();
     const std::vector<Mat3> dFs = directions();
+    {
+        std::string list = "states (eigen_load 1 and 0.5 each): ";
+        for (std::size_t k = 0; k < Fs.size(); ++k) list += (k ? ", " : "") + state_text(k, Fs[k]);
+        r.notes.push_back(list);
+    }
     FdSummary fd;
     int bad_status = 0;
+    std::string first_refused;
     for (double load : loads)
-        for (const Mat3& F : Fs) {
+        for (std::size_t k = 0; k < Fs.size(); ++k) {
+            const Mat3& F = Fs[k];
             const Eval e = eval(m, F, load);
             if (e.status != Status::ok) {
-                ++bad_status;
+                if (!bad_status++) first_refused = state_label(k, load);
                 continue;
             }
-            for (const Mat3& dF : dFs) {
+            for (std::size_t d = 0; d < dFs.size(); ++d) {
+                const Mat3& dF = dFs[d];
                 const Mat3 exact = dF * e.S + F * contract(e.C, sym(F.transpose() * dF));
                 const auto P = [&](double h) -> Eigen::VectorXd {
                     const Mat3 Fh = F + h * dF;
@@ -147,23 +175,30 @@ void check_material(const TypeEntry& entry, const ParamValues& v, TypeReport& r)
                     if (eh.status != Status::ok) return Eigen::VectorXd::Constant(9, NAN);
                     return flat(Fh * eh.S);
                 };
-                fd.add(central_study(P, flat(exact), 1e-2 * F.norm(), 1e-6 * F.norm()), 1e-3 * M);
+                fd.add(central_study(P, flat(exact), 1e-2 * F.norm(), 1e-6 * F.norm()), 1e-3 * M,
+                       state_label(k, load) + ", dF#" + std::to_string(d));
             }
         }
     if (bad_status)
-        out.push_back(row("admissible states evaluate", "Status::ok", std::to_string(bad_status) + " refused", false));
+        out.push_back(row("admissible states evaluate", "Status::ok",
+                          std::to_string(bad_status) + " refused, first " + first_refused, false));
     fd.rows("tangent dP/dF", out);
 
     // --- symmetry of S, symmetries of the tangent, objectivity
     double asym = 0, minor = 0, major = 0, objective = 0;
+    std::string asym_at, sym_at, objective_at;
     auto g = sample_generator();
     g.discard(2000);
     for (double load : loads)
-        for (const Mat3& F : Fs) {
+        for (std::size_t k = 0; k < Fs.size(); ++k) {
+            const Mat3& F = Fs[k];
             const Eval e = eval(m, F, load);
             if (e.status != Status::ok) continue;
             const double scale = M * std::max(1.0, F.squaredNorm());
-            asym = std::max(asym, max_abs(e.S - e.S.transpose()) / scale);
+            const double sym_before = std::max(minor, major), objective_before = objective;
+            const double a = max_abs(e.S - e.S.transpose()) / scale;
+            if (a > asym) asym_at = state_label(k, load);
+            asym = std::max(asym, a);
             for (int i = 0; i < 3; ++i)
                 for (int j = 0; j < 3; ++j)
                     for (int k = 0; k < 3; ++k)
@@ -177,11 +212,17 @@ void check_material(const TypeEntry& entry, const ParamValues& v, TypeReport& r)
                 const Eval eq = eval(m, Q * F, load, false);
                 objective = std::max(objective, eq.status == Status::ok ? max_abs(eq.S - e.S) / scale : INFINITY);
             }
+            if (std::max(minor, major) > sym_before) sym_at = state_label(k, load);
+            if (objective > objective_before) objective_at = state_label(k, load);
         }
-    out.push_back(row("S symmetric", "max|S - S^T| <= 1e-10 M|F|^2", sci(asym), asym <= 1e-10));
-    out.push_back(row("tangent minor + major symmetry", "<= 1e-10 M|F|^2", sci(std::max(minor, major)),
-                      std::max(minor, major) <= 1e-10));
-    out.push_back(row("objectivity S(QF) = S(F)", "max|dS| <= 1e-10 M|F|^2", sci(objective), objective <= 1e-10));
+    const auto at = [](bool ok, const std::string& where) { return ok || where.empty() ? "" : " at " + where; };
+    out.push_back(
+        row("S symmetric", "max|S - S^T| <= 1e-10 M|F|^2", sci(asym) + at(asym <= 1e-10, asym_at), asym <= 1e-10));
+    const double sym_err = std::max(minor, major);
+    out.push_back(row("tangent minor + major symmetry", "<= 1e-10 M|F|^2", sci(sym_err) + at(sym_err <= 1e-10, sym_at),
+                      sym_err <= 1e-10));
+    out.push_back(row("objectivity S(QF) = S(F)", "max|dS| <= 1e-10 M|F|^2",
+                      sci(objective) + at(objective <= 1e-10, objective_at), objective <= 1e-10));
 
     // --- small-strain limit: S(I + εH) = ε C_iso : sym(H) + O(ε²) with the law's E and ν
     const double E = declared_real(entry, v, "E"), nu = declared_real(entry, v, "nu");
