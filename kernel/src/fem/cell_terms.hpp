@@ -9,6 +9,7 @@
 // strain counterpart, C = ∂S/∂E and D = ∂σ_v/∂ε̇. In 2D the order of every operation is that
 // of the earlier triangle-only kernel, so 2D results are unchanged bit for bit.
 // Included by fem/system.cpp only.
+#include <cstdio>
 #include <string>
 
 #include "fem/system.hpp"
@@ -52,6 +53,16 @@ struct History {
     double* trial = nullptr;
 };
 
+/// "inadmissible state (det F = -0.0312)": the status of a law that refused a state, with the
+/// measure of the state it refused; `not_finite` for an ok status with a non-finite result.
+inline std::string refusal(Status s, const char* what, double value, const char* unit, const char* not_finite) {
+    if (s == Status::ok) return not_finite;
+    if (s != Status::inadmissible) return to_string(s);
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "inadmissible state (%s = %.6g%s)", what, value, unit);
+    return buf;
+}
+
 /// Elastic and viscous cell terms of every cell into R and (if K) the tangent values.
 template <int Dim>
 AssemblyStatus assemble(const P1Elements<Dim>& el, const std::vector<Region>& regions,
@@ -84,7 +95,9 @@ AssemblyStatus assemble(const P1Elements<Dim>& el, const std::vector<Region>& re
         Status s = reg.material->stress(sp, S, K ? &C : nullptr);
         if (s != Status::ok || !S.allFinite()) {
             st.status = s != Status::ok ? s : Status::failed;
-            st.where = "cell " + std::to_string(c + 1) + " (region " + reg.name + "): " + to_string(st.status);
+            st.where = "cell " + std::to_string(c + 1) + " (region " + reg.name + ", material " +
+                       (reg.material_type.empty() ? std::string("?") : reg.material_type) +
+                       "): " + refusal(s, "det F", sp.F.determinant(), "", "the stress S is not finite (NaN or Inf)");
             return st;
         }
         const Mat3 P = sp.F * S;
@@ -92,10 +105,13 @@ AssemblyStatus assemble(const P1Elements<Dim>& el, const std::vector<Region>& re
             for (int i = 0; i < Dim; ++i) f[Dim * a + i] = A * row_dot<Dim>(P, i, g[a]);
         const bool viscous = reg.viscosity && q.v;
         if (viscous) {
-            s = reg.viscosity->stress(el.strain_rate(c, *q.v), Sv, K ? &Dv : nullptr);
+            const Mat3 rate = el.strain_rate(c, *q.v);
+            s = reg.viscosity->stress(rate, Sv, K ? &Dv : nullptr);
             if (s != Status::ok) {
                 st.status = s;
-                st.where = "cell " + std::to_string(c + 1) + " (region " + reg.name + ", viscosity): " + to_string(s);
+                st.where = "cell " + std::to_string(c + 1) + " (region " + reg.name + ", viscosity " +
+                           (reg.viscosity_type.empty() ? std::string("?") : reg.viscosity_type) +
+                           "): " + refusal(s, "|strain rate|", rate.norm(), " 1/s", "");
                 return st;
             }
             for (int a = 0; a < nn; ++a)

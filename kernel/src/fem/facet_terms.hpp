@@ -11,6 +11,7 @@
 //
 // (M_ab here per unit measure). In 2D the operation order is that of the earlier line-only
 // kernel, so 2D results are unchanged bit for bit. Included by fem/system.cpp only.
+#include <cstdio>
 #include <string>
 
 #include "fem/system.hpp"
@@ -38,7 +39,8 @@ AssemblyStatus surfaces(const P1Elements<Dim>& el, const std::vector<SurfaceTerm
             Status s = term.law->facet_force(geometry[fi], uf, rf, K ? &Kf : nullptr);
             if (s != Status::ok) {
                 st.status = s;
-                st.where = "facet " + std::to_string(fi + 1) + " (surface " + term.name + "): " + to_string(s);
+                st.where = "facet " + std::to_string(fi + 1) + " (surface " + term.name + ", law " +
+                           (term.law_type.empty() ? std::string("?") : term.law_type) + "): " + to_string(s);
                 return st;
             }
             for (int k = 0; k < nd; ++k) R[dof[k]] += rf[k];
@@ -139,9 +141,12 @@ void tractions(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& face
 }
 
 /// Contact against a rigid plane: the contact law's nodal pressures, P1 over the reference facets.
+/// A law's p_c(δ) that is not finite or negative (the contract of contact.hpp) is reported with
+/// the node, the block and the law, before it can reach the residual and be blamed elsewhere.
 template <int Dim>
-void contacts(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& facets, const Mesh& mesh, const DofMap& dofs,
-              std::vector<ContactTerm>& terms, const Vector& u, Vector& R, double* K) {
+AssemblyStatus contacts(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& facets, const Mesh& mesh,
+                        const DofMap& dofs, std::vector<ContactTerm>& terms, const Vector& u, Vector& R, double* K) {
+    AssemblyStatus st;
     for (ContactTerm& term : terms) {
         if (!std::isfinite(term.plane)) continue;
         const Vec3& nc = term.normal;
@@ -149,7 +154,26 @@ void contacts(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& facet
             const Vec3& X = mesh.nodes[nd];
             double x_n = (X.x() + u[dofs.dof(nd, 0)]) * nc.x() + (X.y() + u[dofs.dof(nd, 1)]) * nc.y();
             if constexpr (Dim == 3) x_n += (X.z() + u[dofs.dof(nd, 2)]) * nc.z();
-            term.law->pressure(x_n - term.plane, term.nodal_pressure[nd], term.nodal_dp[nd]);
+            const double delta = x_n - term.plane;
+            double& p = term.nodal_pressure[nd];
+            double& dp = term.nodal_dp[nd];
+            term.law->pressure(delta, p, dp);
+            if (!std::isfinite(p) || !std::isfinite(dp) || p < 0) {
+                if (!std::isfinite(delta)) {
+                    st.status = Status::inadmissible;
+                    st.where = "node " + std::to_string(nd + 1) + " (" + term.block + " " + term.law_type +
+                               " on facets " + term.name + "): the position is not finite";
+                } else {
+                    st.status = Status::failed;
+                    char got[160];
+                    std::snprintf(got, sizeof got, "p_c = %.6g Pa, dp_c/dδ = %.6g Pa/m at δ = %.6g m", p, dp, delta);
+                    st.where = "node " + std::to_string(nd + 1) + " (" + term.block + " " + term.law_type +
+                               " on facets " + term.name + "): the contact law returned " + got +
+                               (p < 0 ? " (a contact pressure must be >= 0)" : " (not finite)");
+                }
+                p = dp = 0;
+                return st;
+            }
         }
         const Mat3 nn = nc * nc.transpose();
         for (int fi : term.facets) {
@@ -193,6 +217,7 @@ void contacts(const P1Elements<Dim>& el, const std::vector<OrientedFacet>& facet
             }
         }
     }
+    return st;
 }
 
 }  // namespace vfsim::facets

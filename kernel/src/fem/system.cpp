@@ -266,7 +266,7 @@ AssemblyStatus System::assemble_terms(const P1Elements<Dim>& el, const AssemblyR
     if (!st.ok()) return st;
     if (q.with_pressure) facets::pressures(el, facets_, mesh_, dofs_, pressures_, u, R, K);
     facets::tractions(el, facets_, tractions_, q.load, R);
-    if (q.with_contact) facets::contacts(el, facets_, mesh_, dofs_, contacts_, u, R, K);
+    if (q.with_contact) st = facets::contacts(el, facets_, mesh_, dofs_, contacts_, u, R, K);
     return st;
 }
 

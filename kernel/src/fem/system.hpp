@@ -47,13 +47,16 @@ struct Region {
     std::vector<int> cells;
     std::shared_ptr<const Material> material;
     std::shared_ptr<const Viscosity> viscosity;  ///< may be null
-    double density = 0;                          ///< kg/m³ used in the mass matrix
+    /// Plugin type names of the laws ("swelling_svk"), named when a law refuses a state.
+    std::string material_type, viscosity_type;
+    double density = 0;  ///< kg/m³ used in the mass matrix
 };
 
 struct SurfaceTerm {
     std::string name;
     std::vector<int> facets;  ///< indices into System::facets
     std::shared_ptr<const SurfaceLaw> law;
+    std::string law_type;  ///< plugin type name of the law, named when it refuses a state
 };
 
 /// Rigid-plane contact on a facet group: penetration δ = x·n − plane, with the contact law's
@@ -63,6 +66,8 @@ struct ContactTerm {
     std::vector<int> facets;
     std::vector<int> nodes;  ///< nodes of the facets (sorted, unique)
     std::shared_ptr<const Contact> law;
+    std::string law_type;                ///< plugin type name of the law, named when it fails
+    std::string block;                   ///< the deck block, e.g. "[contact]"
     Vec3 normal{0.0, 1.0, 0.0};          ///< unit normal of the plane (1), pointing into the obstacle
     double plane = INFINITY;             ///< plane position along the normal (m); +inf = inactive
     std::vector<double> nodal_pressure;  ///< p_c per mesh node (Pa), from the last assembly
@@ -100,7 +105,10 @@ struct AssemblyRequest {
 /// Where an assembly failed (for a clean Newton failure message).
 struct AssemblyStatus {
     Status status = Status::ok;
-    std::string where;  ///< e.g. "cell 12 (region cover): inadmissible state"
+    /// Which law failed where, e.g. "cell 12 (region cover, material swelling_svk): inadmissible
+    /// state", "facet 3 (surface pressure, law epithelium_membrane): …", "node 7 ([contact]
+    /// cubic_penalty on facets pressure): …".
+    std::string where;
     bool ok() const { return status == Status::ok; }
 };
 

@@ -138,12 +138,16 @@ bool Couplings::evaluate(const System& sys, const Vector& u, int step, double t,
         CouplingStep in;
         in.step = step, in.t = t, in.dt = dt, in.x = &b.x, in.inputs = b.in_values.data();
         const Status st = b.law->evaluate(in, b.out);
-        bool finite = true;
-        for (double p : b.out.pressure) finite = finite && std::isfinite(p);
-        if (st != Status::ok || !finite) {
+        std::size_t bad = b.out.pressure.size();  // the first node whose pressure is not finite
+        for (std::size_t k = 0; k < b.out.pressure.size() && bad == b.out.pressure.size(); ++k)
+            if (!std::isfinite(b.out.pressure[k])) bad = k;
+        if (st != Status::ok || bad < b.out.pressure.size()) {
             for (size_t j = 0; j <= i; ++j) blocks_[j].law->discard();
             bus.restore(bus_before_);
-            why = b.context + " failed: " + (st != Status::ok ? to_string(st) : "a nodal pressure is not finite");
+            why = b.context + " on facets " + b.group + " failed: " +
+                  (st != Status::ok ? to_string(st)
+                                    : "the pressure at node " + std::to_string(b.surface.nodes[bad] + 1) +
+                                          " (surface node " + std::to_string(bad + 1) + ") is not finite");
             return false;
         }
         for (size_t k = 0; k < b.outputs.size(); ++k) bus.set(b.outputs[k], b.out_values[k]);

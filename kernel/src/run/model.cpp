@@ -195,8 +195,11 @@ void ModelReader::read_regions() {
         toml::table* mt = table_at(deck_, t, "material", ctx);
         if (!mt) throw Error(deck_.where(t) + ": " + ctx + " needs a material = { type = \"...\", ... }");
         r.material = make_plugin<Material>(deck_, reg_, *mt, ctx + " material");
-        if (toml::table* vt = table_at(deck_, t, "viscosity", ctx))
+        r.material_type = plugin_entry(deck_, reg_, *mt, Kind::material, ctx + " material").name;
+        if (toml::table* vt = table_at(deck_, t, "viscosity", ctx)) {
             r.viscosity = make_plugin<Viscosity>(deck_, reg_, *vt, ctx + " viscosity");
+            r.viscosity_type = plugin_entry(deck_, reg_, *vt, Kind::viscosity, ctx + " viscosity").name;
+        }
         r.density = reference_density_ ? r.material->reference_density() : r.material->current_density();
         m_.system->add_region(std::move(r));
     }
@@ -235,6 +238,7 @@ void ModelReader::read_surfaces() {
         toml::table* lt = table_at(deck_, t, "law", ctx);
         if (!lt) throw Error(deck_.where(t) + ": " + ctx + " needs a law = { type = \"...\", ... }");
         s.law = make_plugin<SurfaceLaw>(deck_, reg_, *lt, ctx + " law");
+        s.law_type = plugin_entry(deck_, reg_, *lt, Kind::surface_law, ctx + " law").name;
         at_node(deck_, *lt, [&] {
             m_.system->add_surface(std::move(s));
             return 0;
@@ -337,6 +341,8 @@ void ModelReader::read_contacts() {
         ContactTerm ct;
         ct.name = facets_key(t, ctx);
         ct.law = make_plugin<Contact>(deck_, reg_, t, ctx, block_keys);
+        ct.law_type = e.name;
+        ct.block = ctx;
         ct.facets = at_node(deck_, *t.get("facets"), [&] { return sys.facet_group(ct.name); });
         ct.normal = normal;
         b.term = static_cast<int>(sys.contacts().size());
