@@ -42,6 +42,7 @@ add_subdirectory(materials)
 add_subdirectory(flows)
 add_subdirectory(contacts)
 add_subdirectory(plugins)
+include(VfsimInstallDocs)  # law READMEs, the plugin template and its example deck in the install
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -79,9 +79,9 @@ Status SwellingSVK::stress(const StressPoint& p, Mat3& S, Tensor4* C) const noex
     const double a = full ? metric_full_ : swelling_metric(v);
     const double c_v = full ? stiffness_full_ : stiffness_factor(v, m_slope_, law_);
 
-    const Mat3 E = 0.5 * (p.F.transpose() * p.F - Mat3::Identity());
+    const Mat3 E = tensor::green_lagrange(p.F);
     const Mat3 E_bar = swollen_green_strain_from_metric(E, a);
-    S = c_v * (lambda_ * E_bar.trace() * Mat3::Identity() + 2.0 * mu_ * E_bar);
+    S = c_v * tensor::svk_stress(E_bar, lambda_, mu_);
     if (C) *C = (c_v * a) * isotropic_tangent(lambda_, mu_);
     return Status::ok;
 }

@@ -6,11 +6,12 @@
 #include <sstream>
 
 #include <vfsim/error.hpp>
+#include <vfsim/tensor.hpp>
 
 namespace vfsim_template {
 
 NeoHookean::NeoHookean(double E, double nu, double rho)
-    : lambda_(E * nu / ((1 + nu) * (1 - 2 * nu))), mu_(E / (2 * (1 + nu))), rho_(rho) {
+    : lambda_(vfsim::tensor::lame_lambda(E, nu)), mu_(vfsim::tensor::lame_mu(E, nu)), rho_(rho) {
     std::ostringstream why;
     if (!(E > 0) || !std::isfinite(E)) why << "E = " << E << " Pa must be finite and > 0. ";
     if (!(nu > -1 && nu < 0.5)) why << "nu = " << nu << " must lie in (-1, 0.5). ";
@@ -29,13 +30,9 @@ vfsim::Status NeoHookean::stress(const vfsim::StressPoint& p, vfsim::Mat3& S, vf
     const double lnJ = std::log(J);
     S = mu_ * (Mat3::Identity() - Ci) + (lambda_ * lnJ) * Ci;
     if (C) {
-        const double g = mu_ - lambda_ * lnJ;
-        for (int I = 0; I < 3; ++I)
-            for (int Jj = 0; Jj < 3; ++Jj)
-                for (int K = 0; K < 3; ++K)
-                    for (int L = 0; L < 3; ++L)
-                        (*C)(3 * I + Jj, 3 * K + L) =
-                            lambda_ * Ci(I, Jj) * Ci(K, L) + g * (Ci(I, K) * Ci(Jj, L) + Ci(I, L) * Ci(Jj, K));
+        // λ C⁻¹⊗C⁻¹ + 2(μ − λ ln J) C⁻¹⊙C⁻¹ with the SDK's tensor helpers
+        using namespace vfsim::tensor;
+        *C = lambda_ * dyad(Ci, Ci) + (2 * (mu_ - lambda_ * lnJ)) * symmetric_product(Ci, Ci);
     }
     return vfsim::Status::ok;
 }

@@ -6,13 +6,17 @@
 
 1. `cmake --install BUILD --prefix TMP/prefix` (TMP is a fresh temporary directory outside
    the source tree);
-2. copy TEMPLATE to TMP/template and configure it with CMAKE_PREFIX_PATH=TMP/prefix (no build
-   type: the package must supply the kernel's), build it;
+   the install has vfsim/tensor.hpp, the template (PREFIX/share/vfsim/template, every file
+   of TEMPLATE), a README per law folder (PREFIX/share/doc/vfsim/laws/...) and the example
+   deck (PREFIX/share/vfsim/examples/out_of_tree_plugin);
+2. copy the INSTALLED template to TMP/template and configure it with CMAKE_PREFIX_PATH=TMP/prefix
+   (no build type: the package must supply the kernel's), build it;
 3. `ctest` in the template's build: its conformance test (`vfsim conform`) and its deck run,
    both with the *installed* vfsim;
 4. the installed vfsim finds the installed plugins (TMP/prefix/lib/vfsim/plugins), conform
    passes when called directly, the template library exports only vfsim_plugin, the run
-   wrote a completed summary;
+   wrote a completed summary; the installed example deck runs with the built plugin on
+   VFSIM_PLUGIN_PATH and is refused by `vfsim check` without it, naming the type;
 5. configuring the template with the other build type (Debug vs Release) fails at configure
    time, naming the mismatch.
 The temporary directory is removed when everything passed and kept (path printed) otherwise.
@@ -73,9 +77,27 @@ def main() -> int:
         check(os.path.exists(os.path.join(prefix, rel)), f"installed {rel}")
     check(not os.path.exists(os.path.join(prefix, "lib", "vfsim", "plugins", "libvfsim_broken_tangent_sign.so")),
           "the broken test plugins are not installed")
+    # what an author gets besides the SDK: tensor helpers, the template, law READMEs, an example
+    installed_template = os.path.join(prefix, "share", "vfsim", "template")
+    for rel in sorted(os.listdir(a.template)):
+        if not rel.startswith("build"):
+            check(os.path.exists(os.path.join(installed_template, rel)), f"installed share/vfsim/template/{rel}")
+    check(os.path.exists(os.path.join(prefix, "include", "vfsim", "tensor.hpp")), "installed include/vfsim/tensor.hpp")
+    laws = 0
+    for kind in ("materials", "flows", "contacts", os.path.join("plugins", "postprocessors")):
+        for law in sorted(os.listdir(os.path.join(src, kind))):
+            if os.path.exists(os.path.join(src, kind, law, "README.md")):
+                laws += 1
+                check(os.path.exists(os.path.join(prefix, "share", "doc", "vfsim", "laws", kind, law, "README.md")),
+                      f"installed share/doc/vfsim/laws/{kind}/{law}/README.md")
+    check(laws >= 14, f"a README for every shipped law folder ({laws})")
+    example_dir = os.path.join(prefix, "share", "vfsim", "examples", "out_of_tree_plugin")
+    for rel in ("example.toml", "block.msh", "README.md"):
+        check(os.path.exists(os.path.join(example_dir, rel)), f"installed share/vfsim/examples/out_of_tree_plugin/{rel}")
 
-    # 2. out-of-tree configure + build (a copy, so nothing can reach back into the source tree)
-    shutil.copytree(a.template, template, ignore=shutil.ignore_patterns("build*"))
+    # 2. out-of-tree configure + build of the INSTALLED template (a copy, so nothing can reach
+    #    back into the source tree)
+    shutil.copytree(installed_template, template, ignore=shutil.ignore_patterns("build*"))
     r = run([a.cmake, "-S", template, "-B", build, f"-DCMAKE_PREFIX_PATH={prefix}"], env=env)
     if a.build_type:
         check(f"using the kernel's: {a.build_type}" in r.stdout,
@@ -110,6 +132,18 @@ def main() -> int:
     summary = os.path.join(build, "example_run", "summary.json")
     ok = os.path.exists(summary) and json.load(open(summary)).get("status") == "completed"
     check(ok, "the template deck ran: example_run/summary.json says completed")
+    # the installed example deck, with the built out-of-tree plugin found through VFSIM_PLUGIN_PATH
+    env_plugin = dict(env)
+    env_plugin["VFSIM_PLUGIN_PATH"] = os.path.dirname(lib)
+    example_out = os.path.join(tmp, "example_out")
+    r = run([vfsim, "run", os.path.join(example_dir, "example.toml"), "-o", example_out, "-q"], env=env_plugin,
+            check=False)
+    summary = os.path.join(example_out, "summary.json")
+    ok = r.returncode == 0 and os.path.exists(summary) and json.load(open(summary)).get("status") == "completed"
+    check(ok, "the installed example deck runs with the out-of-tree plugin")
+    r = run([vfsim, "check", os.path.join(example_dir, "example.toml")], env=env, check=False)
+    check(r.returncode != 0 and "template_neohookean" in r.stderr,
+          "without the plugin the example deck is refused, naming the type")
 
     # 5. a build-type mismatch is refused at configure time
     other = "Debug" if a.build_type.lower() in ("release", "relwithdebinfo", "minsizerel") else "Release"

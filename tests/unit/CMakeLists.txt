@@ -3,6 +3,7 @@ vfsim_add_test(test_io SOURCES test_io.cpp LIBS vfsim_kernel_internal)
 vfsim_add_test(test_gmsh_reader SOURCES test_gmsh_reader.cpp LIBS vfsim_kernel_internal)
 target_compile_definitions(test_gmsh_reader PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 vfsim_add_test(test_deck SOURCES test_deck.cpp LIBS vfsim_kernel_internal)
+vfsim_add_test(test_tensor_helpers SOURCES test_tensor_helpers.cpp LIBS vfsim_kernel_internal)
 vfsim_add_test(test_reader_limits SOURCES test_reader_limits.cpp LIBS vfsim_kernel_internal)
 vfsim_add_test(test_kernel_analytic SOURCES test_kernel_analytic.cpp
   ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp LIBS vfsim_kernel_internal)

@@ -8,6 +8,22 @@
 /// The law returns the second Piola–Kirchhoff stress S (Pa) and, on request, the material
 /// tangent C = ∂S/∂E (Pa) with E = ½(FᵀF − I) the Green strain.
 ///
+/// What the kernel reads of S and C (storage of types.hpp: C(3I+J, 3K+L) = C_IJKL):
+///   - 3D: S_IJ with I ≤ J (S is taken as symmetric: S_JI is never read) and the 36 entries
+///     C(3I+J, 3K+L) with I ≤ J and K ≤ L, in the Voigt order xx, yy, zz, xy, yz, xz; the
+///     element matrix is Bᵀ D B with D(p, q) = C(pair p, pair q) and B carrying the doubled
+///     shears (2E_xy, …).
+///   - 2D (plane strain): S_xx, S_yy, S_xy for the residual and the geometric stiffness, and
+///     the 9 entries C(3I+J, 3K+L) with IJ, KL ∈ {xx, yy, xy}; S_zz and the z entries of C
+///     are not used by the solve (S_zz enters σ_zz of the post-processing, StepView).
+/// So the kernel assumes the minor symmetries C_IJKL = C_JIKL = C_IJLK (an entry with I > J
+/// or K > L is never read, and a law whose tangent lacks them is assembled wrongly without
+/// notice). It does not assume the major symmetry C_IJKL = C_KLIJ: the Jacobian is solved
+/// by a general sparse LU. A hyperelastic law has all three; `vfsim conform` checks S = Sᵀ,
+/// the minor and major symmetries, and dP/dF = δF S + F (C : sym(Fᵀ δF)) against central
+/// differences. vfsim/tensor.hpp has the identity tensors, λ and μ from (E, ν), the Green
+/// strain and the Saint Venant–Kirchhoff stress.
+///
 /// `eigen_load` ∈ [0, 1] scales a law's eigenstrain (swelling) for the static load stepping of
 /// the kernel: 0 = no eigenstrain, 1 = the full value from the deck. Laws without an
 /// eigenstrain ignore it.
