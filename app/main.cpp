@@ -36,9 +36,10 @@ commands:
   describe NAME       print the parameters of a plugin type or a kernel section (such as
                       "mesh" or "[[region]]") as Markdown; without NAME, every section and
                       every plugin type
-  conform LIB.so [--type NAME]
-                      run the conformance checks on the types of a plugin library (exit 5
-                      when a check fails)
+  conform LIB.so [--type NAME] [--seed N]
+                      run the conformance checks on the types of a plugin library, at the
+                      example values and over parameter sets drawn from the declared ranges
+                      (exit 5 when a check fails)
   schema [-o FILE]    write a JSON Schema of the deck (kernel sections, every plugin type)
   plot DIR [DIR...] [-o OUT]
                       the paper's figures (PNG) and trends.md from sweep folders
