@@ -2,7 +2,8 @@
 // `vfsim conform LIB.so [--type NAME]`: the conformance suite every plugin must pass
 // (design.md §8, anchors.md §3.5). The library is loaded through the real PluginManager, each
 // type it registers is instantiated from its declared defaults plus its example values
-// (TypeEntry::example), and the generic checks of its kind are run:
+// (TypeEntry::example), and the generic checks of its kind are run, then run again for
+// spread_sets parameter sets drawn from the declared ranges (spread.hpp; seeded, --seed):
 //
 //   material     tangent dP/dF vs central differences (P = F S, error falling at second order),
 //                S = 0 at F = I without eigenstrain, S = Sᵀ, tangent symmetries, objectivity
@@ -16,8 +17,13 @@
 //                separation, monotone pressure, p = p_sup from separation on, vanishing
 //                pressure jump at separation under refinement, shift invariance, no flow
 //                without a pressure drop, finite results on closure, NaN refused, reentrancy
+//                the closed form of physics-spec §4 on the diverging part (separation where
+//                A ≤ A_exit/2, Bernoulli with the jet area up to it, p_sup after)
 //   contact      zero for δ ≤ 0, C² at δ = 0 (fitted exponents of p, p′, p″), tangent vs FD,
 //                monotone, reentrancy
+//   postprocessor  on a synthetic 2D run: unique column and result names, finite columns,
+//                results finite or NaN, nothing written past the row, determinism (also on
+//                two threads), restart equivalence through save_state/load_state
 //
 // Every tolerance is relative to a scale of the law itself (its reference tangent, its
 // pressure drop, its pressure at a reference penetration), never absolute.
