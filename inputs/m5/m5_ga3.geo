@@ -94,12 +94,15 @@ Curve Loop(2) = {12, -10, -9, -8, -7, -6};                    // body
 Plane Surface(1) = {1};
 Plane Surface(2) = {2};
 
+// m5_ga3_3d.geo includes this file for its section and sets its own labels.
+If (!Exists(section_only))
 Physical Surface("body")  = {2};
 Physical Surface("cover") = {1};
 Physical Curve("pressure") = {1, 2, 3, 4, 5};
 Physical Curve("fixed")    = {11, 12, 13};
 Physical Point("separation-inf") = {10};
 Physical Point("separation-sup") = {9};
+EndIf
 
 // Size field: distance to the medial line, linear ramp between DistMin and DistMax.
 Field[1] = Distance;

@@ -1,0 +1,10 @@
+# The 3D extruded M5 model (physics-spec-3d-growth.md Part A, checks of Part C).
+#   ctest -R m5_3d --output-on-failure
+
+# C1 on vfsim's own meshes inputs/m5/m5_ga3_3d_*.msh (< 1 s).
+add_test(NAME m5_3d_mesh_c1
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mesh_c1.py ${CMAKE_SOURCE_DIR})
+# C1 on the authors' CL0.75 mesh (../shared/meshes, read in place; skipped without it).
+add_test(NAME m5_3d_mesh_c1_authors
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mesh_c1.py ${CMAKE_SOURCE_DIR} --authors)
+set_tests_properties(m5_3d_mesh_c1 m5_3d_mesh_c1_authors PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
