@@ -112,3 +112,31 @@ TEST_CASE("a 3D deck runs end to end: uniaxial tension of a tetrahedron block", 
     CHECK(u[sys.dofs().dof(top, 2)] == Approx(t * H / E).epsilon(0.03));
     fs::remove_all(dir);
 }
+
+TEST_CASE("[[dirichlet]] without components fixes every component of a 3D mesh", "[kernel3d][dirichlet]") {
+    const fs::path dir = fs::temp_directory_path() / ("vfsim_dir3d_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "block.msh") << msh22(testing::structured_box(0.3, 0.2, 0.4, 2, 2, 2));
+    std::ofstream(dir / "deck.toml") << "[mesh]\nfile = \"block.msh\"\n\n"
+                                        "[[region]]\ncells = \"solid\"\n"
+                                        "material = { type = \"linear_elastic\", E = 1e4, nu = 0.3, rho = 1000.0 }\n\n"
+                                        "[[dirichlet]]\nfacets = \"z0\"\n\n"
+                                        "[[dirichlet]]\nfacets = \"z1\"\ncomponents = \"xy\"\n";
+    PluginManager pm;
+    pm.load_folder(VFSIM_PLUGIN_DIR);
+    Deck deck = Deck::load(dir / "deck.toml");
+    load_deck_plugins(pm, deck);
+    Simulation sim(pm, std::move(deck));
+    const System& sys = sim.system();
+    const std::vector<char>& fixed = sys.constrained();
+    const std::vector<int> bottom = sys.mesh().nodes_of("z0", 2), top = sys.mesh().nodes_of("z1", 2);
+    REQUIRE(!bottom.empty());
+    for (int n : bottom)
+        for (int i = 0; i < 3; ++i) CHECK(fixed[sys.dofs().dof(n, i)]);
+    for (int n : top) {
+        CHECK(fixed[sys.dofs().dof(n, 0)]);
+        CHECK(fixed[sys.dofs().dof(n, 1)]);
+        CHECK_FALSE(fixed[sys.dofs().dof(n, 2)]);  // an explicit "xy" still leaves z free
+    }
+    fs::remove_all(dir);
+}

@@ -63,9 +63,9 @@ ParamList dirichlet_keys() {
     ParamList p;
     p.string("facets", "line group whose nodes are fixed").fallback(std::string());
     p.string("points", "point group whose nodes are fixed").fallback(std::string());
-    p.string("components", "fixed displacement components (u = 0); z only on a 3D mesh")
-        .fallback(std::string("xy"))
-        .one_of({"x", "y", "xy", "z", "xz", "yz", "xyz"});
+    p.string("components", "fixed displacement components (u = 0); z only on a 3D mesh; all = every component")
+        .fallback(std::string("all"))
+        .one_of({"all", "x", "y", "xy", "z", "xz", "yz", "xyz"});
     return p;
 }
 

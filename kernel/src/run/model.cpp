@@ -210,8 +210,11 @@ void ModelReader::read_dirichlet() {
         const std::string ctx = "[[dirichlet]] #" + std::to_string(i + 1);
         ParamValues v = deck_.validate(t, deck_section("dirichlet").params, ctx);
         const toml::node* comp_node = t.get("components");
-        const std::array<bool, 3> c = at_node(deck_, comp_node ? *comp_node : static_cast<const toml::node&>(t),
-                                              [&] { return m_.system->dofs().components(v.string("components")); });
+        const std::array<bool, 3> c = at_node(deck_, comp_node ? *comp_node : static_cast<const toml::node&>(t), [&] {
+            // "all": u = 0 in every component of the mesh (xy in 2D, xyz in 3D)
+            const std::string& k = v.string("components");
+            return m_.system->dofs().components(k != "all" ? k : (msh.dim == 3 ? "xyz" : "xy"));
+        });
         if (v.string("facets").empty() == v.string("points").empty())
             throw Error(deck_.where(t) + ": " + ctx + " needs exactly one of 'facets' or 'points'");
         const bool facets = !v.string("facets").empty();
