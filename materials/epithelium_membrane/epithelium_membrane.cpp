@@ -1,17 +1,20 @@
-// Epithelium membrane as a linear bar per facet; the physics is written out in
-// epithelium_membrane.hpp:  ε_tt = t·(u_b − u_a)/L,  N = E* d ε_tt,  r = [−N t, N t],
-// K = (E* d/L)[[t⊗t, −t⊗t], [−t⊗t, t⊗t]],  E* = E/(1 − ν²).
+// Epithelium membrane: a linear bar per line facet (2D), a constant-strain plane-stress triangle
+// per triangle facet (3D); the physics is written out in epithelium_membrane.hpp. 2D:
+// ε_tt = t·(u_b − u_a)/L,  N = E* d ε_tt,  r = [−N t, N t],  K = (E* d/L)[[t⊗t, −t⊗t], [−t⊗t, t⊗t]],
+// E* = E/(1 − ν²). 3D: r = A Bᵀ D B u with the in-surface strain operator B.
 #include "epithelium_membrane.hpp"
 
 #include <cmath>
 #include <sstream>
+
+#include <Eigen/Geometry>
 
 #include <vfsim/error.hpp>
 
 namespace vfsim::laws {
 
 EpitheliumMembrane::EpitheliumMembrane(double E, double nu, double thickness)
-    : axial_stiffness_(plane_stress_modulus(E, nu) * thickness) {
+    : axial_stiffness_(plane_stress_modulus(E, nu) * thickness), nu_(nu) {
     std::ostringstream why;
     if (!(E > 0) || !std::isfinite(E)) why << "E = " << E << " Pa must be finite and > 0. ";
     if (!(nu > -1 && nu < 0.5)) why << "nu = " << nu << " must lie in (-1, 0.5). ";
@@ -22,7 +25,43 @@ EpitheliumMembrane::EpitheliumMembrane(double E, double nu, double thickness)
 
 Status EpitheliumMembrane::facet_force(const Facet& f, const FacetVector& u, FacetVector& r,
                                        FacetMatrix* K) const noexcept {
-    if (f.dim != 2) return Status::failed;  // a line facet of a plane-strain model only
+    if (f.dim == 2) return bar(f, u, r, K);
+    if (f.dim == 3) return triangle(f, u, r, K);
+    return Status::failed;
+}
+
+Status EpitheliumMembrane::triangle(const Facet& f, const FacetVector& u, FacetVector& r,
+                                    FacetMatrix* K) const noexcept {
+    for (int k = 0; k < 3; ++k)
+        if (!f.X[k].allFinite()) return Status::inadmissible;
+    if (!u.head<9>().allFinite()) return Status::inadmissible;
+    const Vec3 e1 = f.X[1] - f.X[0], e2 = f.X[2] - f.X[0];
+    const Vec3 area_vector = 0.5 * e1.cross(e2);
+    const double A = area_vector.norm();
+    if (!(A > 0)) return Status::failed;  // degenerate facet: no surface basis
+    const Vec3 t1 = e1.normalized();
+    const Vec3 t2 = (area_vector / A).cross(t1);  // in-surface, ⟂ t1 (its sign is immaterial)
+    double xi[3], eta[3];
+    for (int k = 0; k < 3; ++k) xi[k] = t1.dot(f.X[k] - f.X[0]), eta[k] = t2.dot(f.X[k] - f.X[0]);
+    // B: rows ε11, ε22, 2ε12; columns node-major [k_x, k_y, k_z].
+    Eigen::Matrix<double, 3, 9> B;
+    for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        const double gx = (eta[a] - eta[b]) / (2 * A), gy = (xi[b] - xi[a]) / (2 * A);
+        B.block<1, 3>(0, 3 * k) = gx * t1.transpose();
+        B.block<1, 3>(1, 3 * k) = gy * t2.transpose();
+        B.block<1, 3>(2, 3 * k) = gy * t1.transpose() + gx * t2.transpose();
+    }
+    Mat3 D;
+    D << 1, nu_, 0, nu_, 1, 0, 0, 0, 0.5 * (1 - nu_);
+    D *= axial_stiffness_;  // d E/(1 − ν²)
+    const Eigen::Matrix<double, 9, 9> Kt = A * B.transpose() * D * B;
+    r.head<9>() = Kt * u.head<9>();
+    if (K) K->block<9, 9>(0, 0) = Kt;
+    return Status::ok;
+}
+
+Status EpitheliumMembrane::bar(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept {
     const Vec2 Xa = f.X[0].head<2>(), Xb = f.X[1].head<2>();
     const Vec2 ua = u.segment<2>(0), ub = u.segment<2>(2);
     if (!Xa.allFinite() || !Xb.allFinite() || !ua.allFinite() || !ub.allFinite()) return Status::inadmissible;

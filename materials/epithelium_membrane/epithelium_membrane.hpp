@@ -17,8 +17,20 @@
 /// Symbols: E Young's modulus (Pa), ν Poisson ratio (1), d thickness (m) of the epithelium.
 /// Check: E = 50 kPa, ν = 0.4, d = 50 µm give E* d = 2.97619 N/m (2976.19 dyn/cm).
 ///
-/// 2D only: the membrane of a 3D surface (triangles) is a later law; handles_dimension(3) is
-/// false, so the kernel refuses it on a 3D mesh.
+/// 3D (physics-spec-3d-growth.md A5): on a triangle the same projected law is a constant-strain
+/// plane-stress membrane triangle on its 3 nodes (reference geometry, linear, no bending):
+///
+///     t1 = (X_1 − X_0)/|X_1 − X_0|,  n = reference unit normal,  t2 = n × t1    in-surface basis
+///     (ξ_k, η_k) = (t1·(X_k − X_0), t2·(X_k − X_0)),  A the area (m²)           local coordinates
+///     g_k = (∂N_k/∂ξ, ∂N_k/∂η) = (η_{k+1} − η_{k+2}, ξ_{k+2} − ξ_{k+1})/(2A)      P1 gradients (1/m)
+///     [ε11, ε22, 2ε12] = Σ_k [g_kξ t1·u_k, g_kη t2·u_k, g_kη t1·u_k + g_kξ t2·u_k] = B u
+///     [N11, N22, N12]  = d E/(1 − ν²) [[1, ν, 0], [ν, 1, 0], [0, 0, (1 − ν)/2]] [ε11, ε22, 2ε12]
+///     r = A Bᵀ [N11, N22, N12] (N),   K = A Bᵀ D B (N/m, constant and symmetric)
+///
+/// The normal displacement does not enter (a pure normal field gives r = 0). Unlike the 2D bar
+/// the triangle also resists stretching along z and in-surface shear. On a z-invariant
+/// extrusion of a 2D mesh its in-plane forces summed over a node's two layers equal h times
+/// the 2D bar's (the ε_zz terms cancel).
 #include <vfsim/surface_law.hpp>
 
 namespace vfsim::laws {
@@ -30,16 +42,20 @@ class EpitheliumMembrane final : public SurfaceLaw {
 public:
     /// Throws vfsim::Error unless E > 0, ν ∈ (−1, ½) and d > 0 (all finite).
     EpitheliumMembrane(double E, double nu, double thickness);
-    /// r = [r_a, r_b] (N/m) and K (N/m²) in the leading 4 entries / 4×4 block; a facet with
-    /// dim ≠ 2 gets Status::failed.
+    /// 2D: r = [r_a, r_b] (N/m) and K (N/m²) in the leading 4 entries / 4×4 block. 3D: the
+    /// triangle's r (N) and K (N/m) in 9 entries / 9×9. A degenerate facet gets Status::failed.
     Status facet_force(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept override;
-    bool handles_dimension(int dim) const noexcept override { return dim == 2; }
+    bool handles_dimension(int dim) const noexcept override { return dim == 2 || dim == 3; }
 
     /// Membrane stiffness E* d (N/m).
     double axial_stiffness() const { return axial_stiffness_; }
 
 private:
+    Status bar(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept;
+    Status triangle(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept;
+
     double axial_stiffness_;  ///< E* d
+    double nu_;               ///< Poisson ratio ν (1) of the plane-stress triangle
 };
 
 }  // namespace vfsim::laws

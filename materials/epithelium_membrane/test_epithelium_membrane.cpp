@@ -197,14 +197,151 @@ TEST_CASE("epithelium_membrane: bad input is refused", "[epithelium_membrane]") 
     CHECK_THROWS_AS(EpitheliumMembrane(5e4, 0.4, 0.0), vfsim::Error);
 }
 
-TEST_CASE("epithelium_membrane: a 2D law, refused on 3D facets", "[epithelium_membrane]") {
-    const EpitheliumMembrane m = epithelium();
-    CHECK(m.handles_dimension(2));
-    CHECK_FALSE(m.handles_dimension(3));
+namespace {
+
+/// A triangle facet (3D) with vertices X0, X1, X2 (m).
+Facet triangle(const Vec3& X0, const Vec3& X1, const Vec3& X2) {
     Facet f;
     f.dim = 3;
-    f.X = {Vec3(0, 0, 0), Vec3(1e-4, 0, 0), Vec3(0, 1e-4, 0)};
-    f.normal = Vec3(0, 0, -1);
+    f.X = {X0, X1, X2};
+    f.normal = (X1 - X0).cross(X2 - X0).normalized();
+    return f;
+}
+
+/// A tilted triangle near the M5 surface: nodes not aligned with any axis.
+Facet tilted_triangle() {
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized())).toRotationMatrix();
+    return triangle(Vec3(1.2e-3, 4.1e-3, 2e-3), Vec3(1.2e-3, 4.1e-3, 2e-3) + R * Vec3(3e-4, 0, 0),
+                    Vec3(1.2e-3, 4.1e-3, 2e-3) + R * Vec3(1e-4, 2.5e-4, 0));
+}
+
+}  // namespace
+
+TEST_CASE("epithelium_membrane 3D: uniform in-plane strain gives the plane-stress resultants (C11)",
+          "[epithelium_membrane][3d]") {
+    const EpitheliumMembrane m = epithelium();
+    const Facet f = tilted_triangle();
+    // Tangent basis t1, t2 and a uniform in-surface strain [e11, e22, g12] imposed through
+    // u(X) = G (X − X0) with G = e11 t1t1ᵀ + e22 t2t2ᵀ + g12/2 (t1t2ᵀ + t2t1ᵀ) (symmetric).
+    const Vec3 t1 = (f.X[1] - f.X[0]).normalized(), t2 = f.normal.cross(t1);
+    const double e11 = 1.3e-3, e22 = -0.7e-3, g12 = 0.9e-3;
+    const vfsim::Mat3 G =
+        e11 * t1 * t1.transpose() + e22 * t2 * t2.transpose() + 0.5 * g12 * (t1 * t2.transpose() + t2 * t1.transpose());
+    FacetVector u = FacetVector::Zero(), r;
+    for (int k = 0; k < 3; ++k) u.segment<3>(3 * k) = G * (f.X[k] - f.X[0]);
+    REQUIRE(m.facet_force(f, u, r, nullptr) == Status::ok);
+    // Expected: resultants N = d E/(1−ν²)[e11 + ν e22, ν e11 + e22, (1−ν)/2 g12]; nodal forces
+    // r_k = A N·g_k with the traction tensor N11 t1t1 + N22 t2t2 + N12 (t1t2 + t2t1) acting on ∇N_k.
+    const double Ed = m.axial_stiffness();
+    const double nu = 0.4;
+    const double N11 = Ed * (e11 + nu * e22), N22 = Ed * (nu * e11 + e22), N12 = Ed * 0.5 * (1 - nu) * g12;
+    const vfsim::Mat3 Nt =
+        N11 * t1 * t1.transpose() + N22 * t2 * t2.transpose() + N12 * (t1 * t2.transpose() + t2 * t1.transpose());
+    const double A = 0.5 * (f.X[1] - f.X[0]).cross(f.X[2] - f.X[0]).norm();
+    double worst = 0, scale = 0;
+    for (int k = 0; k < 3; ++k) {
+        // ∇_s N_k: the in-surface vector with ∇N_k·(X_j − X_k) = δ_jk − 1 for the other nodes.
+        const Vec3 ea = f.X[(k + 1) % 3] - f.X[k], eb = f.X[(k + 2) % 3] - f.X[k];
+        Eigen::Matrix2d M;
+        M << ea.dot(t1), ea.dot(t2), eb.dot(t1), eb.dot(t2);
+        const Eigen::Vector2d g2 = M.inverse() * Eigen::Vector2d(-1, -1);
+        const Vec3 g = g2[0] * t1 + g2[1] * t2;
+        const Vec3 want = A * Nt * g;
+        worst = std::max(worst, (r.segment<3>(3 * k) - want).cwiseAbs().maxCoeff());
+        scale = std::max(scale, want.cwiseAbs().maxCoeff());
+    }
+    INFO("worst " << worst << " of " << scale);
+    CHECK(worst <= 1e-12 * scale);
+    // Equilibrium of the element: the nodal forces sum to zero.
+    CHECK((r.segment<3>(0) + r.segment<3>(3) + r.segment<3>(6)).norm() <= 1e-13 * scale);
+}
+
+TEST_CASE("epithelium_membrane 3D: normal displacement and rigid motions give no force (C11)",
+          "[epithelium_membrane][3d]") {
+    const EpitheliumMembrane m = epithelium();
+    const Facet f = tilted_triangle();
+    FacetVector r, u = FacetVector::Zero();
+    // Any field along the normal (different at each node): the membrane does not bend.
+    for (int k = 0; k < 3; ++k) u.segment<3>(3 * k) = (1e-5 * (k + 1)) * f.normal;
+    REQUIRE(m.facet_force(f, u, r, nullptr) == Status::ok);
+    CHECK(r.head<9>().cwiseAbs().maxCoeff() <= 1e-12 * m.axial_stiffness() * 1e-5);
+    // A small rigid rotation about the normal (in-surface): a linear law sees zero strain.
+    const vfsim::Mat3 W = (vfsim::Mat3() << 0, -f.normal.z(), f.normal.y(), f.normal.z(), 0, -f.normal.x(),
+                           -f.normal.y(), f.normal.x(), 0)
+                              .finished();
+    for (int k = 0; k < 3; ++k) u.segment<3>(3 * k) = 1e-4 * W * (f.X[k] - f.X[0]) + Vec3(1e-5, -2e-5, 3e-5);
+    REQUIRE(m.facet_force(f, u, r, nullptr) == Status::ok);
+    CHECK(r.head<9>().cwiseAbs().maxCoeff() <= 1e-12 * m.axial_stiffness() * 1e-4);
+}
+
+TEST_CASE("epithelium_membrane 3D: the stiffness is constant, symmetric and the exact derivative of r (C11)",
+          "[epithelium_membrane][3d]") {
+    const EpitheliumMembrane m = epithelium();
+    const Facet f = tilted_triangle();
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> d(-1e-4, 1e-4);
+    FacetVector u0 = FacetVector::Zero(), u1 = FacetVector::Zero(), r0, r1, du = FacetVector::Zero();
+    for (int k = 0; k < 9; ++k) u0[k] = d(rng), u1[k] = d(rng), du[k] = d(rng);
+    FacetMatrix K0, K1;
+    REQUIRE(m.facet_force(f, u0, r0, &K0) == Status::ok);
+    REQUIRE(m.facet_force(f, u1, r1, &K1) == Status::ok);
+    const Eigen::Matrix<double, 9, 9> k0 = K0.block<9, 9>(0, 0), k1 = K1.block<9, 9>(0, 0);
+    CHECK(k0 == k1);  // independent of u
+    CHECK((k0 - k0.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * k0.cwiseAbs().maxCoeff());
+    // Linear: r(u1) − r(u0) = K (u1 − u0) (central difference is exact to round-off).
+    const Eigen::Matrix<double, 9, 1> diff = (r1 - r0).head<9>() - k0 * (u1 - u0).head<9>();
+    CHECK(diff.cwiseAbs().maxCoeff() <= 1e-12 * k0.cwiseAbs().maxCoeff() * 2e-4);
+}
+
+TEST_CASE("epithelium_membrane 3D: two extruded layers give h times the 2D bar (C3 membrane term)",
+          "[epithelium_membrane][3d]") {
+    // A 2D facet a→b extruded over z ∈ [−h, h]; each layer's quad is split into 2 triangles the
+    // same way. With u_z = 0 and u independent of z, the in-plane forces on the middle-plane
+    // nodes (summed over both layers) equal h times the 2D bar's, and their z parts cancel.
+    const EpitheliumMembrane m = epithelium();
+    const Facet f2 = facet(2.3e-4, 0.45);
+    const Vec2 ua(1.1e-5, -0.4e-5), ub(-0.3e-5, 0.8e-5);
+    Vec4 r2;
+    REQUIRE(evaluate(m, f2, ua, ub, r2, nullptr) == Status::ok);
+    const double h = 1e-3;
+    const Vec3 Xa = f2.X[0], Xb = f2.X[1];
+    const Vec3 Ua(ua.x(), ua.y(), 0), Ub(ub.x(), ub.y(), 0);
+    // mid-plane nodes a0, b0 (z = 0); layer below (z = −h), layer above (z = +h).
+    Vec3 Fa = Vec3::Zero(), Fb = Vec3::Zero();
+    for (int layer = 0; layer < 2; ++layer) {
+        const double zl = layer == 0 ? -h : 0.0, zu = zl + h;
+        const Vec3 a_lo = Xa + Vec3(0, 0, zl), b_lo = Xb + Vec3(0, 0, zl);
+        const Vec3 a_hi = Xa + Vec3(0, 0, zu), b_hi = Xb + Vec3(0, 0, zu);
+        // Split (a_lo, b_lo, b_hi) and (a_lo, b_hi, a_hi), identical in both layers.
+        const std::array<std::array<Vec3, 3>, 2> tris = {{{a_lo, b_lo, b_hi}, {a_lo, b_hi, a_hi}}};
+        const std::array<std::array<int, 3>, 2> which = {{{0, 1, 1}, {0, 1, 0}}};  // 0 = a, 1 = b
+        const std::array<std::array<int, 3>, 2> upper = {{{0, 0, 1}, {0, 1, 1}}};
+        for (int t = 0; t < 2; ++t) {
+            const Facet f = triangle(tris[t][0], tris[t][1], tris[t][2]);
+            FacetVector u = FacetVector::Zero(), r;
+            for (int k = 0; k < 3; ++k) u.segment<3>(3 * k) = which[t][k] ? Ub : Ua;
+            REQUIRE(m.facet_force(f, u, r, nullptr) == Status::ok);
+            for (int k = 0; k < 3; ++k) {
+                const bool on_mid = (layer == 0) == (upper[t][k] == 1);
+                if (!on_mid) continue;
+                (which[t][k] ? Fb : Fa) += r.segment<3>(3 * k);
+            }
+        }
+    }
+    const double scale = r2.cwiseAbs().maxCoeff() * h;
+    CHECK((Fa.head<2>() - h * r2.head<2>()).cwiseAbs().maxCoeff() <= 1e-12 * scale);
+    CHECK((Fb.head<2>() - h * r2.tail<2>()).cwiseAbs().maxCoeff() <= 1e-12 * scale);
+    CHECK(std::abs(Fa.z()) <= 1e-12 * scale);
+    CHECK(std::abs(Fb.z()) <= 1e-12 * scale);
+}
+
+TEST_CASE("epithelium_membrane: handles 2D and 3D facets, refuses a degenerate triangle", "[epithelium_membrane]") {
+    const EpitheliumMembrane m = epithelium();
+    CHECK(m.handles_dimension(2));
+    CHECK(m.handles_dimension(3));
+    Facet f = triangle(Vec3(0, 0, 0), Vec3(1e-4, 0, 0), Vec3(2e-4, 0, 0));
     FacetVector r;
+    CHECK(m.facet_force(f, FacetVector::Zero(), r, nullptr) == Status::failed);
+    f.dim = 4;
     CHECK(m.facet_force(f, FacetVector::Zero(), r, nullptr) == Status::failed);
 }
