@@ -196,6 +196,31 @@ TEST_CASE("swelling_svk: power stiffness law", "[swelling_svk]") {
     CHECK(Sp(2, 2) / Sl(2, 2) == Approx(std::exp(-0.8 * std::log(1.3)) / 0.76).epsilon(1e-13));
 }
 
+TEST_CASE("swelling_svk: the 3D study's power law at u = 0 (physics-spec-3d-growth C7, C8)", "[swelling_svk][3d]") {
+    // ν = 0.45, E = 2.5e4 dyn/cm² = 2.5e3 Pa, v = 1.3: S = c E/(1 − 2ν) ½(v^(−2/3) − 1) I, with
+    // ½(v^(−2/3) − 1) = −0.0802335 and S = −21 892, −17 747, −14 387 dyn/cm² for m̄′ = 0, −0.8, −1.6.
+    CHECK(0.5 * (std::pow(1.3, -2.0 / 3.0) - 1) == Approx(-0.0802335).epsilon(1e-6));
+    const double S_cgs[3] = {-21892, -17747, -14387};
+    const double m[3] = {0.0, -0.8, -1.6};
+    const double c[3] = {1.091393, 0.884762, 0.717252};
+    for (int k = 0; k < 3; ++k) {
+        CHECK(vfsim::laws::stiffness_factor(1.3, m[k], StiffnessLaw::power) == Approx(c[k]).epsilon(1e-6));
+        const Mat3 S = stress_of(SwellingSVK(cover(1.3, m[k], StiffnessLaw::power, 0.45)), Mat3::Identity());
+        for (int i = 0; i < 3; ++i) CHECK(S(i, i) * 10 == Approx(S_cgs[k]).epsilon(3e-5));  // Pa → dyn/cm²
+        CHECK(std::abs(S(0, 1)) + std::abs(S(0, 2)) + std::abs(S(1, 2)) == 0.0);
+    }
+    // C8: same c and dc/dv at v = 1 as the linear law; at (1.3, −0.8) 0.884762 vs 0.829459 (6.7 %).
+    CHECK(vfsim::laws::stiffness_factor(1.3, -0.8, StiffnessLaw::linear) == Approx(0.829459).epsilon(1e-6));
+    const double h = 1e-6;
+    for (double mk : m) {
+        const auto dc = [&](StiffnessLaw law) {
+            return (vfsim::laws::stiffness_factor(1 + h, mk, law) - vfsim::laws::stiffness_factor(1 - h, mk, law)) /
+                   (2 * h);
+        };
+        CHECK(dc(StiffnessLaw::power) == Approx(dc(StiffnessLaw::linear)).epsilon(1e-8));
+    }
+}
+
 TEST_CASE("swelling_svk: stress free at F = v^(1/3) I3", "[swelling_svk]") {
     for (const auto law : {StiffnessLaw::linear, StiffnessLaw::power})
         for (const double load : {1.0, 0.5}) {
