@@ -1,3 +1,4 @@
 # One folder per law; each builds one plugin library.
 add_subdirectory(bernoulli_separation)
 add_subdirectory(bernoulli_fixed_separation)
+add_subdirectory(bernoulli_strips)
