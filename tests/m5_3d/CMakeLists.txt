@@ -8,3 +8,12 @@ add_test(NAME m5_3d_mesh_c1
 add_test(NAME m5_3d_mesh_c1_authors
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mesh_c1.py ${CMAKE_SOURCE_DIR} --authors)
 set_tests_properties(m5_3d_mesh_c1 m5_3d_mesh_c1_authors PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+
+# C3: the extrusion identity of the residual, term by term (< 1 s).
+vfsim_add_test(test_m5_3d_extrusion SOURCES test_extrusion_identity.cpp
+  ${CMAKE_SOURCE_DIR}/materials/swelling_svk/swelling_svk.cpp
+  ${CMAKE_SOURCE_DIR}/materials/kelvin_voigt/kelvin_voigt.cpp
+  ${CMAKE_SOURCE_DIR}/materials/epithelium_membrane/epithelium_membrane.cpp
+  ${CMAKE_SOURCE_DIR}/contacts/cubic_penalty/cubic_penalty.cpp
+  LIBS vfsim_kernel_internal)
+target_compile_definitions(test_m5_3d_extrusion PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
