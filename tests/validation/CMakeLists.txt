@@ -22,3 +22,11 @@ set_tests_properties(validation_reference_static
   validation_reference_transient_v1.00_m0.00 validation_reference_transient_v1.30_m-0.80
   PROPERTIES LABELS validation SKIP_RETURN_CODE 77)
 set_tests_properties(validation_reference_static PROPERTIES TIMEOUT 120)
+
+# The 3D model (physics-spec-3d-growth.md) against shared/reference/3d: the coarse 3D case on
+# the authors' NZ15 CL0.75 mesh, static swollen state and the first 0.02 s (400 steps).
+# About 2 min alone on 2 cores (the static solve dominates; under load up to 6 min).
+add_test(NAME validation_reference_3d
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reference_3d.py
+          $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${VFSIM_VALIDATION_WORK_DIR})
+set_tests_properties(validation_reference_3d PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 900 COST 20)
