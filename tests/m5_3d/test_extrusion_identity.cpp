@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "../../contacts/cubic_penalty/cubic_penalty.hpp"
@@ -20,6 +21,8 @@
 #include "../../materials/swelling_svk/swelling_svk.hpp"
 #include "fem/system.hpp"
 #include "mesh/gmsh_reader.hpp"
+#include "solve/klu_solver.hpp"
+#include "solve/newton.hpp"
 
 using namespace vfsim;
 
@@ -68,7 +71,8 @@ Mesh extrude(const Mesh& flat) {
 enum class Term { inertia, elastic, viscous, membrane, pressure, contact, all };
 
 /// The M5 model restricted to one term (or all of them) on `mesh`.
-std::unique_ptr<System> build(const Mesh& mesh, Term term, const std::vector<double>& p_node, double y_c) {
+std::unique_ptr<System> build(const Mesh& mesh, Term term, const std::vector<double>& p_node, double y_c,
+                              const std::function<void(System&)>& constrain = {}) {
     auto sys = std::make_unique<System>(mesh);
     const bool all = term == Term::all;
     for (const std::string region : {"cover", "body"}) {
@@ -113,6 +117,7 @@ std::unique_ptr<System> build(const Mesh& mesh, Term term, const std::vector<dou
         sys->add_contact(std::move(c));
         sys->contacts().back().plane = y_c;
     }
+    if (constrain) constrain(*sys);
     sys->finalize();
     return sys;
 }
@@ -198,4 +203,64 @@ TEST_CASE("C3: the extruded M5 residual is h times the 2D residual on interior p
         // The end planes are no identity (one layer): the check above is not vacuous.
         if (term == Term::elastic || term == Term::all) CHECK(end_mismatch > 1e-6 * scale);
     }
+}
+
+TEST_CASE("C4: with end planes prescribed from a 2D solution, the static swollen 3D state is the extruded 2D one",
+          "[m5_3d][extrusion]") {
+    // The 2D static swollen state (power law, membrane, y = 0 clamped) at each load level; the
+    // 3D model with y = 0 clamped, u_z = 0 nowhere imposed inside, and the two end planes
+    // fixed at the extruded 2D displacement of that level (u_z = 0). A constrained unknown
+    // keeps its initial value in Newton (its residual row is zeroed, its J row the identity),
+    // which prescribes the end planes. The 3D Newton starts from u = 0 inside.
+    const Mesh flat = read_gmsh(VFSIM_SOURCE_DIR "/inputs/m5/m5_ga3_cl1.00.msh");
+    const Mesh solid = extrude(flat);
+    const int N = static_cast<int>(flat.nodes.size());
+    std::vector<int> ends;
+    for (int n = 0; n < N; ++n) ends.push_back(n), ends.push_back(n + NZ * N);
+    auto s2 = build(flat, Term::membrane, {}, 0.0, [&](System& s) {
+        s.constrain(flat.nodes_of("fixed", 1), {true, true, false});
+    });
+    auto s3 = build(solid, Term::membrane, {}, 0.0, [&](System& s) {
+        s.constrain(solid.nodes_of("fixed", 2), {true, true, true});
+        s.constrain(ends, {true, true, true});
+    });
+
+    NewtonSettings ns;
+    ns.abs_tol = 1e-16;  // N/m resp. N: far below the 1e-11 of the decks
+    ns.rel_tol = 1e-12;
+    ns.max_iterations = 30;
+    Vector u2 = Vector::Zero(s2->num_dofs()), u3 = Vector::Zero(s3->num_dofs());
+    SparseMatrix J2 = s2->pattern(), J3 = s3->pattern();
+    KluSolver k2, k3;
+    const int levels = 30;
+    for (int k = 1; k <= levels; ++k) {
+        AssemblyRequest q;
+        q.load = static_cast<double>(k) / levels;
+        q.with_pressure = q.with_contact = false;
+        auto solve = [&](System& sys, Vector& u, SparseMatrix& J, KluSolver& ks) {
+            return newton_solve(
+                [&](const Vector& x, Vector& R, SparseMatrix* Jp) {
+                    q.u = &x;
+                    const AssemblyStatus st = sys.assemble(q, R, Jp);
+                    return st.ok() ? std::string() : st.where;
+                },
+                u, J, ks, ns);
+        };
+        REQUIRE(solve(*s2, u2, J2, k2).converged);
+        for (int n = 0; n < N; ++n)
+            for (int j : {0, NZ})
+                for (int i = 0; i < 2; ++i) u3[3 * (n + j * N) + i] = u2[2 * n + i];
+        REQUIRE(solve(*s3, u3, J3, k3).converged);
+    }
+    double worst = 0, worst_z = 0, size = 0;
+    for (int j = 0; j <= NZ; ++j)
+        for (int n = 0; n < N; ++n) {
+            for (int i = 0; i < 2; ++i) worst = std::max(worst, std::abs(u3[3 * (n + j * N) + i] - u2[2 * n + i]));
+            worst_z = std::max(worst_z, std::abs(u3[3 * (n + j * N) + 2]));
+            size = std::max(size, std::abs(u2[2 * n + 1]));
+        }
+    INFO("max |u3 - u2| = " << worst << " m, max |u3_z| = " << worst_z << " m, max |u2_y| = " << size << " m");
+    REQUIRE(size > 1e-5);  // the swelling moved the surface by tens of µm
+    CHECK(worst <= 1e-10 * size);
+    CHECK(worst_z <= 1e-10 * size);
 }
