@@ -42,7 +42,7 @@ TEST_CASE("a surface law built with -mavx2 runs in a kernel built without", "[ab
     REQUIRE(avx2->facet_force(f, u, r1, &K1) == Status::ok);
     REQUIRE(here.facet_force(f, u, r2, &K2) == Status::ok);
     CHECK(avx2->handles_dimension(2));
-    CHECK_FALSE(avx2->handles_dimension(3));
+    CHECK(avx2->handles_dimension(3));  // the membrane triangle of a 3D model (issue 12)
     const double rs = r2.head<4>().cwiseAbs().maxCoeff(), ks = K2.topLeftCorner<4, 4>().cwiseAbs().maxCoeff();
     CHECK(rs > 0);
     CHECK((r1.head<4>() - r2.head<4>()).cwiseAbs().maxCoeff() <= 1e-14 * rs);

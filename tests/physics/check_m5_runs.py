@@ -194,6 +194,11 @@ def part_newton_failure(args, check: Checks) -> None:
 # ---------------------------------------------------------------------------------------------
 # (c) params.v / params.m_slope on every shipped deck
 
+# Shipped decks whose deck_params static run uses a coarser mesh of the same geometry.
+COARSE_MESH_FOR = {os.path.join("inputs", "decks", "m5_3d_swelling.toml"):
+                   os.path.join("inputs", "m5", "m5_ga3_3d_nz15_cl3.00.msh")}
+
+
 def shipped_decks(source_dir: str) -> list:
     decks = sorted(glob.glob(os.path.join(source_dir, "inputs", "decks", "*.toml")))
     return decks + [os.path.join(source_dir, REFERENCE_DECK)]
@@ -217,6 +222,10 @@ def part_deck_params(args, check: Checks) -> None:
                 rows.append((rel, "skipped", "-", "-", "-"))
                 continue
             sets += post.reference_mesh_sets(deck, shared)
+        if rel in COARSE_MESH_FOR:
+            # The 3D deck's static solve takes minutes on its own mesh: the substitution of
+            # params is what is checked here, so its static run uses the coarse test mesh.
+            sets.append("mesh.file=" + os.path.join(args.source_dir, COARSE_MESH_FOR[rel]))
         print(f"== {rel}")
         proc = post.subprocess.run(
             [args.vfsim, "check", deck] + [a for s in sets for a in ("--set", s)],
