@@ -17,3 +17,10 @@ vfsim_add_test(test_m5_3d_extrusion SOURCES test_extrusion_identity.cpp
   ${CMAKE_SOURCE_DIR}/contacts/cubic_penalty/cubic_penalty.cpp
   LIBS vfsim_kernel_internal)
 target_compile_definitions(test_m5_3d_extrusion PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# C2 (NZ = 1), C6 (end strips, q-bar, gw) and C10 (static invariance) on whole runs of the
+# 3D deck on the coarse cl3.00 meshes (about 20 s).
+add_test(NAME m5_3d_runs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_runs_3d.py
+          $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/m5_3d)
+set_tests_properties(m5_3d_runs PROPERTIES TIMEOUT 300 LABELS physics)
