@@ -39,6 +39,7 @@ public:
     double dt_ = 1e-3;                 ///< s
     std::vector<Vec3> ref, disp, vel;  ///< per node (m, m, m/s); z = 0 (a 2D model)
     std::vector<MockCell> cells;
+    int dimension = 2;  ///< what dim() reports (3: cells are tetrahedra, measures volumes)
     bool glottis = true;
     double width = 0;  ///< glottal width (m)
     double q = 0;      ///< flow rate (m²/s)
@@ -50,7 +51,7 @@ public:
     double dt() const override { return dt_; }
     int num_nodes() const override { return static_cast<int>(ref.size()); }
     int num_cells() const override { return static_cast<int>(cells.size()); }
-    int dim() const override { return 2; }
+    int dim() const override { return dimension; }
     Vec3 reference_position(int n) const override { return ref.at(n); }
     Vec3 displacement(int n) const override { return disp.empty() ? Vec3::Zero().eval() : disp.at(n); }
     Vec3 velocity(int n) const override { return vel.empty() ? Vec3::Zero().eval() : vel.at(n); }

@@ -22,7 +22,9 @@ void CoverVolume::observe(const StepView& s, double*) {
     volume_ = total_volume_ = mass_ = total_mass_ = 0;
     for (int c = 0; c < s.num_cells(); ++c) {
         const double A = s.cell_measure(c);
-        const double J = s.deformation_gradient(c).topLeftCorner<2, 2>().determinant();
+        // 2D: the in-plane J (F_zz = 1 anyway); 3D: det F, the measures being volumes (m³)
+        const Mat3 F = s.deformation_gradient(c);
+        const double J = s.dim() == 3 ? F.determinant() : F.topLeftCorner<2, 2>().determinant();
         const double m = s.density(c) * A;
         total_volume_ += A * J;
         total_mass_ += m;

@@ -89,3 +89,15 @@ TEST_CASE("cover_volume: a restarted run reports exactly what an uninterrupted o
     CoverVolume other("cover");
     CHECK_THROWS_AS(other.load_state(whole->save_state() + std::string(1, '\0')), vfsim::Error);
 }
+
+TEST_CASE("cover_volume: in 3D J = det F of the full 3×3 F (the keys then hold volumes, m³)", "[cover_volume]") {
+    MockStepView v = swollen();
+    v.dimension = 3;                           // the measures are tet volumes
+    for (auto& c : v.cells) c.F(2, 2) = 1.05;  // now part of the volume
+    CoverVolume cv("cover");
+    auto r = play(cv, v, 1, 1e-3, [](MockStepView&, int) {});
+    const double vol = 3e-6 * 1.1 * 1.2 * 1.05;
+    CHECK(r.at("cover_volume_m2") == Approx(vol).epsilon(1e-12));
+    CHECK(r.at("cover_volume_change_percent") == Approx(100 * (1.1 * 1.2 * 1.05 - 1)).epsilon(1e-12));
+    CHECK(r.at("cover_volume_fraction_percent") == Approx(100 * vol / (vol + 5e-6 * 1.05)).epsilon(1e-12));
+}
