@@ -57,6 +57,7 @@ add_subdirectory(flows)
 add_subdirectory(contacts)
 add_subdirectory(plugins)
 include(VfsimInstallDocs)  # law READMEs, the plugin template and its example deck in the install
+add_subdirectory(bench)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
