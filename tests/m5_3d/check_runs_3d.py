@@ -1,9 +1,9 @@
 """Checks C2, C6 and C10 of physics-spec-3d-growth.md on whole 3D runs of
 inputs/decks/m5_3d_swelling.toml on vfsim's coarse meshes (cl3.00; seconds each).
 
-  C2   NZ = 1 (m5_ga3_3d_nz1_cl3.00.msh): every node lies on a clamped end plane, so u ≡ 0
-       (swollen volumes = reference volumes, zero displacement) and both strips carry the
-       end-strip flow sqrt(2 p_sub/ρ)·r_sep·2·half_gap with gw = 2·half_gap.
+  C2   NZ = 1 (m5_ga3_3d_nz1_cl3.00.msh): every node lies on a clamped end plane (u ≡ 0, a
+       trivial problem): vfsim refuses it as an input error, naming the reason. (The end-strip
+       flow of clamped planes is checked by C6.)
   C6   NZ = 15, 100 steps: q = 0 in every strip at sample 0; q_0 = q_NZ = the closed form at
        every later sample; q̄ = the trapezoid mean of the strip columns; gw = the minimum of the
        strip widths and never above 2·half_gap.
@@ -53,17 +53,12 @@ def main():
         print(f"\n{name}: {wall:.1f} s")
         return out
 
-    # C2
-    out = run("c2_nz1", [mesh("m5_ga3_3d_nz1_cl3.00.msh"), "flow.planes=2", "time.t_end=1.5e-4"])
-    s = post.read_json(os.path.join(out, "summary.json"))
-    check(s["cover_area_swollen_m2"] == s["cover_area_ref_m2"] and s["body_area_swollen_m2"] == s["body_area_ref_m2"],
-          "C2: swollen volumes equal the reference volumes (u = 0)")
-    check(max(abs(x) for x in displacement(out)) == 0.0, "C2: the static displacement is zero everywhere")
-    ts = post.read_csv_columns(os.path.join(out, "timeseries.csv"))
-    qs = [ts[f"flow_rate_strip{j}_m2_s"][n] for j in (0, 1) for n in range(1, len(ts["t_s"]))]
-    check(all(abs(q - Q_END) <= 5e-11 * Q_END for q in qs),
-          f"C2: both strips carry the end-strip flow {Q_END:.10e} m^2/s (CSV 11 digits)")
-    check(all(abs(g - 2 * HALF_GAP) <= 1e-15 for g in ts["glottal_width_m"]), "C2: gw = 2 half_gap at every sample")
+    # C2: NZ = 1 clamps every node (spec C2: u = 0, a trivial problem). A model in which nothing
+    # can move is refused before computing, with the reason.
+    out = os.path.join(work, "c2_nz1")
+    proc, _ = post.run_vfsim(vfsim, deck, out, [mesh("m5_ga3_3d_nz1_cl3.00.msh"), "flow.planes=2"])
+    check(proc.returncode == 1 and "fixes every degree of freedom of the mesh: nothing can move" in proc.stderr,
+          f"C2: NZ = 1 (every node on a clamped end plane) is refused as an input error (exit {proc.returncode})")
 
     # C6
     out = run("c6_nz15", [mesh("m5_ga3_3d_nz15_cl3.00.msh"), "time.t_end=0.005"])

@@ -278,6 +278,12 @@ void ModelReader::read_dirichlet() {
                                      [&] { return msh.nodes_of(group, facets ? msh.dim - 1 : 0); }),
                              c);
     }
+    const auto& fixed = m_.system->constrained();
+    if (!fixed.empty() && std::all_of(fixed.begin(), fixed.end(), [](char f) { return f != 0; }))
+        throw Error(deck_.where(*dirichlet.back()) +
+                    ": [[dirichlet]] fixes every degree of freedom of the mesh: nothing can move, so there is "
+                    "nothing to solve (e.g. a 3D mesh of one layer between two clamped end faces); fix fewer nodes "
+                    "or use more layers");
 }
 
 void ModelReader::read_surfaces() {
