@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
+
+#include "io/io_error.hpp"
+#include "run/simulation.hpp"
 
 namespace vfsim::analysis {
 
@@ -62,6 +66,21 @@ double real_value(const std::string& option, const std::string& text) {
     if (used != text.size() || !std::isfinite(v))
         throw std::invalid_argument("option " + option + " needs a number, got '" + text + "'");
     return v;
+}
+
+int with_run_exit_statuses(const std::function<int()>& analysis) {
+    try {
+        return analysis();
+    } catch (const OutputBusy& e) {
+        std::cerr << "vfsim: error: " << e.what() << "\n";
+        return exit_output_busy;
+    } catch (const OutputError& e) {
+        std::cerr << "vfsim: error: " << e.what() << "\n";
+        return exit_output_error;
+    } catch (const std::exception& e) {
+        std::cerr << "vfsim: error: " << e.what() << "\n";
+        return exit_input_error;
+    }
 }
 
 }  // namespace vfsim::analysis

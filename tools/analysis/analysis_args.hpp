@@ -1,6 +1,7 @@
 #pragma once
 // The command line of the analysis commands (`vfsim modal`, later `vfsim onset`): a deck, -o DIR,
 // --set key=value, --quiet as for `vfsim run`, plus options of the analysis.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -23,5 +24,9 @@ AnalysisArgs parse_analysis_args(int argc, char** argv, const std::vector<std::s
 int positive_count(const std::string& option, const std::string& text);
 /// A finite real number from an option's text; throws std::invalid_argument naming the option.
 double real_value(const std::string& option, const std::string& text);
+
+/// Runs an analysis and maps what it throws to the exit statuses of `vfsim run` (output folder
+/// busy 7, output error 6, anything else an input error 1), printing the message.
+int with_run_exit_statuses(const std::function<int()>& analysis);
 
 }  // namespace vfsim::analysis

@@ -8,7 +8,6 @@
 #include "analysis/analysis_args.hpp"
 #include "analysis/modal_outputs.hpp"
 #include "analysis/static_state.hpp"
-#include "io/io_error.hpp"
 #include "io/summary.hpp"
 #include "run/outputs.hpp"
 #include "run/run_folder.hpp"
@@ -117,18 +116,7 @@ int modal_command(int argc, char** argv) {
         std::cout << usage;
         return exit_ok;
     }
-    try {
-        return run_modal(args, modes);
-    } catch (const OutputBusy& e) {  // the exit statuses of `vfsim run`
-        std::cerr << "vfsim: error: " << e.what() << "\n";
-        return exit_output_busy;
-    } catch (const OutputError& e) {
-        std::cerr << "vfsim: error: " << e.what() << "\n";
-        return exit_output_error;
-    } catch (const std::exception& e) {
-        std::cerr << "vfsim: error: " << e.what() << "\n";
-        return exit_input_error;
-    }
+    return with_run_exit_statuses([&] { return run_modal(args, modes); });
 }
 
 }  // namespace vfsim::analysis

@@ -13,7 +13,6 @@
 #include "analysis/onset_scan.hpp"
 #include "analysis/static_state.hpp"
 #include "io/atomic_file.hpp"
-#include "io/io_error.hpp"
 #include "io/summary.hpp"
 #include "run/outputs.hpp"
 #include "run/run_folder.hpp"
@@ -167,18 +166,7 @@ int onset_command(int argc, char** argv) {
         std::cout << usage;
         return exit_ok;
     }
-    try {
-        return run_onset(args, os);
-    } catch (const OutputBusy& e) {  // the exit statuses of `vfsim run`
-        std::cerr << "vfsim: error: " << e.what() << "\n";
-        return exit_output_busy;
-    } catch (const OutputError& e) {
-        std::cerr << "vfsim: error: " << e.what() << "\n";
-        return exit_output_error;
-    } catch (const std::exception& e) {
-        std::cerr << "vfsim: error: " << e.what() << "\n";
-        return exit_input_error;
-    }
+    return with_run_exit_statuses([&] { return run_onset(args, os); });
 }
 
 }  // namespace vfsim::analysis
