@@ -175,6 +175,7 @@ class Case:
     command: str = "run"
     check: Optional[Callable[[str], None]] = None  # extra check of a successful run's output folder
     extra: List[str] = field(default_factory=list)  # further command-line arguments (e.g. --set)
+    keeps_results: bool = False  # a run that fails at its end: results kept, `check` runs
 
 
 def out_of_range(name: str, ctx: str, value: str, rng: str) -> str:
@@ -387,6 +388,19 @@ def build_cases():
     add(Case("a postprocessor given twice", edit(m5_deck, "[contact]", glottal + glottal + "[contact]"), EXIT_INPUT,
              [r"\[\[postprocess\]\] #2 \(glottal_width\) repeats \[\[postprocess\]\] #1 \(glottal_width\) with "
               r"the same parameters"], command="check"))
+    def failed_summary_kept(out: str):
+        summary = json.load(open(os.path.join(out, "summary.json")))
+        if summary.get("status") != "failed" or "spl_db" not in summary.get("failure", ""):
+            raise Failure(f"summary status {summary.get('status')!r}, failure {summary.get('failure')!r}")
+        if not os.path.exists(os.path.join(out, "timeseries.csv")):
+            raise Failure("the time steps' timeseries.csv is gone")
+
+    spl = '[[postprocess]]\ntype = "spl"\nr = {}\n\n'
+    add(Case("two postprocessors writing one summary key (known only at the end)",
+             edit(edit(m5_deck, "[contact]", spl.format(1.0) + spl.format(2.0) + "[contact]"), "[mesh]",
+                  "[static]\nload_steps = 30\n\n[mesh]"), EXIT_INPUT,
+             [r"\[\[postprocess\]\] #2 \(spl\) writes the summary key 'spl_db', which \[\[postprocess\]\] #1 "
+              r"\(spl\) wrote already"], check=failed_summary_kept, keeps_results=True))
     add(Case("two probes with one column name", edit(m5_deck, "[[dirichlet]]",
              '[output]\nprobes = "separation-inf, separation-inf"\n\n[[dirichlet]]'), EXIT_INPUT,
              [r"the timeseries column 'u_x_separation-inf_m' would be written twice: by \[output\] probes "
@@ -445,7 +459,9 @@ def run_case(c: Case, folder: str):
             p = expand(p, deck_path, deck_text, mesh_path)
             if not re.search(p, r.stderr):
                 raise Failure(f"stderr does not match /{p}/")
-        if c.code != EXIT_OK:
+        if c.keeps_results:
+            c.check(out)
+        elif c.code != EXIT_OK:
             if leftovers(out):
                 raise Failure(f"a refused deck left result files in {out}: {', '.join(leftovers(out))}")
         elif c.check:

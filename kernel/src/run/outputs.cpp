@@ -121,16 +121,24 @@ void RunResults::claim(const std::string& name, const char* what) {
                     " wrote already; give one of the blocks other parameters or remove it");
 }
 
-void finish_postprocessors(Model& m, Summary& summary, const fs::path& out_dir) {
+std::string finish_postprocessors(Model& m, Summary& summary, const fs::path& out_dir) {
     RunResults results(summary);
     for (size_t i = 0; i < m.post.size(); ++i) {
         results.writer(m.post_context[i]);
-        m.post[i]->finish(results);
+        try {
+            m.post[i]->finish(results);
+        } catch (const OutputError&) {
+            throw;
+        } catch (const std::exception& e) {  // a clash of names, or the plugin's own error
+            const std::string what = e.what();
+            return what.rfind(m.post_context[i], 0) == 0 ? what : m.post_context[i] + ": " + what;
+        }
     }
-    if (results.fields().empty()) return;
+    if (results.fields().empty()) return {};
     FieldData fd;
     for (const auto& [name, values] : results.fields()) fd.cell_scalars.emplace_back(name, &values);
     write_vtu(out_dir / "averages.vtu", m.settings.t_end, m.system->mesh(), fd);
+    return {};
 }
 
 void write_static_surface(const fs::path& out_dir, const Model& m, const Vector& u) {

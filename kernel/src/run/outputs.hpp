@@ -106,7 +106,9 @@ private:
 };
 
 /// The postprocessors' end results: scalars into the summary, cell fields into averages.vtu.
-void finish_postprocessors(Model& m, Summary& summary, const std::filesystem::path& out_dir);
+/// Returns why a postprocessor failed (two writing one key, or its own error), naming it; empty
+/// on success. The run then ends "failed" with its summary, series and fields kept.
+std::string finish_postprocessors(Model& m, Summary& summary, const std::filesystem::path& out_dir);
 
 /// static_surface.csv: the surface of the first surface-loading coupling, in its order,
 /// before and after the static solve.

@@ -59,6 +59,7 @@ private:
     void progress(int n, const DynamicState& s);
     void log_header();
     void log_counts(const DynamicState& s, const TimeLoop& loop);
+    int postprocessing_failed(const std::string& why);
     int finish(const std::string& status, int code, const std::string& last_line = {});
 
     const Deck& deck_;
@@ -214,8 +215,9 @@ int RunSession::static_only(const Vector& u) {
         return finish("failed", exit_solver_failure);
     }
     recorder_.observe_static(u);
-    finish_postprocessors(m_, summary_, out_dir_);
     summary_.set("steps", 0);
+    if (const std::string err = finish_postprocessors(m_, summary_, out_dir_); !err.empty())
+        return postprocessing_failed(err);
     return finish(
         "completed", exit_ok,
         "vfsim: completed: static solve converged (" + std::to_string(static_iterations_) + " Newton iterations)");
@@ -365,7 +367,8 @@ int RunSession::completed(const DynamicState& s, const TimeLoop& loop) {
     summary_.set("jacobian_factorisations", cache_.factorisations);
     // Solves where modified Newton failed and plain Newton (fresh Jacobians) converged instead.
     summary_.set("newton_fallbacks", cache_.fallbacks);
-    finish_postprocessors(m_, summary_, out_dir_);
+    if (const std::string err = finish_postprocessors(m_, summary_, out_dir_); !err.empty())
+        return postprocessing_failed(err);
     // Where the time went (bench/run_bench.py reads it).
     timing_.set("assembly_s", cache_.assembly_s);
     timing_.set("factorisation_s", cache_.factor_s);
@@ -424,6 +427,13 @@ void RunSession::log_counts(const DynamicState& s, const TimeLoop& loop) {
                " s: Newton iterations " + std::to_string(loop.total_iterations) + " in total, cut steps " +
                std::to_string(loop.cut_steps) + ", Jacobian factorisations " + std::to_string(cache_.factorisations) +
                "; " + std::to_string(done) + " steps in " + wall + " s");
+}
+
+/// A postprocessor failed at the end: a deck error (exit 1), but the run's results are kept and
+/// summary.json says "failed" and why.
+int RunSession::postprocessing_failed(const std::string& why) {
+    summary_.set("failure", why);
+    return finish("failed", exit_input_error, "vfsim: error: " + why);
 }
 
 int RunSession::finish(const std::string& status, int code, const std::string& last_line) {
