@@ -1,7 +1,7 @@
 #pragma once
 /// @file coupling.hpp
 /// A coupling: a model outside the solid that the time loop exchanges data with once per
-/// step (explicit, staggered coupling) — a quasi-steady glottal flow, a vocal tract, a
+/// step (explicit, staggered coupling) — a quasi-steady channel flow, an acoustic duct, a
 /// controller. Deck: one `[flow]` table or several `[[flow]]` tables, in deck order.
 ///
 /// Life cycle, as the kernel calls it:

@@ -2,8 +2,8 @@
 /// @file signals.hpp
 /// Signals: named scalars that plugins publish at every stored time level.
 ///
-/// A coupling (a flow, a vocal tract …) declares the signals it publishes, e.g.
-/// {"flow_rate_m2_s", "m^2/s", "glottal flow rate per unit depth"}; the kernel gives every
+/// A coupling (a flow, an acoustic duct …) declares the signals it publishes, e.g.
+/// {"flow_rate_m2_s", "m^2/s", "flow rate per unit depth"}; the kernel gives every
 /// signal a slot, records it as a column of timeseries.csv, and lets other plugins read it by
 /// name: a postprocessor (its setup() resolves the name) or another coupling (its inputs).
 /// Naming a signal that no plugin publishes is an input error that lists the published ones.
@@ -17,7 +17,7 @@
 namespace vfsim {
 
 /// Declaration of one signal or constant. The name carries the unit as every output key does
-/// (`glottal_width_m`, `flow_rate_m2_s`); `unit` repeats it in SI notation for the docs.
+/// (`channel_width_m`, `flow_rate_m2_s`); `unit` repeats it in SI notation for the docs.
 struct SignalSpec {
     std::string name;  ///< column / key name, snake_case with the unit at the end
     std::string unit;  ///< SI unit ("m", "m^2/s", "Pa", "1")

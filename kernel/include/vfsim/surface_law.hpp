@@ -1,6 +1,6 @@
 #pragma once
 /// @file surface_law.hpp
-/// A law living on a facet group (e.g. an epithelium membrane on the fluid-facing surface).
+/// A law living on a facet group (e.g. a thin membrane bonded to the fluid-facing surface).
 ///
 /// Called once per boundary facet with its reference geometry and nodal displacements. A
 /// facet has `dim` nodes: a 2-node line a→b of a 2D (plane-strain) model, or a 3-node

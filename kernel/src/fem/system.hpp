@@ -47,7 +47,7 @@ struct Region {
     std::vector<int> cells;
     std::shared_ptr<const Material> material;
     std::shared_ptr<const Viscosity> viscosity;  ///< may be null
-    /// Plugin type names of the laws ("swelling_svk"), named when a law refuses a state.
+    /// Plugin type names of the laws ("my_material"), named when a law refuses a state.
     std::string material_type, viscosity_type;
     double density = 0;  ///< kg/m³ used in the mass matrix
 };
@@ -105,9 +105,9 @@ struct AssemblyRequest {
 /// Where an assembly failed (for a clean Newton failure message).
 struct AssemblyStatus {
     Status status = Status::ok;
-    /// Which law failed where, e.g. "cell 12 (region cover, material swelling_svk): inadmissible
-    /// state", "facet 3 (surface pressure, law epithelium_membrane): …", "node 7 ([contact]
-    /// cubic_penalty on facets pressure): …".
+    /// Which law failed where, e.g. "cell 12 (region core, material my_material): inadmissible
+    /// state", "facet 3 (surface skin, law my_membrane): …", "node 7 ([contact] my_contact on
+    /// facets skin): …".
     std::string where;
     bool ok() const { return status == Status::ok; }
 };
