@@ -39,11 +39,29 @@ double median_ms(int reps, const std::function<void()>& f) {
     return t[t.size() / 2];
 }
 
+// KLU's user ordering (ordering = 3): METIS nested dissection of the block's pattern, which
+// is symmetric for a finite-element tangent, through CHOLMOD (Debian's CHOLMOD links METIS).
+int metis_order(int n, int* Ap, int* Ai, int* perm, klu_common* kc) {
+    auto* cc = static_cast<cholmod_common*>(kc->user_data);
+    cholmod_sparse M{};
+    M.nrow = M.ncol = static_cast<size_t>(n);
+    M.nzmax = static_cast<size_t>(Ap[n]);
+    M.p = Ap, M.i = Ai, M.x = nullptr, M.nz = nullptr, M.z = nullptr;
+    M.stype = 1;  // the pattern is symmetric: the upper part describes it
+    M.itype = CHOLMOD_INT, M.xtype = CHOLMOD_PATTERN, M.dtype = CHOLMOD_DOUBLE;
+    M.sorted = 1, M.packed = 1;
+    if (!cholmod_metis(&M, nullptr, 0, 1, perm, cc)) return 0;
+    return Ap[n] * 10;  // KLU only uses this as a first guess of the factor's size
+}
+
 void klu_case(const SparseMatrix& A, const Vector& b, int ordering, int btf, int reps) {
     klu_common c;
     klu_defaults(&c);
     c.ordering = ordering;
     c.btf = btf;
+    cholmod_common cc;
+    cholmod_start(&cc);
+    if (ordering == 3) c.user_order = metis_order, c.user_data = &cc;
     const int n = static_cast<int>(A.rows());
     int* Ap = const_cast<int*>(A.outerIndexPtr());
     int* Ai = const_cast<int*>(A.innerIndexPtr());
@@ -66,19 +84,26 @@ void klu_case(const SparseMatrix& A, const Vector& b, int ordering, int btf, int
     });
     const double res = (A * x - b).norm() / b.norm();
     std::printf("%-28s %9.2f %9.2f %9.2f %9.2f %12ld   %.1e\n",
-                ("KLU " + std::string(ordering == 0 ? "AMD" : "COLAMD") + (btf ? " +BTF" : " no BTF")).c_str(), t_an,
-                t_fac, t_ref, t_sol, static_cast<long>(N->lnz + N->unz), res);
+                ("KLU " +
+                 std::string(ordering == 0   ? "AMD"
+                             : ordering == 1 ? "COLAMD"
+                                             : "METIS") +
+                 (btf ? " +BTF" : " no BTF"))
+                    .c_str(),
+                t_an, t_fac, t_ref, t_sol, static_cast<long>(N->lnz + N->unz), res);
     klu_free_numeric(&N, &c);
     klu_free_symbolic(&S, &c);
+    cholmod_finish(&cc);
 }
 
-void umfpack_case(const SparseMatrix& A, const Vector& b, int reps) {
+void umfpack_case(const SparseMatrix& A, const Vector& b, int ordering, int reps) {
     const int n = static_cast<int>(A.rows());
     const int* Ap = A.outerIndexPtr();
     const int* Ai = A.innerIndexPtr();
     const double* Ax = A.valuePtr();
     double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
     umfpack_di_defaults(control);
+    control[UMFPACK_ORDERING] = ordering;
     void *S = nullptr, *N = nullptr;
     const double t_an = median_ms(reps, [&] {
         if (S) umfpack_di_free_symbolic(&S);
@@ -93,7 +118,9 @@ void umfpack_case(const SparseMatrix& A, const Vector& b, int reps) {
     const double t_sol =
         median_ms(reps, [&] { umfpack_di_solve(UMFPACK_A, Ap, Ai, Ax, x.data(), b.data(), N, control, info); });
     const double res = (A * x - b).norm() / b.norm();
-    std::printf("%-28s %9.2f %9.2f %9s %9.2f %12.0f   %.1e\n", "UMFPACK (default)", t_an, t_fac, "-", t_sol, lu, res);
+    std::printf("%-28s %9.2f %9.2f %9s %9.2f %12.0f   %.1e\n",
+                ordering == UMFPACK_ORDERING_METIS ? "UMFPACK METIS" : "UMFPACK (default)", t_an, t_fac, "-", t_sol, lu,
+                res);
     umfpack_di_free_numeric(&N);
     umfpack_di_free_symbolic(&S);
 }
@@ -171,9 +198,10 @@ int main(int argc, char** argv) {
     std::printf("%-28s %9s %9s %9s %9s %12s   %s\n", "solver", "analyse", "factor", "refactor", "solve", "nnz(L+U)",
                 "rel. residual");
     klu_case(J, b, 0, 1, reps);
-    klu_case(J, b, 0, 0, reps);
     klu_case(J, b, 1, 1, reps);
-    umfpack_case(J, b, reps);
+    klu_case(J, b, 3, 0, reps);
+    umfpack_case(J, b, UMFPACK_ORDERING_AMD, reps);
+    umfpack_case(J, b, UMFPACK_ORDERING_METIS, reps);
     cholmod_case(J, b, reps);
     return 0;
 }

@@ -10,10 +10,12 @@ StaticState solve_static_state(Model& m) {
     System& sys = *m.system;
     m.set_traction_phase(false);
     NewtonSettings ns = m.settings.newton;
-    ns.reuse_jacobian = false;  // as in `vfsim run`: few solves, strongly nonlinear
+    ns.reuse_jacobian = m.settings.static_reuse;  // as in `vfsim run`: [static] jacobian
     SparseMatrix J = sys.pattern();
     KluSolver solver;
-    const StaticResult st = solve_static(sys, s.u, m.settings.load_steps, J, solver, ns);
+    solver.set_ordering(m.settings.ordering);
+    NewtonCache cache;
+    const StaticResult st = solve_static(sys, s.u, m.settings.load_steps, J, solver, ns, {}, &cache);
     for (const auto& r : st.levels) s.newton_iterations += r.iterations;
     s.converged = st.converged;
     if (!st.converged) {

@@ -3,7 +3,7 @@
 namespace vfsim {
 
 StaticResult solve_static(System& sys, Vector& u, int load_steps, SparseMatrix& J, KluSolver& solver,
-                          const NewtonSettings& settings, const std::function<bool()>& stop) {
+                          const NewtonSettings& settings, const std::function<bool()>& stop, NewtonCache* cache) {
     StaticResult res;
     u.setZero(sys.num_dofs());
     for (int k = 1; k <= load_steps; ++k) {
@@ -21,7 +21,7 @@ StaticResult solve_static(System& sys, Vector& u, int load_steps, SparseMatrix& 
                 AssemblyStatus st = sys.assemble(q, R, Jp);
                 return st.ok() ? std::string() : st.where;
             },
-            u, J, solver, settings);
+            u, J, solver, settings, cache);
         res.levels.push_back(rec);
         if (!rec.converged) {
             res.failed_level = k;

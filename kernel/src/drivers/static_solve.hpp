@@ -20,7 +20,10 @@ struct StaticResult {
 
 /// `stop` (optional) is asked before each load level; when it returns true the solve ends
 /// unconverged with `stopped_level` set (an interrupt: SIGINT/SIGTERM during the static solve).
+/// With settings.reuse_jacobian, `cache` carries the factorisation across iterations and load
+/// levels (modified Newton with the plain-Newton fallback of newton_solve).
 StaticResult solve_static(System& sys, Vector& u, int load_steps, SparseMatrix& J, KluSolver& solver,
-                          const NewtonSettings& settings, const std::function<bool()>& stop = {});
+                          const NewtonSettings& settings, const std::function<bool()>& stop = {},
+                          NewtonCache* cache = nullptr);
 
 }  // namespace vfsim

@@ -52,6 +52,11 @@ ParamList newton_keys() {
     p.real("refresh_ratio", "1", "with jacobian = \"reuse\": refresh when an iteration reduces ‖R‖ by less")
         .fallback(0.03)
         .range(0.0, 1.0, /*hi_open=*/true, /*lo_open=*/true);
+    // Measured in bench/solvers_3d.cpp: METIS fills the 3D tangent less than AMD; in 2D they
+    // are alike and AMD keeps the 2D validation runs bitwise as before.
+    p.string("ordering", "fill-reducing ordering of the sparse LU: auto = METIS on a 3D mesh, AMD in 2D")
+        .fallback(std::string("auto"))
+        .one_of({"auto", "amd", "metis"});
     return p;
 }
 
@@ -60,6 +65,12 @@ ParamList statics_keys() {
     p.integer("load_steps", "1", "load levels of the static solve (ramp of the dead loads and the laws' eigenstrains)")
         .fallback(std::int64_t{1})
         .range(1, int_max);
+    // The same converged state to the Newton tolerance either way; reuse costs more iterations
+    // but far fewer factorisations (coarse 3D M5: 150 iterations and 31 factorisations instead
+    // of 103 and 103, 2.6x less CPU time).
+    p.string("jacobian", "static solve: a fresh exact Jacobian every iteration, or reuse the last factorisation")
+        .fallback(std::string("exact"))
+        .one_of({"exact", "reuse"});
     return p;
 }
 

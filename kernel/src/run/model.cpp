@@ -206,8 +206,12 @@ void ModelReader::read_settings() {
     s.newton.divergence_window = static_cast<int>(v.integer("divergence_window"));
     s.newton.reuse_jacobian = v.string("jacobian") == "reuse";
     s.newton.refresh_ratio = v.real("refresh_ratio");
+    const std::string ordering = v.string("ordering");
+    s.ordering =
+        ordering == "metis" || (ordering == "auto" && m_.system->dim() == 3) ? LuOrdering::metis : LuOrdering::amd;
     v = deck_.validate(section(deck_, root_, "static"), deck_section("static").params, "[static]");
     s.load_steps = static_cast<int>(v.integer("load_steps"));
+    s.static_reuse = v.string("jacobian") == "reuse";
     v = deck_.validate(section(deck_, root_, "failure"), deck_section("failure").params, "[failure]");
     s.cut_step = v.string("policy") == "cut_step";
     s.max_cuts = static_cast<int>(v.integer("max_cuts"));

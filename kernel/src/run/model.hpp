@@ -27,8 +27,10 @@ struct RunSettings {
     int steps = 0;  ///< round(t_end / dt)
     double gamma = 0, beta = 0;
     NewtonSettings newton;
+    LuOrdering ordering = LuOrdering::amd;  ///< [newton] ordering, `auto` resolved by the mesh's dimension
     int load_steps = 0;
-    bool cut_step = false;  ///< [failure] policy = "cut_step"
+    bool static_reuse = false;  ///< [static] jacobian = "reuse"
+    bool cut_step = false;      ///< [failure] policy = "cut_step"
     int max_cuts = 0;
     int fields_every = 0;
 };

@@ -97,7 +97,9 @@ RunSession::RunSession(const Deck& deck, Model& m, const fs::path& out_dir, cons
       opt_(opt),
       J_(m.system->pattern()),
       view_(*m.system, m.signals, m.contacts, m.settings.steps, m.settings.dt),
-      recorder_(m, view_) {}
+      recorder_(m, view_) {
+    solver_.set_ordering(m.settings.ordering);
+}
 
 int RunSession::run() {
     // The identity of the input a checkpoint is valid for. The deck text is the content
@@ -159,12 +161,15 @@ bool RunSession::static_phase(Vector& u) {
     summary_.set("total_area_ref_m2", total_ref);
 
     NewtonSettings static_newton = m_.settings.newton;
-    static_newton.reuse_jacobian = false;  // few solves, strongly nonlinear: always exact
-    StaticResult st = solve_static(sys_, u, m_.settings.load_steps, J_, solver_, static_newton,
-                                   [] { return InterruptGuard::signal_received() != 0; });
+    static_newton.reuse_jacobian = m_.settings.static_reuse;  // [static] jacobian
+    NewtonCache static_cache;
+    StaticResult st = solve_static(
+        sys_, u, m_.settings.load_steps, J_, solver_, static_newton,
+        [] { return InterruptGuard::signal_received() != 0; }, &static_cache);
     for (const auto& r : st.levels) static_iterations_ += r.iterations;
     summary_.set("static_load_steps", m_.settings.load_steps);
     summary_.set("static_newton_iterations", static_iterations_);
+    if (m_.settings.static_reuse) summary_.set("static_jacobian_factorisations", static_cache.factorisations);
     if (st.stopped_level > 0) {
         const std::string msg =
             "interrupted during the static solve, before load level " + std::to_string(st.stopped_level) + " of " +

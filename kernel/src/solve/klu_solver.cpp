@@ -1,5 +1,6 @@
 #include "solve/klu_solver.hpp"
 
+#include <cholmod.h>
 #include <klu.h>
 
 #include <algorithm>
@@ -9,18 +10,56 @@
 
 namespace vfsim {
 
+namespace {
+
+// KLU's user ordering (ordering = 3): METIS nested dissection of a diagonal block's pattern
+// through CHOLMOD. A finite-element tangent has a symmetric pattern, so its upper part
+// describes the graph METIS partitions.
+int metis_order(int n, int* Ap, int* Ai, int* perm, klu_common* kc) {
+    auto* cc = static_cast<cholmod_common*>(kc->user_data);
+    cholmod_sparse a{};
+    a.nrow = a.ncol = static_cast<std::size_t>(n);
+    a.nzmax = static_cast<std::size_t>(Ap[n]);
+    a.p = Ap, a.i = Ai;
+    a.stype = 1;
+    a.itype = CHOLMOD_INT, a.xtype = CHOLMOD_PATTERN, a.dtype = CHOLMOD_DOUBLE;
+    a.sorted = 1, a.packed = 1;
+    if (!cholmod_metis(&a, nullptr, 0, /*postorder=*/1, perm, cc)) return 0;
+    return std::max(Ap[n], 1);  // KLU takes this as a first guess of the factor's size only
+}
+
+}  // namespace
+
 struct KluSolver::Impl {
     klu_common common;
+    cholmod_common cholmod;  // METIS ordering only
     klu_symbolic* symbolic = nullptr;
     klu_numeric* numeric = nullptr;
     const int* pattern_outer = nullptr;  // identity of the analysed pattern
     int n = 0, nnz = 0;
 };
 
-KluSolver::KluSolver() : impl_(new Impl) { klu_defaults(&impl_->common); }
+KluSolver::KluSolver() : impl_(new Impl) {
+    klu_defaults(&impl_->common);
+    cholmod_start(&impl_->cholmod);
+}
 KluSolver::~KluSolver() {
     release();
+    cholmod_finish(&impl_->cholmod);
     delete impl_;
+}
+
+void KluSolver::set_ordering(LuOrdering o) {
+    if (o == ordering_) return;
+    ordering_ = o;
+    klu_common& c = impl_->common;
+    if (o == LuOrdering::metis) {
+        c.ordering = 3, c.user_order = metis_order, c.user_data = &impl_->cholmod;
+    } else {
+        c.ordering = 0, c.user_order = nullptr, c.user_data = nullptr;
+    }
+    release();  // a new symbolic analysis at the next factor()
+    impl_->symbolic = nullptr, impl_->numeric = nullptr;
 }
 
 void KluSolver::release() {
@@ -60,6 +99,10 @@ bool KluSolver::factor(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& 
     else
         pivot_values_.clear();  // no numeric factorisation: the next factor() is a full one
     return m.numeric != nullptr && m.common.status == KLU_OK;
+}
+
+long KluSolver::factor_nonzeros() const {
+    return impl_->numeric ? static_cast<long>(impl_->numeric->lnz) + impl_->numeric->unz : 0L;
 }
 
 KluSnapshot KluSolver::snapshot() const {
