@@ -69,7 +69,7 @@ public:
         for (int i = 0; i < history_size(); ++i) h[i] = 0.0;
     }
 
-    /// Mass density of the undeformed, unswollen tissue ρ0 (kg/m³).
+    /// Mass density ρ0 of the undeformed material, before any eigenstrain (kg/m³).
     virtual double reference_density() const = 0;
     /// Mass density of the material as the deck describes it, e.g. ρ0 + (v − 1)ρ_v for a
     /// swelling law (kg/m³, per reference volume). Defaults to reference_density().

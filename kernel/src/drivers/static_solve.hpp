@@ -2,7 +2,7 @@
 // Static equilibrium by load stepping: for k = 1 … n the load factor ℓ = k/n scales the dead
 // loads and the laws' eigenstrains; each level is solved by Newton from the
 // previous one (starting at u = 0). No inertia, no viscosity; pressure and contact are
-// excluded (the static swollen state of the vocal fold is solved without fluid or contact).
+// excluded (the static state is the equilibrium of the solid alone, before any coupling acts).
 #include <functional>
 #include <vector>
 

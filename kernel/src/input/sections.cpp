@@ -108,7 +108,7 @@ ParamList flow_keys() {
     ParamList p;
     p.string("facets",
              "facet group the coupling lives on (and loads with its pressure); needed by a coupling "
-             "that loads a surface, optional for one that does not (a vocal tract)")
+             "that loads a surface, optional for one that does not (an acoustic duct)")
         .fallback(std::string());
     return p;
 }
@@ -131,7 +131,9 @@ ParamList contact_keys() {
 
 ParamList model_keys() {
     ParamList p;
-    p.string("density", "mass density in the inertia: the law's current (e.g. swollen) or reference value")
+    p.string("density",
+             "mass density in the inertia: the law's current value (e.g. after a volume-changing eigenstrain) or its "
+             "reference value")
         .fallback(std::string("current"))
         .one_of({"current", "reference"});
     return p;
@@ -195,7 +197,8 @@ std::vector<Section> build_table() {
     t.back().sub_tables = {{"law", Kind::surface_law, true, "the surface law (e.g. a membrane)"}};
     t.push_back(make("traction", array, C::keys, "a dead traction on a line group", traction_keys()));
     t.push_back(make("flow", array, C::plugin,
-                     "a coupling (a flow, a vocal tract …), evaluated after every step in deck order", flow_keys()));
+                     "a coupling (a channel flow, an acoustic duct …), evaluated after every step in deck order",
+                     flow_keys()));
     t.back().plugin_kind = Kind::coupling;
     t.push_back(make("contact", array, C::plugin, "a rigid plane x·n = c against a facet group, with its contact law",
                      contact_keys()));
