@@ -1,6 +1,7 @@
 // The sparse LU's two orderings (solve/klu_solver): both solve a 3D problem to round-off, METIS
 // nested dissection leaves less fill than AMD on a 3D grid (why the 3D default is METIS), and a
-// snapshot restores the METIS factorisation bit for bit, as checkpoints need.
+// snapshot restores the METIS factorisation bit for bit, as checkpoints need; and a new pattern
+// in the old matrix's storage gets a new analysis (the pattern is compared by content).
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -77,4 +78,31 @@ TEST_CASE("a restored METIS factorisation solves bit for bit as the original", "
     restored.solve(b2);
     CHECK(std::memcmp(b1.data(), b2.data(), sizeof(double) * static_cast<std::size_t>(b1.size())) == 0);
     CHECK(restored.factor_nonzeros() == original.factor_nonzeros());
+}
+
+TEST_CASE("a different pattern in the same storage is analysed anew", "[klu]") {
+    // Two 3×3 matrices with 7 nonzeros each but different patterns; the second is written into
+    // the first's arrays, so the matrix object (and its addresses) stays the same.
+    auto make = [](const std::vector<Eigen::Triplet<double>>& t) {
+        Sparse A(3, 3);
+        A.setFromTriplets(t.begin(), t.end());
+        A.makeCompressed();
+        return A;
+    };
+    Sparse A = make({{0, 0, 4}, {1, 1, 4}, {2, 2, 4}, {0, 1, 1}, {1, 0, 1}, {1, 2, 1}, {2, 1, 1}});
+    const Sparse B = make({{0, 0, 4}, {1, 1, 4}, {2, 2, 4}, {0, 2, 1}, {2, 0, 1}, {1, 2, 2}, {2, 1, 1}});
+    REQUIRE(A.nonZeros() == B.nonZeros());
+    KluSolver s;
+    REQUIRE(s.factor(A));
+    const int* outer = A.outerIndexPtr();
+    std::copy(B.outerIndexPtr(), B.outerIndexPtr() + 4, A.outerIndexPtr());
+    std::copy(B.innerIndexPtr(), B.innerIndexPtr() + B.nonZeros(), A.innerIndexPtr());
+    std::copy(B.valuePtr(), B.valuePtr() + B.nonZeros(), A.valuePtr());
+    REQUIRE(A.outerIndexPtr() == outer);
+    REQUIRE(s.factor(A));
+    Eigen::VectorXd b(3), x(3);
+    b << 1.0, -2.0, 0.5;
+    x = b;
+    s.solve(x);
+    CHECK((B * x - b).norm() <= 1e-14 * b.norm());
 }

@@ -35,7 +35,9 @@ struct KluSolver::Impl {
     cholmod_common cholmod;  // METIS ordering only
     klu_symbolic* symbolic = nullptr;
     klu_numeric* numeric = nullptr;
-    const int* pattern_outer = nullptr;  // identity of the analysed pattern
+    // The analysed pattern, compared by content: a new matrix object may reuse the old one's
+    // address with a different pattern (a coupled Jacobian whose coupling block moves).
+    std::vector<int> outer, inner;
     int n = 0, nnz = 0;
 };
 
@@ -75,11 +77,16 @@ bool KluSolver::factor(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& 
     const int n = static_cast<int>(A.rows());
     const int nnz = static_cast<int>(A.nonZeros());
     Impl& m = *impl_;
-    if (!m.symbolic || m.n != n || m.nnz != nnz || m.pattern_outer != A.outerIndexPtr()) {
+    const bool same_pattern = m.symbolic && m.n == n && m.nnz == nnz &&
+                              std::equal(m.outer.begin(), m.outer.end(), A.outerIndexPtr()) &&
+                              std::equal(m.inner.begin(), m.inner.end(), A.innerIndexPtr());
+    if (!same_pattern) {
         release();
         m.symbolic = klu_analyze(n, Ap, Ai, &m.common);
         if (!m.symbolic) throw Error("KLU symbolic analysis failed (status " + std::to_string(m.common.status) + ")");
-        m.n = n, m.nnz = nnz, m.pattern_outer = A.outerIndexPtr();
+        m.n = n, m.nnz = nnz;
+        m.outer.assign(Ap, Ap + n + 1);
+        m.inner.assign(Ai, Ai + nnz);
     }
     if (m.numeric) {
         // Reuse the pivot order; fall back to a fresh factorisation if it became poor.
