@@ -73,6 +73,8 @@ Status BernoulliFixedSeparation::solve(const std::vector<Vec3>& x, double p_sup,
         out.p[i] = i < i_eff ? par_.p_sub - dynamic / (out.area[i] * out.area[i]) : p_sup;
 
     out.q = q;
+    out.dynamic = dynamic;
+    out.i_jet = static_cast<int>(i_eff);
     out.i_min = static_cast<int>(i_min);
     out.i_sep = static_cast<int>(i_eff);
     return Status::ok;

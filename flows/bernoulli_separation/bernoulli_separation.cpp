@@ -57,6 +57,8 @@ Status BernoulliSeparation::solve(const std::vector<Vec3>& x, double p_sup, Flow
         out.p[i] = i < i_sep ? par_.p_sub - dynamic / (out.area[i] * out.area[i]) : p_sup;
 
     out.q = q;
+    out.dynamic = dynamic;
+    out.i_jet = static_cast<int>(i_min);
     out.i_min = static_cast<int>(i_min);
     out.i_sep = static_cast<int>(i_sep);
     return Status::ok;

@@ -153,4 +153,24 @@ Status BernoulliStrips::evaluate(const CouplingStep& in, CouplingOutput& out) no
     return Status::ok;
 }
 
+Status BernoulliStrips::pressure_derivative(const CouplingStep& in, std::vector<PressureSensitivity>& out) noexcept {
+    if (!ready_) return Status::failed;
+    const std::vector<Vec3>& x = *in.x;
+    if (x.size() != layout_.strips.size() * layout_.nodes_per_strip()) return Status::failed;
+    const double p_sup = par_.p_sup_from.empty() ? par_.p_sup : in.inputs[0];
+    try {
+        out.clear();
+        for (size_t j = 0; j < layout_.strips.size(); ++j) {
+            const std::vector<int>& strip = layout_.strips[j];
+            std::vector<Vec3>& xs = x_strip_[j];
+            for (size_t i = 0; i < strip.size(); ++i) xs[i] = x[strip[i]];
+            if (const Status st = flows_[j]->solve(xs, p_sup, work_); st != Status::ok) return st;
+            flows_[j]->append_derivative(work_, &strip, out);
+        }
+    } catch (const std::bad_alloc&) {
+        return Status::failed;
+    }
+    return Status::ok;
+}
+
 }  // namespace vfsim::laws

@@ -23,6 +23,7 @@
 /// declared at construction, so the deck gives the number of node planes (`planes` = NZ + 1);
 /// setup() refuses a surface with another count. On a 2D mesh the surface is the single strip
 /// of the plane z = 0 (planes = 1), ordered by the same greedy rule: the 2D flow itself.
+/// The pressure derivative (vfsim::PressureDerivative) is the strips' own, side by side.
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,7 +45,7 @@ struct BernoulliStripsParameters {
     ChannelParameters channel;                        ///< the symmetric channel shared by the strips
 };
 
-class BernoulliStrips final : public Coupling {
+class BernoulliStrips final : public Coupling, public PressureDerivative {
 public:
     /// Throws vfsim::Error for an unknown variant, planes < 1 or what the 2D flow refuses.
     explicit BernoulliStrips(const BernoulliStripsParameters& p);
@@ -60,6 +61,8 @@ public:
     void setup(const CouplingSurface& s, Results& r) override;
     Status start(const CouplingStep& in, CouplingOutput& out) noexcept override;
     Status evaluate(const CouplingStep& in, CouplingOutput& out) noexcept override;
+    /// Each strip's derivative (bernoulli_flow.hpp) on its own nodes; no entry couples strips.
+    Status pressure_derivative(const CouplingStep& in, std::vector<PressureSensitivity>& out) noexcept override;
 
     const StripLayout& layout() const { return layout_; }
     /// Flow rate q_j of each strip at the last evaluate() (m²/s).

@@ -7,9 +7,19 @@
 /// explicit function of the current surface positions. A derived flow supplies the separation
 /// rule, solve().
 ///
+/// Derivative (vfsim::PressureDerivative). Both separation rules give, upstream of the
+/// separation node, p_i = p_sub − D/A_i² with D = ½ρq² = |Δp| A_jet² and A_jet ∝ A_k of one
+/// node k = i_jet (the minimum, or the effective separation node); downstream p = p_sup. On the
+/// piece where k, i_sep and the clamped nodes stay what they are, with A_j' = ∂A_j/∂y_j = −2
+/// (0 where the area floor holds):
+///
+///     ∂p_i/∂y_i = 2 D A_i'/A_i³,   ∂p_i/∂y_k = −2 D A_k'/(A_k A_i²)   (i < i_sep; both at i = k, they cancel)
+///
+/// and nothing depends on x or z. The derivative holds p_sup (a signal of another coupling) fixed.
 /// At the static level (step 0) the flow publishes the glottal width and q = 0 and applies no
 /// pressure (the explicit scheme's p⁰ = 0).
 #include <cstddef>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -27,6 +37,8 @@ struct FlowSolution {
     std::vector<double> area;  ///< safe channel widths A_i (m)
     int i_min = -1;            ///< index of the minimum area
     int i_sep = -1;            ///< index of the separation node
+    int i_jet = -1;            ///< node whose width sets the jet: A_jet = (a constant) · A_{i_jet}
+    double dynamic = 0;        ///< ½ρq² (Pa·m²): p_i = p_sub − dynamic / A_i² upstream of i_sep
 };
 
 /// Declares p_sup_from in a flow's ParamList.
@@ -37,7 +49,7 @@ inline void declare_p_sup_source(ParamList& p) {
         .fallback(std::string());
 }
 
-class BernoulliFlow : public Coupling {
+class BernoulliFlow : public Coupling, public PressureDerivative {
 public:
     BernoulliFlow(const ChannelParameters& channel, std::string p_sup_from, std::string law)
         : channel_(channel), p_sup_from_(std::move(p_sup_from)), law_(std::move(law)) {}
@@ -71,6 +83,37 @@ public:
         out.signals[0] = channel_.width(*in.x);
         out.signals[1] = work_.q;
         return Status::ok;
+    }
+
+    Status pressure_derivative(const CouplingStep& in, std::vector<PressureSensitivity>& out) noexcept override {
+        const double p_sup = p_sup_from_.empty() ? p_sup_ : in.inputs[0];
+        const Status st = solve(*in.x, p_sup, work_);
+        if (st != Status::ok) return st;
+        try {
+            out.clear();
+            append_derivative(work_, nullptr, out);
+        } catch (const std::bad_alloc&) {
+            return Status::failed;
+        }
+        return Status::ok;
+    }
+
+    /// Appends ∂p_i/∂y_j (Pa/m, see the file comment) of a solution of solve() to `out`, with the
+    /// surface indices mapped through `index` (nullptr: as they are). May throw std::bad_alloc.
+    void append_derivative(const FlowSolution& s, const std::vector<int>* index,
+                           std::vector<PressureSensitivity>& out) const {
+        const auto at = [&](int i) { return index ? (*index)[i] : i; };
+        const auto slope = [&](int j) { return s.area[j] > channel_.area_floor() ? -2.0 : 0.0; };  // ∂A_j/∂y_j
+        const int k = s.i_jet;
+        if (k < 0 || s.dynamic == 0) return;
+        const double Ak = s.area[k], dk = slope(k);
+        for (int i = 0; i < s.i_sep; ++i) {
+            const double Ai2 = s.area[i] * s.area[i];
+            const double own = 2 * s.dynamic * slope(i) / (Ai2 * s.area[i]);
+            const double jet = -2 * s.dynamic * dk / (Ak * Ai2);
+            if (own != 0) out.push_back({at(i), at(i), 1, own});
+            if (jet != 0) out.push_back({at(i), at(k), 1, jet});
+        }
     }
 
     /// (q, p) for the surface positions x (m) and the supraglottal pressure p_sup (Pa). Returns

@@ -11,9 +11,15 @@ foreach(part cli free_vibration)
   set_tests_properties(analysis_modal_${part} PROPERTIES LABELS analysis TIMEOUT 300)
 endforeach()
 
+# A flow library of plugin ABI 2.0 (no pressure derivative): it loads, and the analyses
+# difference it. Built outside the default plugin folder, loaded by path.
+vfsim_add_plugin(vfsim_test_abi20_flow SOURCES abi20_flow.cpp
+  ${CMAKE_SOURCE_DIR}/flows/bernoulli_separation/bernoulli_separation.cpp
+  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 vfsim_add_test(test_coupled_static SOURCES test_coupled_static.cpp LIBS vfsim_kernel_internal vfsim::analysis)
 target_compile_definitions(test_coupled_static PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}")
+  VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}" VFSIM_ABI20_FLOW="$<TARGET_FILE:vfsim_test_abi20_flow>")
+add_dependencies(test_coupled_static vfsim_test_abi20_flow)
 
 vfsim_add_test(test_onset SOURCES test_onset.cpp ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp LIBS vfsim_kernel_internal vfsim::analysis)
 target_compile_definitions(test_onset PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

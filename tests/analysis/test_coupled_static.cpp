@@ -1,7 +1,9 @@
 // The flow-loaded static equilibrium (tools/analysis/coupled_static) on the default M5 deck:
 // Newton and Picard reach the same state, the pressures of the equilibrium are the flow
 // plugin's for that shape, Newton converges quadratically, and p_sub = 0 gives the solid's
-// static state.
+// static state; the flow plugin's derivative ∂p/∂x (ABI 2.1) gives the coupled Jacobian that
+// differences of the plugin give, and a flow library of ABI 2.0 (without it) loads and is
+// differenced to the same equilibrium.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <optional>
@@ -23,9 +25,10 @@ struct Loaded {
     StaticState st;
 };
 
-std::unique_ptr<Loaded> load(const std::vector<std::string>& overrides = {}) {
+std::unique_ptr<Loaded> load(const std::vector<std::string>& overrides = {}, const char* extra_library = nullptr) {
     auto l = std::make_unique<Loaded>();
     l->pm.load_folder(VFSIM_PLUGIN_DIR);
+    if (extra_library) l->pm.load_library(extra_library);
     l->deck.emplace(Deck::load(std::string(VFSIM_SOURCE_DIR) + "/inputs/decks/m5_swelling.toml", overrides));
     load_deck_plugins(l->pm, *l->deck);
     l->model.emplace(build_model(l->pm.registry(), *l->deck));
@@ -104,4 +107,55 @@ TEST_CASE("coupled static equilibrium at p_sub = 0 is the solid's static state",
     INFO(r.failure);
     REQUIRE(r.converged);
     CHECK((r.u - l->st.u).norm() <= 1e-12 * l->st.u.norm());
+}
+
+namespace {
+
+/// max |A_ij| over the stored entries of a sparse matrix.
+double max_abs(const SparseMatrix& A) {
+    double m = 0;
+    for (int k = 0; k < A.outerSize(); ++k)
+        for (SparseMatrix::InnerIterator it(A, k); it; ++it) m = std::max(m, std::abs(it.value()));
+    return m;
+}
+
+}  // namespace
+
+TEST_CASE("coupled Jacobian: the plugin's flow derivative equals differences of the plugin", "[coupled]") {
+    auto l = load();
+    Model& m = *l->model;
+    REQUIRE(uses_plugin_flow_derivative(m));  // bernoulli_separation has vfsim::PressureDerivative
+    const CoupledResult eq = solve_coupled_static(m, l->st.u, CoupledSettings{});
+    REQUIRE(eq.converged);
+    std::string why;
+    SparseMatrix J_plugin, J_fd, K = m.system->pattern();
+    REQUIRE(coupled_jacobian(m, eq.u, J_plugin, why, 1e-9, FlowDerivative::automatic));
+    REQUIRE(coupled_jacobian(m, eq.u, J_fd, why, 1e-9, FlowDerivative::finite_differences));
+    Vector R;
+    REQUIRE(static_residual(*m.system, eq.u, R, &K, why));  // the solid part alone (p frozen)
+    const double block = max_abs(SparseMatrix(J_fd - K));   // the coupling block's scale (N/m²)
+    const double diff = max_abs(SparseMatrix(J_plugin - J_fd));
+    WARN("coupling block max |dF/du| = " << block << " N/m^2; plugin vs forward differences: " << diff / block);
+    CHECK(block > 1e-3 * max_abs(K));  // the flow derivative is not negligible
+    // Forward differences with h = 1e-9 m against widths ~1e-4 m: an O(h/A) ~ 1e-5 error.
+    CHECK(diff <= 1e-4 * block);
+}
+
+TEST_CASE("a flow library of ABI 2.0 (no pressure derivative) loads and is differenced", "[coupled]") {
+    auto old = load({"flow.type=abi20_bernoulli_separation"}, VFSIM_ABI20_FLOW);
+    bool found = false;
+    for (const auto& lib : old->pm.loaded()) found = found || lib.path.find("abi20") != std::string::npos;
+    CHECK(found);
+    Model& m = *old->model;
+    REQUIRE(m.couplings.blocks().size() == 1);
+    CHECK_FALSE(m.couplings.has_pressure_derivative(0));
+    CHECK_FALSE(uses_plugin_flow_derivative(m));
+    const CoupledResult r_old = solve_coupled_static(m, old->st.u, CoupledSettings{});
+    INFO(r_old.failure);
+    REQUIRE(r_old.converged);
+    auto now = load();
+    const CoupledResult r_new = solve_coupled_static(*now->model, now->st.u, CoupledSettings{});
+    REQUIRE(r_new.converged);
+    const double flow_part = (r_new.u - now->st.u).norm();
+    CHECK((r_old.u - r_new.u).norm() <= 1e-9 * flow_part);
 }

@@ -46,6 +46,15 @@ foreach(case IN LISTS broken_cases)
   set_tests_properties(conform_fails_${name} PROPERTIES LABELS conformance TIMEOUT 120)
 endforeach()
 
+# A flow whose pressures are right but whose pressure derivative holds q fixed (the
+# bernoulli_separation law compiled in, so every other flow check passes).
+vfsim_add_plugin(vfsim_broken_flow_derivative SOURCES broken/broken_flow_derivative.cpp
+  ${CMAKE_SOURCE_DIR}/flows/bernoulli_separation/bernoulli_separation.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
+add_test(NAME conform_fails_broken_flow_derivative
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
+          --expect-fail "pressure derivative dp/dx vs central differences" $<TARGET_FILE:vfsim_broken_flow_derivative>)
+set_tests_properties(conform_fails_broken_flow_derivative PROPERTIES LABELS conformance TIMEOUT 120)
+
 # A plugin built with the frozen ABI 1.0 headers of abi_v1_0/ (entry point vfsim_plugin_v1,
 # TypeEntry before `example`, the Flow interface) is refused at load time by the ABI-2 kernel
 # with a message naming both majors, never loaded half-way.
@@ -59,9 +68,13 @@ target_link_libraries(vfsim_abi_v1_0_svk PRIVATE vfsim::kernel)
 set_target_properties(vfsim_abi_v1_0_svk PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
 target_link_options(vfsim_abi_v1_0_svk PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/abi_v1_0/exports_v1.map")
+# The kernel's ABI as plugin.hpp defines it (the refusal names it).
+file(STRINGS ${CMAKE_SOURCE_DIR}/kernel/include/vfsim/plugin.hpp abi_lines REGEX "^#define VFSIM_ABI_M(AJOR|INOR) ")
+string(REGEX REPLACE ".*VFSIM_ABI_MAJOR ([0-9]+).*" "\\1" kernel_abi_major "${abi_lines}")
+string(REGEX REPLACE ".*VFSIM_ABI_MINOR ([0-9]+).*" "\\1" kernel_abi_minor "${abi_lines}")
 add_test(NAME conform_abi_v1_0_refused
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
-          --expect-refused "built for vfsim plugin ABI 1.0" --expect-refused "this kernel has ABI 2.0"
+          --expect-refused "built for vfsim plugin ABI 1.0" --expect-refused "this kernel has ABI ${kernel_abi_major}.${kernel_abi_minor}"
           --lib $<TARGET_FILE:vfsim_abi_v1_0_svk>)
 set_tests_properties(conform_abi_v1_0_refused PROPERTIES LABELS conformance TIMEOUT 120)
 # A correct surface law on 3D facets (none ships yet): the suite's 3D facet checks must pass it.

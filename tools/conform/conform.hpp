@@ -18,7 +18,8 @@
 //                pressure jump at separation under refinement, shift invariance, no flow
 //                without a pressure drop, finite results on closure, NaN refused, reentrancy
 //                the closed form of physics-spec §4 on the diverging part (separation where
-//                A ≤ A_exit/2, Bernoulli with the jet area up to it, p_sup after)
+//                A ≤ A_exit/2, Bernoulli with the jet area up to it, p_sup after); the
+//                optional pressure derivative ∂p/∂x (vfsim::PressureDerivative) vs FD
 //   contact      zero for δ ≤ 0, C² at δ = 0 (fitted exponents of p, p′, p″), tangent vs FD,
 //                monotone, reentrancy
 //   postprocessor  on a synthetic 2D run: unique column and result names, finite columns,

@@ -18,6 +18,7 @@
 // whose name begins with "flow_rate" is q.
 #include <algorithm>
 #include <cstring>
+#include <random>
 
 #include <vfsim/error.hpp>
 
@@ -177,6 +178,73 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 bool valid_index(int i, std::size_t n) { return i >= 0 && static_cast<std::size_t>(i) < n; }
+
+/// The optional pressure derivative (vfsim::PressureDerivative, coupling.hpp) against central
+/// differences of evaluate(): along random directions of all surface coordinates, on the open
+/// channel and on a narrowed one, p(x + s·d) differenced over s ∈ [1e-12, 1e-9] m (far below
+/// the channel's node-to-node width changes, ~1e-6 m, so the separation and minimum nodes stay
+/// where they are). The floor of the relative error is P / A_min.
+void check_pressure_derivative(const TypeEntry& e, const ParamValues& v, double P, TypeReport& r) {
+    auto& out = r.checks;
+    const std::string what = "pressure derivative dp/dx";
+    const int n = 101;
+    Instance it = instance(e, v, n);
+    auto* d = dynamic_cast<PressureDerivative*>(it.law.get());
+    if (!d) {
+        out.push_back(
+            not_applicable(what, "the coupling has no vfsim::PressureDerivative (the analyses difference it)"));
+        return;
+    }
+    if (!it.error.empty() || !std::isfinite(it.y_mid)) {
+        out.push_back(row(what, "setup() succeeds, publishes y_mid_m", "setup failed: " + it.error, false));
+        return;
+    }
+    FdSummary fd;
+    auto g = sample_generator();
+    g.discard(12000);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::string defect;
+    for (const Channel& c : {Channel{n}, Channel{n, 0.0, 1e-4}}) {
+        const std::vector<Vec3> x = positions(c, it.y_mid);
+        CouplingStep in;
+        in.step = 1, in.t = 1e-3, in.dt = 1e-3, in.x = &x, in.inputs = it.inputs.data();
+        std::vector<PressureSensitivity> entries;
+        const Status st = d->pressure_derivative(in, entries);
+        if (st != Status::ok) {
+            defect = std::string("pressure_derivative() returned ") + status_name(st);
+            break;
+        }
+        Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n, 3 * n);
+        for (const PressureSensitivity& s : entries) {
+            if (!valid_index(s.node, n) || !valid_index(s.wrt, n) || s.component < 0 || s.component > 2) {
+                defect = "an entry (node " + std::to_string(s.node) + ", wrt " + std::to_string(s.wrt) +
+                         ", component " + std::to_string(s.component) + ") lies outside the surface";
+                break;
+            }
+            T(s.node, 3 * s.wrt + s.component) += s.value;
+        }
+        if (!defect.empty()) break;
+        for (int k = 0; k < 4; ++k) {
+            Eigen::VectorXd dir(3 * n);
+            for (int i = 0; i < 3 * n; ++i) dir[i] = (i % 3 == 2) ? 0.0 : unit(g);       // a 2D channel: no z
+            if (k == 0) dir = Eigen::VectorXd::Zero(3 * n), dir[3 * (n / 2) + 1] = 1.0;  // one node, in y
+            const auto f = [&](double h) -> Eigen::VectorXd {
+                std::vector<Vec3> xh = x;
+                for (int i = 0; i < n; ++i) xh[i] += h * Vec3(dir[3 * i], dir[3 * i + 1], dir[3 * i + 2]);
+                FlowResult res;
+                if (evaluate(it, xh, res) != Status::ok) return Eigen::VectorXd::Constant(n, NAN);
+                return Eigen::Map<const Eigen::VectorXd>(res.p.data(), n);
+            };
+            fd.add(central_study(f, T * dir, 1e-9, 1e-12), 1e-6 * P / A_min,
+                   std::string(c.narrow > 0 ? "narrowed" : "open") + " channel, direction " + std::to_string(k));
+        }
+    }
+    if (!defect.empty()) {
+        out.push_back(row(what + " vs central differences", "Status::ok, entries on the surface", defect, false));
+        return;
+    }
+    fd.rows(what, out);
+}
 
 }  // namespace
 
@@ -429,6 +497,11 @@ void check_coupling(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
         out.push_back(
             row("NaN coordinate -> Status::inadmissible", "inadmissible", status_name(st), st == Status::inadmissible));
     }
+
+    if (scaled)
+        check_pressure_derivative(e, v, P, r);
+    else
+        out.push_back(not_applicable("pressure derivative dp/dx", "no pressure scale"));
 
     check_coupling_state(e, v, r);
 }

@@ -113,4 +113,35 @@ public:
     virtual void load_state(const std::string& state) { (void)state; }
 };
 
+/// One entry of a coupling's pressure derivative: ∂p_node/∂x_{wrt, component}, the change of
+/// the nodal pressure at surface node `node` per unit motion of coordinate `component`
+/// (0 = x, 1 = y, 2 = z) of surface node `wrt` (Pa/m). Indices are CouplingSurface order.
+struct PressureSensitivity {
+    int node = 0;
+    int wrt = 0;
+    int component = 0;
+    double value = 0;  ///< Pa/m
+};
+
+/// Optional (plugin ABI 2.1): a coupling that loads its surface may also derive from this
+/// interface to give the derivative of its nodal pressures with respect to the surface
+/// positions. The analyses (`vfsim onset`: the flow-loaded equilibrium's Newton and the
+/// linearised fold–flow system) use it where a coupling has it and take finite differences of
+/// evaluate() otherwise; `vfsim conform` checks it against central differences. A separate
+/// interface, not a new virtual of Coupling, so that the Coupling vtable of ABI 2.0 plugins is
+/// unchanged (they load and run as before); the kernel finds it with dynamic_cast.
+///
+///     class MyFlow final : public vfsim::Coupling, public vfsim::PressureDerivative { ... };
+class PressureDerivative {
+public:
+    virtual ~PressureDerivative();
+    /// The derivative, at the positions in.x with in.inputs and the committed state held fixed,
+    /// of the pressures evaluate(in, ·) would return: `out` is cleared and receives the nonzero
+    /// entries (any order; repeated entries add up). Where the pressure is only piecewise
+    /// smooth in x (a separation point that jumps from node to node, an area floor), the
+    /// derivative of the piece that holds at in.x. Changes no state (not even the trial one).
+    /// Returns what evaluate() would for the same input; never throws.
+    virtual Status pressure_derivative(const CouplingStep& in, std::vector<PressureSensitivity>& out) noexcept = 0;
+};
+
 }  // namespace vfsim

@@ -19,8 +19,11 @@
 
 // ABI 2.0: couplings (stateful, time-aware, chained by signals) instead of flows; signals and
 // RunSetup for postprocessors; contact planes as block parameters; versionless entry point.
+// ABI 2.1: the optional PressureDerivative interface of a coupling (coupling.hpp). A 2.0
+// library loads unchanged (its couplings do not have it); a 2.1 library is refused by a 2.0
+// kernel, which lacks the interface's type info.
 #define VFSIM_ABI_MAJOR 2
-#define VFSIM_ABI_MINOR 0
+#define VFSIM_ABI_MINOR 1
 
 #define VFSIM_STR2(x) #x
 #define VFSIM_STR(x) VFSIM_STR2(x)

@@ -18,6 +18,7 @@ Material::~Material() = default;
 Viscosity::~Viscosity() = default;
 SurfaceLaw::~SurfaceLaw() = default;
 Coupling::~Coupling() = default;
+PressureDerivative::~PressureDerivative() = default;
 Contact::~Contact() = default;
 StepView::~StepView() = default;
 RunSetup::~RunSetup() = default;

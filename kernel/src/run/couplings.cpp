@@ -164,6 +164,39 @@ void Couplings::commit(System& sys) {
     }
 }
 
+bool Couplings::has_pressure_derivative(int k) const {
+    return dynamic_cast<const PressureDerivative*>(blocks_[k].law.get()) != nullptr;
+}
+
+bool Couplings::pressure_derivative(const System& sys, const Vector& u, int k, const SignalBus& bus,
+                                    std::vector<PressureSensitivity>& out, std::string& why) {
+    CouplingBlock& b = blocks_[k];
+    auto* d = dynamic_cast<PressureDerivative*>(b.law.get());
+    if (!d) {
+        why = b.context + " has no pressure derivative (vfsim::PressureDerivative)";
+        return false;
+    }
+    gather_positions(sys, u, b);
+    for (size_t i = 0; i < b.inputs.size(); ++i) b.in_values[i] = bus.value(b.inputs[i]);
+    CouplingStep in;
+    in.step = 1, in.t = 0, in.dt = 0, in.x = &b.x, in.inputs = b.in_values.data();
+    const Status st = d->pressure_derivative(in, out);
+    const int n = static_cast<int>(b.surface.nodes.size());
+    for (const PressureSensitivity& e : out)
+        if (st == Status::ok && (e.node < 0 || e.node >= n || e.wrt < 0 || e.wrt >= n || e.component < 0 ||
+                                 e.component >= sys.dim() || !std::isfinite(e.value))) {
+            why = b.context + " on facets " + b.group + ": its pressure derivative has an entry (node " +
+                  std::to_string(e.node) + ", wrt " + std::to_string(e.wrt) + ", component " +
+                  std::to_string(e.component) + ") outside the surface or not finite (a plugin defect)";
+            return false;
+        }
+    if (st != Status::ok) {
+        why = b.context + " on facets " + b.group + ": its pressure derivative failed: " + to_string(st);
+        return false;
+    }
+    return true;
+}
+
 std::vector<std::string> Couplings::save_states() const {
     std::vector<std::string> out;
     for (const CouplingBlock& b : blocks_) out.push_back(b.law->save_state());

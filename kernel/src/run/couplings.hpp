@@ -53,6 +53,14 @@ public:
     /// Accept the level: commit each coupling's state and put its pressures on its facets.
     void commit(System& sys);
 
+    /// Block k's coupling has the optional vfsim::PressureDerivative (ABI 2.1).
+    bool has_pressure_derivative(int k) const;
+    /// ∂p/∂x (Pa/m, vfsim::PressureSensitivity in block k's surface order) of block k's
+    /// coupling at displacement u, its inputs read from `bus` and held fixed. Returns false with
+    /// `why` naming the coupling when it fails or has no derivative. Changes no state.
+    bool pressure_derivative(const System& sys, const Vector& u, int k, const SignalBus& bus,
+                             std::vector<PressureSensitivity>& out, std::string& why);
+
     /// Checkpoint: each coupling's committed state, and the pressures of the next step.
     std::vector<std::string> save_states() const;
     void load_states(const std::vector<std::string>& states);
