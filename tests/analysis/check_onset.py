@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """`vfsim onset` end to end (standard library only).
 
-  --part cli        the default deck: outputs, the scan's bracket, exit statuses (usage 2,
-                    input 1, a state in contact 3 with the reason)
+  --part cli        the default deck: outputs, the scan's bracket, Newton on the Hopf conditions
+                    (converged, superlinear from a wide bracket, equal to regula falsi's root),
+                    exit statuses (usage 2, input 1, a state in contact 3 with the reason)
   --part sweep      `vfsim sweep` with command = "onset" over v = 1.0, 1.3: study.csv holds the
-                    single runs' onset pressures
+                    single runs' onset pressures; `vfsim plot` draws fig_onset.png from it
   --part time_runs  at v = 1.0 and 1.3: `vfsim run` at 0.9x and 1.1x the computed onset
                     pressure (0.15 s, no contact): the glottal width's component at the onset
                     frequency decays below and grows above the onset, and the early
@@ -56,6 +57,48 @@ def part_cli():
     scan = [r for r in rows if r["phase"] == "scan"]
     check(float(scan[0]["growth_rate_1_s"]) < 0 <= float(scan[-1]["growth_rate_1_s"]),
           "the scan brackets the sign change")
+    # Newton on the Hopf conditions (spec §4.5): it refined the bracket, converged to a growth
+    # rate at round-off, and agrees with regula falsi (and with itself from a wider bracket).
+    check(s["onset_refined_by"] == "newton", f"refined by Newton on the Hopf conditions ({s['onset_refined_by']})")
+    check(s["flow_derivative"] == "plugin", "the flow plugin's own derivative is used")
+    newton = [r for r in rows if r["phase"] == "newton"]
+    check(1 <= len(newton) == s["hopf_newton_iterations"] <= 10, f"{len(newton)} Newton iterates in scan.csv")
+    g = [abs(float(r["growth_rate_1_s"])) for r in newton]
+    lam = 2 * math.pi * f
+    print("info Newton |Re λ|: " + ", ".join(f"{x:.3e}" for x in g) + f" 1/s (|λ| ≈ {lam:.1f} 1/s)")
+    check(g[-1] <= 1e-8 * lam, f"Newton's last |Re λ| = {g[-1]:.2e} 1/s <= 1e-8 |λ|")
+    rc, _ = run("onset", deck, "-o", work / "onset_rf", "--quiet", "--refine", "regula-falsi")
+    rf = json.loads((work / "onset_rf" / "summary.json").read_text())
+    check(rc == 0 and rf["onset_refined_by"] == "regula_falsi" and rf["hopf_newton_iterations"] == 0,
+          "--refine regula-falsi: no Newton")
+    check(abs(rf["onset_pressure_pa"] - p) <= 0.01, f"Newton {p:.6f} Pa vs regula falsi {rf['onset_pressure_pa']:.6f}"
+          f" Pa: within the 0.01 Pa bracket")
+    check(rf["onset_bracket_lo_pa"] <= p <= rf["onset_bracket_hi_pa"],
+          f"the Newton root lies in regula falsi's bracket [{rf['onset_bracket_lo_pa']:.6f}, "
+          f"{rf['onset_bracket_hi_pa']:.6f}] Pa")
+    check(abs(rf["onset_frequency_hz"] - f) <= 1e-4 * f, f"onset frequencies agree ({f:.6f} vs "
+          f"{rf['onset_frequency_hz']:.6f} Hz)")
+    # From a 500 Pa scan step Newton starts farther away: more iterates, the quadratic range shows.
+    rc, _ = run("onset", deck, "-o", work / "onset_wide", "--quiet", "--p-step", 500)
+    wide = json.loads((work / "onset_wide" / "summary.json").read_text())
+    with open(work / "onset_wide" / "scan.csv") as fh:
+        gw = [abs(float(r["growth_rate_1_s"])) for r in csv.DictReader(fh) if r["phase"] == "newton"]
+    print("info Newton from a 500 Pa bracket, |Re λ|: " + ", ".join(f"{x:.3e}" for x in gw))
+    check(rc == 0 and wide["onset_refined_by"] == "newton" and abs(wide["onset_pressure_pa"] - p) <= 1e-3,
+          f"from a 500 Pa bracket Newton finds the same onset ({wide.get('onset_pressure_pa')} Pa)")
+    # Convergence order from the contraction ratios r_k = |g_{k+1}|/|g_k| over the steps above
+    # round-off (|g_{k+1}| > 1e-11 |λ|): quadratic convergence (g_{k+1} ≈ C g_k²) gives
+    # r_{k+1} ≈ r_k². Quadratic is asserted while r_{k+1} ≥ 1e-4; below, the O(δ²) ≈ 1e-6
+    # error of the differenced dT/dp makes the steps linear with a tiny factor, and superlinear
+    # (r_{k+1} ≤ 10 r_k^1.5) is asserted.
+    ratios = [gw[k + 1] / gw[k] for k in range(len(gw) - 1) if gw[k + 1] > 1e-11 * lam]
+    pairs = [(ratios[k], ratios[k + 1]) for k in range(len(ratios) - 1)]
+    print("info ratios |g_k+1|/|g_k|: " + ", ".join(f"{x:.3e}" for x in ratios))
+    check(len(ratios) >= 2 and all(r < 0.1 for r in ratios), "each Newton step cuts |Re λ| by > 10x")
+    quad = [(a, b) for a, b in pairs if b >= 1e-4]
+    check(len(quad) >= 1 and all(b <= 10 * a * a for a, b in quad),
+          f"quadratic: r_k+1 <= 10 r_k^2 ({', '.join(f'{a:.2e} -> {b:.2e}' for a, b in quad)})")
+    check(all(b <= 10 * a ** 1.5 for a, b in pairs), "superlinear over every step above round-off")
     rc, _ = run("onset", deck, "-o", work / "onset_narrow", "--quiet", "--p-min", 50, "--p-max", 120)
     s2 = json.loads((work / "onset_narrow" / "summary.json").read_text())
     check(rc == 0 and s2["onset_found"] is False, "no onset below 120 Pa: exit 0, onset_found false")
@@ -135,6 +178,15 @@ def part_sweep():
         s = json.loads((single / "summary.json").read_text())
         check(float(r["onset_pressure_pa"]) == s["onset_pressure_pa"],
               f"v = {v}: the sweep's onset pressure {r['onset_pressure_pa']} is the single run's")
+    # `vfsim plot` draws the onset figure from the sweep (when matplotlib is there).
+    has_mpl = subprocess.run(["/usr/bin/python3", "-I", "-c", "import matplotlib"], capture_output=True).returncode == 0
+    if has_mpl:
+        rc, log = run("plot", out, "-o", work / "onset_figures")
+        fig = work / "onset_figures" / "fig_onset.png"
+        check(rc == 0 and fig.is_file() and fig.stat().st_size > 15000,
+              f"vfsim plot on the onset sweep writes fig_onset.png (rc {rc}: {log[-200:]})")
+    else:
+        print("skip vfsim plot: /usr/bin/python3 has no matplotlib")
 
 
 {"cli": part_cli, "time_runs": part_time_runs, "sweep": part_sweep}[part]()

@@ -26,16 +26,20 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 const char* usage =
-    R"(usage: vfsim onset DECK [--p-min P] [--p-max P] [--p-step P] [-o DIR] [--set key=value]... [--quiet]
+    R"(usage: vfsim onset DECK [--p-min P] [--p-max P] [--p-step P] [--refine newton|regula-falsi]
+                   [-o DIR] [--set key=value]... [--quiet]
 
 The phonation onset pressure: p_sub (Pa) where the least stable eigenvalue of the fold–flow
 system linearised about its flow-loaded static equilibrium (viscosity, membrane and the flow's
 derivative included, contact excluded) crosses zero. Scans p_sub from --p-min (default 100) to
---p-max (2500) in steps of --p-step (100), then refines the first bracket to 0.01 Pa. Writes DIR
-(default results/<deck name>-onset): summary.json (onset_pressure_pa, onset_frequency_hz, …),
-scan.csv (growth rate and frequency of the least stable mode per p_sub), deck.resolved.toml,
-timing.json, run.log. Exit status: 0 success (also when no onset lies in the range:
-"onset_found": false), 1 input error, 2 usage error, 3 solver failure (also a state in contact).
+--p-max (2500) in steps of --p-step (100), then refines the first bracket: by Newton on the Hopf
+conditions (default; its root is checked by the sign change of the growth rate across ±0.005 Pa,
+and regula falsi takes over when that fails) or by regula falsi to a 0.01 Pa bracket. Writes DIR
+(default results/<deck name>-onset): summary.json (onset_pressure_pa, onset_frequency_hz,
+onset_refined_by, …), scan.csv (growth rate and frequency of the least stable mode per p_sub;
+phase scan, newton or refine), deck.resolved.toml, timing.json, run.log. Exit status: 0 success
+(also when no onset lies in the range: "onset_found": false), 1 input error, 2 usage error,
+3 solver failure (also a state in contact).
 )";
 
 std::string number(double x) {
@@ -79,6 +83,12 @@ void write_scan_csv(const fs::path& file, const OnsetResult& r) {
         }
     };
     rows(r.scan, "scan");
+    for (const HopfIterate& h : r.newton) {
+        char b[200];
+        std::snprintf(b, sizeof b, "%.17g,%.10e,%.10e,%d,newton,ok\n", h.p_sub, h.growth_rate, h.frequency_hz,
+                      h.equilibrium_iterations);
+        out += b;
+    }
     rows(r.refinement, "refine");
     write_file_atomic(file, out);
 }
@@ -131,6 +141,9 @@ int run_onset(const AnalysisArgs& args, const OnsetSettings& os) {
     summary.set("scan_points", static_cast<std::int64_t>(r.scan.size()));
     summary.set("refinement_points", static_cast<std::int64_t>(r.refinement.size()));
     summary.set("onset_found", r.found);
+    if (!r.refined_by.empty()) summary.set("onset_refined_by", r.refined_by);
+    summary.set("hopf_newton_iterations", static_cast<std::int64_t>(r.newton.size()));
+    summary.set("flow_derivative", uses_plugin_flow_derivative(m) ? "plugin" : "finite differences");
     if (r.found) {
         summary.set("onset_pressure_pa", r.p_onset);
         summary.set("onset_frequency_hz", r.f_onset_hz);
@@ -152,7 +165,16 @@ int onset_command(int argc, char** argv) {
     AnalysisArgs args;
     OnsetSettings os;
     try {
-        args = parse_analysis_args(argc, argv, {"--p-min", "--p-max", "--p-step"});
+        args = parse_analysis_args(argc, argv, {"--p-min", "--p-max", "--p-step", "--refine"});
+        if (args.values.count("--refine")) {
+            const std::string& how = args.values["--refine"];
+            if (how == "newton")
+                os.refinement = OnsetRefinement::newton;
+            else if (how == "regula-falsi")
+                os.refinement = OnsetRefinement::regula_falsi;
+            else
+                throw std::invalid_argument("--refine takes newton or regula-falsi, not '" + how + "'");
+        }
         if (args.values.count("--p-min")) os.p_min = real_value("--p-min", args.values["--p-min"]);
         if (args.values.count("--p-max")) os.p_max = real_value("--p-max", args.values["--p-max"]);
         if (args.values.count("--p-step")) os.p_step = real_value("--p-step", args.values["--p-step"]);

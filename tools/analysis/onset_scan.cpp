@@ -6,17 +6,13 @@
 
 #include "analysis/coupled_linearisation.hpp"
 #include "analysis/coupled_static.hpp"
+#include "analysis/hopf_newton.hpp"
 
 namespace vfsim::analysis {
 
 StabilityPoint stability_at(Model& m, const Vector& u_static, Vector& u, const StabilitySettings& s) {
     StabilityPoint pt;
-    CoupledSettings cs;
-    CoupledResult eq = solve_coupled_static(m, u, cs);
-    if (!eq.converged) {  // Picard from the swollen state as the fallback
-        cs.method = CoupledMethod::picard;
-        eq = solve_coupled_static(m, u_static, cs);
-    }
+    const CoupledResult eq = solve_coupled_static_or_picard(m, u_static, u);
     pt.newton_iterations = static_cast<int>(eq.residuals.size()) - 1;
     if (!eq.converged) {
         pt.failure = "the flow-loaded equilibrium was not found: " + eq.failure;
@@ -65,8 +61,39 @@ OnsetResult find_onset(const ModelAtPressure& model_at, const Vector& u_static, 
             res.failure = "the equilibrium is already unstable at p_min = " + std::to_string(p) + " Pa";
             return res;
         }
-        // Bracket [lo, hi]: Illinois regula falsi on the growth rate.
         StabilityPoint lo = res.scan[k - 1], hi = pt;
+        res.refined_by = "regula_falsi";
+        if (s.refinement == OnsetRefinement::newton) {
+            // Newton on the Hopf conditions from the secant root of the scan's bracket; its root
+            // is accepted when the growth rate changes sign across p* ± tol/2.
+            HopfSettings hs = s.hopf;
+            hs.stability = s.stability;
+            const double w0 = lo.growth_rate / (lo.growth_rate - hi.growth_rate);
+            const HopfResult h =
+                hopf_newton(model_at, u_static, u_lo, lo.p_sub + w0 * (hi.p_sub - lo.p_sub), lo.p_sub, hi.p_sub, hs);
+            res.newton = h.iterates;
+            std::string why = h.failure;
+            if (h.converged) {
+                const double a = h.p_onset - 0.5 * s.tolerance, b = h.p_onset + 0.5 * s.tolerance;
+                Vector ua = h.u_onset, ub = h.u_onset;
+                StabilityPoint pa = at(a, ua), pb = at(b, ub);
+                res.refinement.push_back(pa);
+                res.refinement.push_back(pb);
+                if (pa.ok && pb.ok && pa.growth_rate < 0 && pb.growth_rate >= 0 && a > lo.p_sub && b < hi.p_sub) {
+                    res.refined_by = "newton";
+                    res.bracket_lo = a, res.bracket_hi = b;
+                    res.p_onset = h.p_onset;
+                    res.f_onset_hz = h.f_onset_hz;
+                    res.u_onset = h.u_onset;
+                    res.found = true;
+                    return res;
+                }
+                why = "the growth rate does not change sign across the Newton root ± " +
+                      std::to_string(0.5 * s.tolerance) + " Pa";
+            }
+            res.refined_by = "regula_falsi (Newton: " + why + ")";
+        }
+        // Bracket [lo, hi]: Illinois regula falsi on the growth rate.
         int side = 0;
         double g_lo = lo.growth_rate, g_hi = hi.growth_rate;
         while (hi.p_sub - lo.p_sub > s.tolerance && res.refinement.size() < 60) {

@@ -53,7 +53,15 @@ StabilityResult solve_stability(const CoupledLinearisation& L, const StabilitySe
         r.failure = "the Arnoldi iteration did not converge to " + std::to_string(nev) + " eigenvalues";
         return r;
     }
-    for (const std::complex<double>& mu : eigs.eigenvalues()) r.omega.push_back(1.0 / mu);
+    const Eigen::VectorXcd mu = eigs.eigenvalues();
+    int least = 0;
+    for (int k = 0; k < mu.size(); ++k) {
+        r.omega.push_back(1.0 / mu[k]);
+        if (r.omega[k].real() > r.omega[least].real()) least = k;
+    }
+    const Eigen::Index n = L.K.rows();
+    r.mode = eigs.eigenvectors().col(least).head(n);
+    r.mode.normalize();
     std::sort(r.omega.begin(), r.omega.end(), [](auto a, auto b) { return a.real() > b.real(); });
     r.growth_rate = r.omega.front().real();
     r.frequency_hz = std::abs(r.omega.front().imag()) / (2 * std::numbers::pi);

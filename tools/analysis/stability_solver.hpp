@@ -25,6 +25,7 @@ struct StabilityResult {
     std::vector<std::complex<double>> omega;  ///< ω (1/s), by decreasing real part
     double growth_rate = 0;                   ///< Re ω of the least stable mode (1/s)
     double frequency_hz = 0;                  ///< |Im ω| / 2π of that mode (Hz)
+    Eigen::VectorXcd mode;                    ///< that mode's ζ (reduced unknowns, unit 2-norm)
 };
 
 StabilityResult solve_stability(const CoupledLinearisation& L, const StabilitySettings& s);
