@@ -80,7 +80,11 @@ TEST_CASE("coupled static equilibrium: Newton and Picard agree, the pressures ar
 }
 
 TEST_CASE("coupled static equilibrium: Newton converges quadratically", "[coupled]") {
-    auto l = load();
+    // p_sub = 100 Pa: the coupling block's pattern changes between iterates there; a linear
+    // solver that kept the previous pattern's analysis made this a 33-iteration linear crawl.
+    const char* p_sub = GENERATE("flow.p_sub=300", "flow.p_sub=100");
+    INFO(p_sub);
+    auto l = load({p_sub});
     const CoupledResult r = solve_coupled_static(*l->model, l->st.u, CoupledSettings{});
     REQUIRE(r.converged);
     const auto& e = r.residuals;
@@ -99,6 +103,7 @@ TEST_CASE("coupled static equilibrium: Newton converges quadratically", "[couple
         ++quadratic_steps;
     }
     CHECK(quadratic_steps >= 1);
+    CHECK(e.size() <= 9);  // at most 8 Newton iterations from the swollen state
 }
 
 TEST_CASE("coupled static equilibrium at p_sub = 0 is the solid's static state", "[coupled]") {

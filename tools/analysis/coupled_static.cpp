@@ -236,12 +236,16 @@ CoupledResult solve_coupled_static(Model& m, const Vector& u_static, const Coupl
                 r.failure = "iteration " + std::to_string(k) + ": " + why;
                 return r;
             }
-            if (!solver.factor(Jk)) {
+            // A solver of its own per Jacobian: KluSolver keeps the symbolic analysis while the
+            // pattern's storage is the same object, and a new Jk may land at the old address with
+            // a different pattern (the coupling block's nonzeros follow the separation node).
+            KluSolver newton_solver;
+            if (!newton_solver.factor(Jk)) {
                 r.failure = "iteration " + std::to_string(k) + ": the coupled Jacobian is singular";
                 return r;
             }
             Vector dx = -R;
-            solver.solve(dx);
+            newton_solver.solve(dx);
             r.u += dx;
         } else {
             // Picard: the solid under the frozen pressures p(u^k) (follower load on its shape).
