@@ -36,16 +36,15 @@ void register_all(vfsim::Registry& r) {
     p.real("r_sep", "1", "separation area ratio").fallback(1.2).at_least(1.0);
     p.real("rho_air", "kg/m^3", "air density ρ").fallback(1.2).positive();
     vfsim::laws::declare_channel_params(p);
-    r.add<vfsim::Coupling>(
-        "abi20_bernoulli_separation", "bernoulli_separation without the pressure derivative (ABI 2.0 test plugin)",
-        p,
-        [](const vfsim::ParamValues& v) {
-            vfsim::laws::BernoulliSeparationParameters s;
-            s.p_sub = v.real("p_sub"), s.p_sup = v.real("p_sup"), s.r_sep = v.real("r_sep");
-            s.rho_air = v.real("rho_air"), s.channel = vfsim::laws::read_channel_params(v);
-            return std::make_unique<Abi20Flow>(s);
-        },
-        {{"p_sub", 300.0}});
+    r.add<vfsim::Coupling>("abi20_bernoulli_separation",
+                           "bernoulli_separation without the pressure derivative (ABI 2.0 test plugin)", p,
+                           [](const vfsim::ParamValues& v) {
+                               vfsim::laws::BernoulliSeparationParameters s;
+                               s.p_sub = v.real("p_sub"), s.p_sup = v.real("p_sup"), s.r_sep = v.real("r_sep");
+                               s.rho_air = v.real("rho_air"), s.channel = vfsim::laws::read_channel_params(v);
+                               return std::make_unique<Abi20Flow>(s);
+                           },
+                           {{"p_sub", 300.0}});
 }
 
 }  // namespace

@@ -131,8 +131,8 @@ HopfResult hopf_newton(const ModelAtPressure& model_at, const Vector& u_static, 
             }
             p = p_next;
         }
-        res.failure = "Newton on the Hopf conditions did not converge in " + std::to_string(s.max_iterations) +
-                      " iterations";
+        res.failure =
+            "Newton on the Hopf conditions did not converge in " + std::to_string(s.max_iterations) + " iterations";
     } catch (const Error& e) {
         res.failure = std::string("Newton on the Hopf conditions at p_sub = ") + std::to_string(p) + " Pa: " + e.what();
     }

@@ -32,8 +32,8 @@ using ModelAtPressure = std::function<Model&(double p_sub)>;
 
 struct HopfSettings {
     int max_iterations = 10;
-    double rel_step = 1e-3;    ///< δ / p of the central difference of T in p (1)
-    double tolerance = 1e-9;   ///< stop when |Δp| ≤ tolerance · p (1)
+    double rel_step = 1e-3;   ///< δ / p of the central difference of T in p (1)
+    double tolerance = 1e-9;  ///< stop when |Δp| ≤ tolerance · p (1)
     StabilitySettings stability;
 };
 

@@ -41,14 +41,14 @@ void register_all(vfsim::Registry& r) {
     p.real("p_sub", "Pa", "subglottal pressure p_sub").non_negative();
     p.real("p_sup", "Pa", "supraglottal pressure p_sup").fallback(0.0);
     p.real("rho_air", "kg/m^3", "air density ρ").fallback(1.2).positive();
-    r.add<vfsim::Coupling>(
-        "broken_flow_derivative", "Bernoulli flow whose pressure derivative holds q fixed (deliberately broken)", p,
-        [](const vfsim::ParamValues& v) {
-            vfsim::laws::BernoulliSeparationParameters s;
-            s.p_sub = v.real("p_sub"), s.p_sup = v.real("p_sup"), s.rho_air = v.real("rho_air");
-            return std::make_unique<FrozenFlowRateDerivative>(s);
-        },
-        {{"p_sub", 300.0}});
+    r.add<vfsim::Coupling>("broken_flow_derivative",
+                           "Bernoulli flow whose pressure derivative holds q fixed (deliberately broken)", p,
+                           [](const vfsim::ParamValues& v) {
+                               vfsim::laws::BernoulliSeparationParameters s;
+                               s.p_sub = v.real("p_sub"), s.p_sup = v.real("p_sup"), s.rho_air = v.real("rho_air");
+                               return std::make_unique<FrozenFlowRateDerivative>(s);
+                           },
+                           {{"p_sub", 300.0}});
 }
 
 }  // namespace
