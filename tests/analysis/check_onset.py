@@ -73,9 +73,11 @@ def part_cli():
           "--refine regula-falsi: no Newton")
     check(abs(rf["onset_pressure_pa"] - p) <= 0.01, f"Newton {p:.6f} Pa vs regula falsi {rf['onset_pressure_pa']:.6f}"
           f" Pa: within the 0.01 Pa bracket")
-    check(rf["onset_bracket_lo_pa"] <= p <= rf["onset_bracket_hi_pa"],
-          f"the Newton root lies in regula falsi's bracket [{rf['onset_bracket_lo_pa']:.6f}, "
-          f"{rf['onset_bracket_hi_pa']:.6f}] Pa")
+    # Regula falsi's Illinois steps overshoot its 0.01 Pa tolerance to a bracket of ~1e-6 Pa,
+    # whose ends carry growth rates down to ~1e-10 1/s: the eigenvalue's round-off (~1e-12 |λ|)
+    # that is, ~1e-8 Pa. Both roots must agree far below the tolerance, to 1e-6 Pa.
+    check(abs(rf["onset_pressure_pa"] - p) <= 1e-6,
+          f"Newton and regula falsi agree to 1e-6 Pa ({abs(rf['onset_pressure_pa'] - p):.2e} Pa)")
     check(abs(rf["onset_frequency_hz"] - f) <= 1e-4 * f, f"onset frequencies agree ({f:.6f} vs "
           f"{rf['onset_frequency_hz']:.6f} Hz)")
     # From a 500 Pa scan step Newton starts farther away: more iterates, the quadratic range shows.

@@ -9,6 +9,8 @@
    failed and pending cases;
 2. the grid alone with the default output folder → DIR/figures with Figs. 2–10, Figs. 11 and 12
    skipped with a note;
+2b. a `vfsim onset` sweep → fig_onset.png (onset pressure and frequency vs v per m_slope), and
+   the onset figure skipped for a sweep of runs;
 3. usage and input errors: no folder → exit 2, a folder without data → exit 1;
 4. the script under a Python without matplotlib (`python3 -S`: no dist-packages) names the
    Debian package python3-matplotlib.
@@ -143,6 +145,20 @@ def main():
           "without the isolation and independence studies Figs. 11 and 12 are not written")
     check("fig11_isolation.png skipped" in so and "fig12_independence.png skipped" in so,
           "the skipped figures are noted")
+
+    # 2b. a sweep of `vfsim onset`: the onset figure (and the run figures skipped)
+    onset_out = os.path.join(work, "onset_figures")
+    rc, so, se = run([vfsim, "plot", os.path.join(work, "onset"), "-o", onset_out])
+    check(rc == 0, f"vfsim plot ONSET exits 0 (got {rc}; {se.strip()[-300:]})")
+    p = os.path.join(onset_out, "fig_onset.png")
+    if check(os.path.isfile(p), "fig_onset.png written from the onset sweep"):
+        why = png_problem(p)
+        check(why is None, "fig_onset.png is a valid PNG of non-trivial size" + (f" ({why})" if why else ""))
+        ink = ink_fraction(p)
+        check(ink > 0.02, f"fig_onset.png has drawn content ({100 * ink:.1f} % non-white pixels)")
+    check("fig4_voice.png skipped" in so, "the run figures are skipped for an onset sweep")
+    check("fig_onset.png skipped" in run([vfsim, "plot", grid, "-o", os.path.join(work, "grid_only")])[1],
+          "a sweep of runs skips fig_onset.png with a note")
 
     # 3. errors
     rc, so, se = run([vfsim, "plot"])

@@ -5,6 +5,8 @@
   OUT/isolation/     variants no_mass_change, no_gap_change, geometry_only × v (grid key params.v
                      only: m_slope comes from each case's deck.resolved.toml)
   OUT/independence/  mesh.file × time.dt (2 meshes × 3 time steps), timeseries with contact
+  OUT/onset/         a `vfsim onset` sweep: v ∈ {1.0 … 1.3} × m_slope ∈ {0, −0.8}, onset pressure
+                     and frequency (one case without an onset in its range)
 
 The numbers are made up but smooth, and follow the paper's trends (f0 drops 10 Hz at m = −0.8,
 σ̂_vm dips then rises by 40 %, …), so that trends.md has something to confirm. Case names, the
@@ -175,6 +177,32 @@ def main():
             write_case(os.path.join(out, "independence", "cases", case), {"v": 1.3, "m_slope": -1.6}, summ, 1.3, True,
                        series_scale=1 + 0.04 / f + 0.02 * h, mesh="../m5/" + mesh, dt=dt)
     write_study(os.path.join(out, "independence"), ["mesh.file", "time.dt"], rows)
+    write_onset_study(os.path.join(out, "onset"))
+
+
+def write_onset_study(folder):
+    """A sweep of `vfsim onset` over v × m_slope: onset pressure and frequency per case; the
+    case v = 1.3, m_slope = 0 found no onset in its range (onset_found false, no values)."""
+    keys = ["onset_found", "onset_pressure_pa", "onset_frequency_hz"]
+    rows = []
+    for m in (0.0, -0.8):
+        for v in (1.0, 1.1, 1.2, 1.3):
+            case = f"base__v={v:.2f}__m_slope={m:.2f}"
+            x = v - 1.0
+            summ = {"status": "completed", "analysis": "onset", "onset_found": True,
+                    "onset_pressure_pa": 260.0 + 400.0 * x * (1 + m), "onset_frequency_hz": 120.0 - 60.0 * x * (1 - m)}
+            if v == 1.3 and m == 0.0:
+                summ = {"status": "completed", "analysis": "onset", "onset_found": False}
+            os.makedirs(os.path.join(folder, "cases", case), exist_ok=True)
+            with open(os.path.join(folder, "cases", case, "summary.json"), "w") as f:
+                json.dump(summ, f)
+            rows.append([case, "base", repr(v), repr(m), "completed"] +
+                        [("" if k not in summ else repr(summ[k]) if not isinstance(summ[k], bool)
+                          else str(summ[k]).lower()) for k in keys])
+    with open(os.path.join(folder, "study.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["case", "variant", "params.v", "params.m_slope", "status"] + keys)
+        w.writerows(rows)
 
 
 if __name__ == "__main__":

@@ -21,7 +21,8 @@ constexpr const char* python = "/usr/bin/python3";
 
 constexpr const char* plot_usage = R"(usage: vfsim plot DIR [DIR...] [-o OUT]
   DIR   a folder written by `vfsim sweep` (study.csv and cases/<case>/); give the main grid,
-        the isolation study and the independence study together to get every figure
+        the isolation study and the independence study together to get every figure; a sweep
+        of `vfsim onset` (command = "onset") gives fig_onset.png (onset pressure and frequency)
   OUT   where the PNGs and trends.md go (default: the first DIR/figures)
 )";
 

@@ -13,7 +13,10 @@ The folders are sorted by what they contain:
   * the main grid (v × m_slope, variant "" / "all"): Figs. 2, 3, 4, 6, 8, 10;
   * the isolation study (variants no_mass_change, no_gap_change, geometry_only): Fig. 11, with
     "all effects" and "no stiffness change" taken from the grid at m_slope = -0.8 and 0;
-  * an independence study (grid keys mesh.file and/or time.dt): Fig. 12.
+  * an independence study (grid keys mesh.file and/or time.dt): Fig. 12;
+  * a sweep of `vfsim onset` (study `command = "onset"`, grid v × m_slope): fig_onset.png, the
+    onset pressure onset_pressure_pa and frequency onset_frequency_hz against v, one line per
+    m_slope (a case without an onset in its range has no point).
 Output in OUT (default: the first DIR/figures): fig*.png and trends.md (paper §9 trends checked
 against the data). A figure whose data are absent is skipped with a printed note; a panel whose
 column is missing or NaN shows a note in place of the curves.
@@ -607,6 +610,16 @@ class Figures:
                        ("contact_length_mean_m", 1e3, r"$\tilde A_c$ (mm)", "mean contact length (per contact)",
                         False)])
 
+    # Onset (issue 14) -----------------------------------------------------------------------
+    def fig_onset(self):
+        """A sweep of `vfsim onset`: onset pressure and frequency (linear stability) vs v, per m̄′."""
+        self.fig_vs_v("fig_onset.png",
+                      f"Phonation onset from linear stability (vfsim onset) vs cover swelling v, per {M_SYM}",
+                      [("onset_pressure_pa", 1.0, r"onset pressure $p_\mathrm{sub}^*$ (Pa)", "onset pressure",
+                        False),
+                       ("onset_frequency_hz", 1.0, "onset frequency (Hz)", "frequency of the mode at onset",
+                        False)])
+
     # Fig. 11 -------------------------------------------------------------------------------
     def fig11(self):
         name = "fig11_isolation.png"
@@ -1048,7 +1061,8 @@ def main(argv=None):
     os.makedirs(out, exist_ok=True)
     data = Data(studies)
     figs = Figures(plt, data, out)
-    for f in (figs.fig2, figs.fig3, figs.fig4, figs.fig6, figs.fig8, figs.fig10, figs.fig11, figs.fig12):
+    for f in (figs.fig2, figs.fig3, figs.fig4, figs.fig6, figs.fig8, figs.fig10, figs.fig11, figs.fig12,
+              figs.fig_onset):
         try:
             f()
         except Exception as e:  # one broken figure must not cost the others
