@@ -237,3 +237,45 @@ TEST_CASE("bernoulli_strips: refuses a 4D surface, a wrong plane count and unequ
     p.variant = "nonsense";
     CHECK_THROWS_AS(BernoulliStrips(p), vfsim::Error);
 }
+
+TEST_CASE("bernoulli_strips: the pressure derivative equals central differences, strip by strip", "[bernoulli_strips]") {
+    Extruded e = extrude();
+    BernoulliStrips f(params());
+    NullResults nr;
+    f.setup(e.surface, nr);
+    // A z-varying shape: every interior plane narrowed by its own amount, so each strip has its
+    // own minimum and separation node (the end planes stay, as on the clamped mesh).
+    std::vector<Vec3> x = e.surface.reference;
+    for (size_t k = 0; k < x.size(); ++k)
+        if (e.plane[k] > 0 && e.plane[k] < NZ && e.index[k] > 0 && e.index[k] < 11)
+            x[k].y() += 4e-4 * std::sin(0.7 * e.plane[k] + 0.3 * e.index[k]) + 2e-4;
+    CouplingStep in;
+    in.step = 1;
+    in.x = &x;
+    std::vector<vfsim::PressureSensitivity> d;
+    REQUIRE(f.pressure_derivative(in, d) == Status::ok);
+    const size_t n = x.size();
+    std::vector<double> T(n * 3 * n, 0.0);
+    for (const auto& s : d) {
+        REQUIRE(s.node >= 0);
+        REQUIRE(static_cast<size_t>(s.node) < n);
+        REQUIRE(static_cast<size_t>(s.wrt) < n);
+        CHECK(e.plane[s.node] == e.plane[s.wrt]);  // no entry couples two strips
+        T[s.node * 3 * n + 3 * s.wrt + s.component] += s.value;
+    }
+    CHECK(d.size() > n);  // the jet node's column is there, not only the diagonal
+    const double h = 1e-10, scale = p_sub / 2e-4;  // Pa/m: p_sub over a channel width
+    double worst = 0;
+    for (size_t j = 0; j < n; ++j)
+        for (int c = 0; c < 3; ++c) {
+            std::vector<Vec3> xp = x, xm = x;
+            xp[j][c] += h, xm[j][c] -= h;
+            const Run rp = evaluate(f, xp), rm = evaluate(f, xm);
+            for (size_t i = 0; i < n; ++i) {
+                const double fd = (rp.pressure[i] - rm.pressure[i]) / (2 * h);
+                worst = std::max(worst, std::abs(fd - T[i * 3 * n + 3 * j + c]) / scale);
+            }
+        }
+    INFO("worst |FD - derivative| / (p_sub / 0.2 mm) = " << worst);
+    CHECK(worst <= 1e-6);
+}

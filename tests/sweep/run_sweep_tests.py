@@ -10,7 +10,7 @@ SCRATCH_DIR  emptied and refilled: study files and one output folder per sweep
 Every case runs 400 steps (t_end = 5 ms at dt = 1.25e-5 s), about a second each.
   study_errors    bad study files (also a misspelt params.x): file:line:col, did-you-mean,
                   exit 1; usage errors exit 2
-  shipped         the study files of inputs/studies expand to 35, 21 and 15 valid cases
+  shipped         the study files of inputs/studies expand to 35, 21, 15, 8 and 8 valid cases
                   (--check: every deck is validated, nothing runs)
   complete        2 variants × 2×2 grid with -j 2: every case completed, one row each in
                   study.csv / study.json with the grid keys and the summary keys
@@ -157,7 +157,8 @@ def test_study_errors():
 def test_shipped():
     """The paper's study files: the right number of cases, each deck valid (--check)."""
     studies = os.path.join(args.source, "inputs", "studies")
-    expect = {"paper_grid.toml": 35, "paper_isolation.toml": 21, "independence.toml": 15}
+    expect = {"paper_grid.toml": 35, "paper_isolation.toml": 21, "independence.toml": 15, "onset_grid.toml": 8,
+              "modal_grid.toml": 8}
     listed = {}
     for name, n in expect.items():
         code, out, err = run(["sweep", os.path.join(studies, name), "--check"], timeout=600)
