@@ -17,6 +17,7 @@ import csv
 import json
 import math
 import pathlib
+import shutil
 import subprocess
 import sys
 
@@ -24,7 +25,8 @@ vfsim, source, work = sys.argv[1], pathlib.Path(sys.argv[2]).resolve(), pathlib.
 part = sys.argv[sys.argv.index("--part") + 1]
 deck = source / "inputs" / "decks" / "m5_swelling.toml"
 failures = []
-work.mkdir(parents=True, exist_ok=True)
+shutil.rmtree(work, ignore_errors=True)  # a rerun must not find an earlier run's folders ("skipped (done)")
+work.mkdir(parents=True)
 
 
 def check(cond, what):
