@@ -22,3 +22,8 @@ vfsim_add_test(test_dof_map SOURCES test_dof_map.cpp LIBS vfsim_kernel_internal)
 # GCC 12 reports a false "may be used uninitialized" when node_vector() is inlined into Catch's
 # expression templates here (the vectors are filled two lines before).
 target_compile_options(test_dof_map PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)  # a GCC-only warning
+# Check C9 (physics-spec-3d-growth.md A11): a material parameter per cell from an earlier run.
+vfsim_add_test(test_cell_parameter SOURCES test_cell_parameter.cpp
+  ${CMAKE_SOURCE_DIR}/materials/swelling_svk/swelling_svk.cpp LIBS vfsim_kernel_internal)
+target_compile_definitions(test_cell_parameter PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}")

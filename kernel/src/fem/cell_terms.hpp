@@ -63,11 +63,12 @@ inline std::string refusal(Status s, const char* what, double value, const char*
     return buf;
 }
 
-/// Elastic and viscous cell terms of every cell into R and (if K) the tangent values.
+/// Elastic and viscous cell terms of every cell into R and (if K) the tangent values; each
+/// cell's elastic law is cell_material[c] (its region's, or its own).
 template <int Dim>
 AssemblyStatus assemble(const P1Elements<Dim>& el, const std::vector<Region>& regions,
-                        const std::vector<int>& cell_region, const History& history, const AssemblyRequest& q,
-                        Vector& R, double* K) {
+                        const std::vector<int>& cell_region, const std::vector<const Material*>& cell_material,
+                        const History& history, const AssemblyRequest& q, Vector& R, double* K) {
     using El = P1Elements<Dim>;
     constexpr int nn = El::cell_nodes, nd = El::cell_dofs, nv = El::voigt;
     constexpr auto pairs = voigt_pairs<Dim>();
@@ -92,7 +93,7 @@ AssemblyStatus assemble(const P1Elements<Dim>& el, const std::vector<Region>& re
             sp.history = h < 0 ? nullptr : history.committed + h;
             sp.history_new = h < 0 ? nullptr : history.trial + h;
         }
-        Status s = reg.material->stress(sp, S, K ? &C : nullptr);
+        Status s = cell_material[c]->stress(sp, S, K ? &C : nullptr);
         if (s != Status::ok || !S.allFinite()) {
             st.status = s != Status::ok ? s : Status::failed;
             st.where = "cell " + std::to_string(c + 1) + " (region " + reg.name + ", material " +

@@ -15,6 +15,8 @@ namespace vfsim {
 
 System::System(Mesh mesh) : mesh_(std::move(mesh)), dofs_(mesh_.dim, static_cast<int>(mesh_.nodes.size())) {
     cell_region_.assign(mesh_.cells.size(), -1);
+    cell_material_.assign(mesh_.cells.size(), nullptr);
+    cell_density_.assign(mesh_.cells.size(), 0.0);
     if (mesh_.dim == 3)
         tet_.build_cells(mesh_, dofs_);
     else
@@ -108,15 +110,27 @@ void System::add_region(Region r) {
     const int hs = r.material ? r.material->history_size() : 0;
     if (hs < 0)
         throw Error("region '" + r.name + "': the material declares " + std::to_string(hs) + " history variables");
-    for (int c : r.cells) {
+    const bool own_laws = !r.cell_materials.empty(), own_densities = !r.cell_densities.empty();
+    if ((own_laws && r.cell_materials.size() != r.cells.size()) ||
+        (own_densities && r.cell_densities.size() != r.cells.size()))
+        throw Error("internal: region '" + r.name + "': per-cell laws or densities for " +
+                    std::to_string(own_laws ? r.cell_materials.size() : r.cell_densities.size()) + " of " +
+                    std::to_string(r.cells.size()) + " cells");
+    for (size_t k = 0; k < r.cells.size(); ++k) {
+        const int c = r.cells[k];
         if (cell_region_[c] >= 0)
             throw Error("cell " + std::to_string(c + 1) + " belongs to region '" + regions_[cell_region_[c]].name +
                         "' and to region '" + r.name + "'");
         cell_region_[c] = static_cast<int>(regions_.size());
+        const Material* law = own_laws ? r.cell_materials[k].get() : r.material.get();
+        if (own_laws && law->history_size() != hs)
+            throw Error("internal: region '" + r.name + "': the laws of its cells differ in history size");
+        cell_material_[c] = law;
+        cell_density_[c] = own_densities ? r.cell_densities[k] : r.density;
         if (hs == 0) continue;
         history_offset_[c] = static_cast<int>(history_.size());
         history_.resize(history_.size() + hs);
-        r.material->initial_history(history_.data() + history_offset_[c]);
+        law->initial_history(history_.data() + history_offset_[c]);
     }
     history_new_ = history_;
     regions_.push_back(std::move(r));
@@ -233,7 +247,7 @@ void System::finalize_elements(P1Elements<Dim>& el) {
     mass_ = pattern_;
     double* m = mass_.valuePtr();
     for (size_t c = 0; c < mesh_.cells.size(); ++c) {
-        const double rhoA = regions_[cell_region_[c]].density * el.measure[c] / denominator;
+        const double rhoA = cell_density_[c] * el.measure[c] / denominator;
         for (int a = 0; a < El::cell_nodes; ++a)
             for (int b = 0; b < El::cell_nodes; ++b)
                 for (int i = 0; i < Dim; ++i)
@@ -259,7 +273,7 @@ AssemblyStatus System::assemble_terms(const P1Elements<Dim>& el, const AssemblyR
     // Cells: elastic (total Lagrangian, P = F S) and viscous (small strain rate) stress.
     const cells::History history{history_offset_.empty() ? nullptr : &history_offset_, history_.data(),
                                  history_new_.data()};
-    AssemblyStatus st = cells::assemble(el, regions_, cell_region_, history, q, R, K);
+    AssemblyStatus st = cells::assemble(el, regions_, cell_region_, cell_material_, history, q, R, K);
     if (!st.ok()) return st;
     // Surface laws (e.g. a membrane) on facet groups.
     st = facets::surfaces(el, surfaces_, facet_geometry_, u, R, K);

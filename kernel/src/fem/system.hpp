@@ -50,6 +50,12 @@ struct Region {
     /// Plugin type names of the laws ("my_material"), named when a law refuses a state.
     std::string material_type, viscosity_type;
     double density = 0;  ///< kg/m³ used in the mass matrix
+    /// Optional: one law per cell of `cells` (same order), e.g. a material parameter given per
+    /// cell (run/cell_parameter.hpp); empty = `material` for every cell. Laws of one region
+    /// must share their history size.
+    std::vector<std::shared_ptr<const Material>> cell_materials;
+    /// Optional: ρ (kg/m³) per cell of `cells` (same order); empty = `density` for every cell.
+    std::vector<double> cell_densities;
 };
 
 struct SurfaceTerm {
@@ -151,6 +157,10 @@ public:
     const std::vector<char>& constrained() const { return constrained_; }
     /// Region index of each cell (-1 if the cell belongs to no region).
     const std::vector<int>& cell_region() const { return cell_region_; }
+    /// The elastic law of cell c: its region's, or the cell's own (Region::cell_materials).
+    const Material& material(int c) const { return *cell_material_[c]; }
+    /// ρ (kg/m³) of cell c in the mass matrix: its region's, or the cell's own (Region::cell_densities).
+    double density(int c) const { return cell_density_[c]; }
 
     // --- the materials' per-cell history (Material::history_size()) ---
     /// Committed history of every cell, concatenated (empty when no law has any).
@@ -186,11 +196,13 @@ private:
     std::vector<ContactTerm> contacts_;
     std::vector<char> constrained_;
     std::vector<int> cell_region_;
-    std::vector<int> history_offset_;            ///< per cell, into history_ (-1: none)
-    std::vector<double> history_, history_new_;  ///< committed and trial history of every cell
-    std::vector<Facet> facet_geometry_;          ///< what a surface law gets of each facet
-    P1Elements<2> tri_;                          ///< the elements of a 2D mesh (empty in 3D)
-    P1Elements<3> tet_;                          ///< the elements of a 3D mesh (empty in 2D)
+    std::vector<const Material*> cell_material_;  ///< per cell: its law (owned by regions_)
+    std::vector<double> cell_density_;            ///< per cell: ρ in the mass matrix (kg/m³)
+    std::vector<int> history_offset_;             ///< per cell, into history_ (-1: none)
+    std::vector<double> history_, history_new_;   ///< committed and trial history of every cell
+    std::vector<Facet> facet_geometry_;           ///< what a surface law gets of each facet
+    P1Elements<2> tri_;                           ///< the elements of a 2D mesh (empty in 3D)
+    P1Elements<3> tet_;                           ///< the elements of a 3D mesh (empty in 2D)
     SparseMatrix pattern_, mass_;
     std::vector<int> constrained_row_nz_;   ///< value indices lying in constrained rows
     std::vector<int> constrained_diag_nz_;  ///< diagonal value index per constrained dof

@@ -76,6 +76,29 @@ ParamList dirichlet_keys() {
 ParamList region_keys() {
     ParamList p;
     p.string("cells", "triangle group of the region; its name prefixes the region's summary keys");
+    p.string("cell_parameter",
+             "a real parameter of the material given per cell (e.g. the swelling ratio \"v\"); empty: the same "
+             "law in every cell")
+        .fallback(std::string());
+    p.string("cell_parameter_rule",
+             "distribute: x_c = base + κ D_c with the deck's value as the region's volume mean (D = the earlier "
+             "run's field); values: x_c = the earlier run's field as it is")
+        .fallback(std::string("distribute"))
+        .one_of({"distribute", "values"});
+    p.string("cell_parameter_run",
+             "folder of the earlier vfsim run whose cell field sets the parameter (relative to the deck); not "
+             "needed when the deck's value equals cell_parameter_base")
+        .fallback(std::string());
+    p.string("cell_parameter_field", "cell array of the earlier run's averages.vtu, e.g. a damage measure")
+        .fallback(std::string("viscous_dissipation_mean_w_m3"));
+    p.real("cell_parameter_base", "1",
+           "value where the field is zero (rule distribute); the earlier run must have had the parameter at it")
+        .fallback(1.0);
+    p.string("cell_parameter_density",
+             "mass density of the cells: that of the region's mean value in every cell (as the reference code), or "
+             "each cell's own (the physical choice)")
+        .fallback(std::string("mean"))
+        .one_of({"mean", "per_cell"});
     return p;
 }
 

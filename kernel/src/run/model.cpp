@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include <vfsim/error.hpp>
@@ -12,6 +13,7 @@
 #include "input/sections.hpp"
 #include "input/suggest.hpp"
 #include "mesh/gmsh_reader.hpp"
+#include "run/cell_parameter.hpp"
 #include "run/deck_tables.hpp"
 #include "run/model_checks.hpp"
 
@@ -79,6 +81,8 @@ private:
     void read_settings();
     void read_output();
     void read_regions();
+    void read_cell_parameter(toml::table& t, const ParamValues& v, toml::table& mt, size_t index,
+                             const std::string& ctx, Region& r);
     void read_dirichlet();
     void read_surfaces();
     void read_tractions();
@@ -253,8 +257,114 @@ void ModelReader::read_regions() {
             r.viscosity_type = plugin_entry(deck_, reg_, *vt, Kind::viscosity, ctx + " viscosity").name;
         }
         r.density = reference_density_ ? r.material->reference_density() : r.material->current_density();
+        read_cell_parameter(t, v, *mt, i, ctx, r);
         m_.system->add_region(std::move(r));
     }
+    // The per-cell parameters on the whole mesh, for ParaView: a region without its own
+    // values shows its material's value of that parameter (NaN if its law has none).
+    for (auto& [name, values] : m_.cell_fields) {
+        const std::string param = name.substr(std::string("cell_parameter_").size());
+        for (size_t i = 0; i < regions.size(); ++i) {
+            const toml::table* mt = (*regions[i])["material"].as_table();
+            const auto x = mt ? (*mt)[param].value<double>() : std::nullopt;
+            for (int c : m_.system->mesh().cells_of((*regions[i])["cells"].value_or(std::string())))
+                if (std::isnan(values[c]) && x) values[c] = *x;
+        }
+    }
+}
+
+/// `cell_parameter = "v"` of a [[region]]: one law per cell with its own value of that
+/// parameter, from a cell field of an earlier run (run/cell_parameter.hpp).
+void ModelReader::read_cell_parameter(toml::table& t, const ParamValues& v, toml::table& mt, size_t index,
+                                      const std::string& ctx, Region& r) {
+    const std::string param = v.string("cell_parameter");
+    if (param.empty()) return;
+    const toml::node& pnode = *t.get("cell_parameter");
+    const TypeEntry& e = plugin_entry(deck_, reg_, mt, Kind::material, ctx + " material");
+    const ParamSpec* spec = nullptr;
+    for (const ParamSpec& ps : e.params.specs())
+        if (ps.name == param) spec = &ps;
+    if (!spec || spec->type != ParamType::real || !mt[param].is_number()) {
+        std::string reals;
+        for (const ParamSpec& ps : e.params.specs())
+            if (ps.type == ParamType::real) reals += (reals.empty() ? "" : ", ") + ps.name;
+        throw Error(deck_.where(pnode) + ": " + ctx + " cell_parameter = \"" + param + "\": the material (" + e.name +
+                    ") has no real parameter of that name; its real parameters: " + reals);
+    }
+    const double mean = *mt[param].value<double>();
+    const double base = v.real("cell_parameter_base");
+    const bool distribute = v.string("cell_parameter_rule") == "distribute";
+    std::vector<double> values;
+    std::vector<double> measure(r.cells.size());
+    for (size_t k = 0; k < r.cells.size(); ++k) measure[k] = m_.system->cell_measure(r.cells[k]);
+    const std::string run_text = v.string("cell_parameter_run");
+    fs::path run = run_text;
+    if (run.is_relative()) run = deck_.dir() / run;
+    std::error_code ec;
+    if (distribute && mean == base) {
+        values.assign(r.cells.size(), base);  // A11.1: x̄ = base is the uniform field, no earlier run
+    } else if (allow_pending_earlier_runs() && !run_text.empty() && !fs::exists(run, ec)) {
+        values.assign(r.cells.size(), base);  // a sweep's check before the earlier case has run
+    } else {
+        const toml::node& rnode = t.get("cell_parameter_run") ? *t.get("cell_parameter_run") : pnode;
+        if (run_text.empty())
+            throw Error(deck_.where(rnode) + ": " + ctx + " cell_parameter = \"" + param + "\" needs " +
+                        "cell_parameter_run = \"<folder of the earlier run>\" (its " +
+                        v.string("cell_parameter_field") + " sets " + param + " per cell)" +
+                        (distribute ? "; with " + param + " = " + fmt(base) + " (cell_parameter_base) none is needed"
+                                    : std::string()));
+        run = fs::absolute(run).lexically_normal();
+        fs::path mesh_file = deck_.root()["mesh"]["file"].value_or(std::string());
+        if (mesh_file.is_relative()) mesh_file = deck_.dir() / mesh_file;
+        const std::vector<double> field = at_node(deck_, rnode, [&] {
+            return read_earlier_run_field(
+                {run, v.string("cell_parameter_field")}, mesh_file, m_.system->mesh().num_cells(),
+                distribute ? "region." + std::to_string(index) + ".material." + param : "", base);
+        });
+        std::vector<double> own(r.cells.size());
+        for (size_t k = 0; k < r.cells.size(); ++k) own[k] = field[r.cells[k]];
+        values =
+            distribute ? at_node(deck_, rnode, [&] { return distribute_by_field(measure, own, mean, base); }) : own;
+    }
+    // One law per distinct value (cells of equal value share it), each validated as the deck's.
+    std::map<double, std::shared_ptr<const Material>> laws;
+    r.cell_materials.resize(r.cells.size());
+    const bool per_cell_density = v.string("cell_parameter_density") == "per_cell";
+    if (per_cell_density) r.cell_densities.resize(r.cells.size());
+    for (size_t k = 0; k < r.cells.size(); ++k) {
+        auto& law = laws[values[k]];
+        if (!law) {
+            toml::table copy = mt;
+            copy.insert_or_assign(param, values[k]);
+            law = at_node(deck_, pnode, [&] {
+                return make_plugin<Material>(deck_, reg_, copy,
+                                             ctx + " material (" + param + " = " + fmt(values[k], 9) + " in cell " +
+                                                 std::to_string(r.cells[k] + 1) + ")");
+            });
+        }
+        r.cell_materials[k] = law;
+        if (per_cell_density)
+            r.cell_densities[k] = reference_density_ ? law->reference_density() : law->current_density();
+    }
+    // Summary: the volume mean (the deck's value for rule distribute), min and max.
+    double vol = 0, sum = 0, lo = INFINITY, hi = -INFINITY;
+    for (size_t k = 0; k < values.size(); ++k) {
+        vol += measure[k];
+        sum += measure[k] * values[k];
+        lo = std::min(lo, values[k]);
+        hi = std::max(hi, values[k]);
+    }
+    m_.summary_scalars.emplace_back(r.name + "_" + param + "_mean", sum / vol);
+    m_.summary_scalars.emplace_back(r.name + "_" + param + "_min", lo);
+    m_.summary_scalars.emplace_back(r.name + "_" + param + "_max", hi);
+    const std::string name = "cell_parameter_" + param;
+    auto it =
+        std::find_if(m_.cell_fields.begin(), m_.cell_fields.end(), [&](const auto& f) { return f.first == name; });
+    if (it == m_.cell_fields.end()) {
+        m_.cell_fields.emplace_back(name, std::vector<double>(m_.system->mesh().num_cells(), NAN));
+        it = std::prev(m_.cell_fields.end());
+    }
+    for (size_t k = 0; k < r.cells.size(); ++k) it->second[r.cells[k]] = values[k];
 }
 
 void ModelReader::read_dirichlet() {

@@ -56,6 +56,11 @@ struct Model {
     std::vector<TractionPhase> traction_phases;
     std::vector<std::shared_ptr<Postprocessor>> post;
     std::vector<std::string> post_context;  ///< "[[postprocess]] #2 (<type>)" per postprocessor
+    /// Material parameters given per cell ([[region]] cell_parameter, run/cell_parameter.hpp):
+    /// ("cell_parameter_<name>", one value per mesh cell) for every fields/*.vtu.
+    std::vector<std::pair<std::string, std::vector<double>>> cell_fields;
+    /// Scalars fixed when the model is built (the per-cell parameter's mean, min, max) for summary.json.
+    std::vector<std::pair<std::string, double>> summary_scalars;
 
     /// Switch the dead loads to the static (false) or the dynamic (true) phase.
     void set_traction_phase(bool dynamic_phase);

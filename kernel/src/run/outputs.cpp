@@ -69,6 +69,7 @@ void FieldWriter::write(int step, double t, const Vector& u, const Vector* v) {
     }
     FieldData fd;
     fd.point_vectors = {{"displacement_m", &disp_}, {"velocity_m_s", &vel_}};
+    fd.cell_scalars = cell_fields_;
     series_.write(step, t, mesh_, fd);
 }
 

@@ -72,6 +72,11 @@ public:
     FieldWriter(const std::filesystem::path& out_dir, const Mesh& mesh, const DofMap& dofs,
                 const std::vector<VtuSeries::Entry>* prior);
     void write(int step, double t, const Vector& u, const Vector* v);
+    /// A constant cell array (one value per cell, e.g. a per-cell material parameter) written
+    /// into every step's file; `values` must outlive the writer.
+    void add_cell_field(const std::string& name, const std::vector<double>* values) {
+        cell_fields_.emplace_back(name, values);
+    }
     void finish() { series_.finish(); }
     std::vector<VtuSeries::Entry> entries() const { return series_.entries(); }
 
@@ -80,6 +85,7 @@ private:
     const DofMap& dofs_;
     VtuSeries series_;
     std::vector<Vec3> disp_, vel_;
+    std::vector<std::pair<std::string, const std::vector<double>*>> cell_fields_;
 };
 
 /// The rows of timeseries.csv: one per stored level, through the step view.

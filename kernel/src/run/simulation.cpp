@@ -126,6 +126,7 @@ int RunSession::run() {
     log_header();
     deck_.write_resolved(out_dir_ / "deck.resolved.toml");
     fields_.emplace(out_dir_, sys_.mesh(), sys_.dofs(), restart_ ? &restart_->ck.fields : nullptr);
+    for (const auto& [name, values] : m_.cell_fields) fields_->add_cell_field(name, &values);
     if (restart_) {
         for (const auto& [key, value] : restart_->ck.summary)
             std::visit([&, &key = key](const auto& x) { summary_.set(key, x); }, value);
@@ -157,6 +158,7 @@ bool RunSession::static_phase(Vector& u) {
         total_ref += a;
     }
     summary_.set("total_area_ref_m2", total_ref);
+    for (const auto& [key, value] : m_.summary_scalars) summary_.set(key, value);
 
     NewtonSettings static_newton = m_.settings.newton;
     static_newton.reuse_jacobian = false;  // few solves, strongly nonlinear: always exact

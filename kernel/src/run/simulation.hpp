@@ -54,6 +54,7 @@ public:
     int run(const std::filesystem::path& out_dir, bool progress);
     const Deck& deck() const { return deck_; }
     System& system() { return *model_.system; }
+    const Model& model() const { return model_; }
 
 private:
     Deck deck_;

@@ -22,7 +22,6 @@ CellNodes SystemStepView::cell_nodes(int c) const {
 const std::string& SystemStepView::cell_region(int c) const { return sys_.regions()[sys_.cell_region()[c]].name; }
 
 Mat3 SystemStepView::elastic_cauchy_stress(int c) const {
-    const Region& r = sys_.regions()[sys_.cell_region()[c]];
     StressPoint p;
     p.F = sys_.deformation_gradient(c, *u_);
     if (const int h = sys_.history_offset(c); h >= 0) {  // the committed history of the level
@@ -31,7 +30,7 @@ Mat3 SystemStepView::elastic_cauchy_stress(int c) const {
         p.history_new = history_scratch_.data() + h;
     }
     Mat3 S;
-    if (r.material->stress(p, S, nullptr) != Status::ok) return Mat3::Constant(NAN);
+    if (sys_.material(c).stress(p, S, nullptr) != Status::ok) return Mat3::Constant(NAN);
     return p.F * S * p.F.transpose() / p.F.determinant();
 }
 
@@ -43,7 +42,7 @@ Mat3 SystemStepView::viscous_stress(int c) const {
     return sv;
 }
 
-double SystemStepView::density(int c) const { return sys_.regions()[sys_.cell_region()[c]].density; }
+double SystemStepView::density(int c) const { return sys_.density(c); }
 
 int SystemStepView::num_contact_facets(int k) const {
     return static_cast<int>(sys_.contacts()[contacts_.blocks()[k].term].facets.size());
