@@ -8,7 +8,8 @@
    trends the synthetic numbers were made to satisfy, and notes for the missing column and the
    failed and pending cases;
 2. the grid alone with the default output folder → DIR/figures with Figs. 2–10, Figs. 11 and 12
-   skipped with a note;
+   skipped with a note; a 3D grid (summaries with flow_strips) → Figs. 3–10 titled "3D model",
+   Fig. 2 skipped with the reason, trends.md marked 3D; 2D cases given with it are left out;
 3. usage and input errors: no folder → exit 2, a folder without data → exit 1;
 4. the script under a Python without matplotlib (`python3 -S`: no dist-packages) names the
    Debian package python3-matplotlib.
@@ -143,6 +144,20 @@ def main():
           "without the isolation and independence studies Figs. 11 and 12 are not written")
     check("fig11_isolation.png skipped" in so and "fig12_independence.png skipped" in so,
           "the skipped figures are noted")
+
+    # 2b. a 3D study: the same figures from its summaries, volumes and contact areas, Fig. 2 left to ParaView
+    grid3d = os.path.join(work, "grid3d")
+    out3d = os.path.join(work, "figures3d")
+    rc, so, se = run([vfsim, "plot", grid3d, "-o", out3d])
+    check(rc == 0, f"vfsim plot GRID3D exits 0 (got {rc}; {se.strip()[-300:]})")
+    for name in ALL_FIGS[1:6]:
+        p = os.path.join(out3d, name)
+        check(os.path.isfile(p) and png_problem(p) is None and ink_fraction(p) > 0.02, f"3D: {name} written, with content")
+    check("fig2_outline.png skipped: 3D model" in so, "3D: Fig. 2 is skipped with the reason")
+    tr3 = os.path.join(out3d, "trends.md")
+    check(os.path.isfile(tr3) and "of the 3D model" in open(tr3).read().splitlines()[0], "3D: trends.md says 3D model")
+    rc, so, se = run([vfsim, "plot", grid3d, grid, "-o", os.path.join(work, "mixed")])
+    check(rc == 0 and "is a 2D case among 3D ones: ignored" in so, "2D cases given with a 3D study are noted and left out")
 
     # 3. errors
     rc, so, se = run([vfsim, "plot"])

@@ -147,6 +147,20 @@ def main():
     write_study(os.path.join(out, "grid"), ["params.v", "params.m_slope"], rows,
                 drop_columns=("collision_pressure_max_pa",), blank=("base__v=1.15__m_slope=-0.80", "f0_hz"))
 
+    # the 3D model: its summaries have flow_strips, areas are volumes (× 1.5 cm), contact areas
+    rows = []
+    for m in ms:
+        for v in vs:
+            case = f"base__v={v:.2f}__m_slope={m:.2f}"
+            summ = grid_values(v, m)
+            for k in ("cover_area_ref_m2", "cover_area_swollen_m2", "total_area_swollen_m2"):
+                summ[k] *= 0.015
+            summ["contact_length_mean_m"] *= 0.01
+            rows.append((case, "base", {"params.v": v, "params.m_slope": m}, summ))
+            write_case(os.path.join(out, "grid3d", "cases", case), {"v": v, "m_slope": m}, dict(summ, flow_strips=16),
+                       v, False)
+    write_study(os.path.join(out, "grid3d"), ["params.v", "params.m_slope"], rows)
+
     rows = []
     factor = {"no_mass_change": (0.97, 0.85, 0.9), "no_gap_change": (1.02, 0.9, 0.8), "geometry_only": (0.9, 0.6, 0.5)}
     for variant, (fv, fw, fp) in factor.items():

@@ -14,6 +14,11 @@ The folders are sorted by what they contain:
   * the isolation study (variants no_mass_change, no_gap_change, geometry_only): Fig. 11, with
     "all effects" and "no stiffness change" taken from the grid at m_slope = -0.8 and 0;
   * an independence study (grid keys mesh.file and/or time.dt): Fig. 12.
+A study of the 3D model (its cases' summaries have `flow_strips`: one Bernoulli strip per node
+plane) gives the same figures from its per-case summaries, titled "3D model", with volumes
+(mm³) for the cover (Fig. 3) and contact areas (mm²) for the contact extent (Fig. 10); Fig. 2
+(the outline of one section) is left to ParaView (fields/step_000000.vtu). 2D and 3D studies
+go to separate `vfsim plot` calls (given together, the first grid case's model is used).
 Output in OUT (default: the first DIR/figures): fig*.png and trends.md (paper §9 trends checked
 against the data). A figure whose data are absent is skipped with a printed note; a panel whose
 column is missing or NaN shows a note in place of the curves.
@@ -169,6 +174,8 @@ class Case:
             mesh = d if isinstance(d, str) else None
         self.mesh = mesh
         self.ok = self.status.lower() in OK_STATUS
+        # The 3D model: a Bernoulli strip per node plane (its flow reports how many).
+        self.dim3 = finite(self.summary.get("flow_strips")) or toml_get(self.deck(), "flow.type") == "bernoulli_strips"
 
     def deck(self):
         if self._deck is None:
@@ -309,6 +316,13 @@ class Data:
                     self.isolation.setdefault(c.variant, []).append(c)
                 else:
                     note(f"{c.study}: case {c.name} has an unknown variant '{c.variant}'; ignored")
+        # One model per call: a 3D grid's volumes are not a 2D grid's areas per unit depth.
+        self.dim3 = bool(self.grid) and self.grid[0].dim3
+        other = [c for c in self.grid if c.dim3 != self.dim3]
+        for c in other:
+            note(f"case {c.name} ({c.study}) is a {'3D' if c.dim3 else '2D'} case among "
+                 f"{'3D' if self.dim3 else '2D'} ones: ignored (plot 2D and 3D studies separately)")
+        self.grid = [c for c in self.grid if c.dim3 == self.dim3]
         failed = [c for c in self.grid + self.indep + sum(self.isolation.values(), []) if not c.ok]
         for c in failed:
             note(f"case {c.name} ({c.study}) has status '{c.status}': only its static state is used")
@@ -398,7 +412,7 @@ class Figures:
     def new(self, ncols, title, width=4.3, height=3.7, nrows=1):
         fig, axes = self.plt.subplots(nrows, ncols, figsize=(width * ncols, height * nrows), layout="constrained",
                                       squeeze=False)
-        fig.suptitle(title, fontsize=10)
+        fig.suptitle(("3D model — " if self.d.dim3 else "") + title, fontsize=10)
         return fig, list(axes.flat)
 
     def save(self, fig, name, drew_any, why="no data"):
@@ -468,6 +482,9 @@ class Figures:
     # Fig. 2 --------------------------------------------------------------------------------
     def fig2(self):
         name = "fig2_outline.png"
+        if self.d.dim3:
+            return self.skip(name, "3D model: static_surface.csv holds every node plane; the swollen outline of "
+                                   "each section is in the cases' fields/step_000000.vtu (ParaView)")
         cands = [c for c in self.d.grid if c.v is not None and c.file("static_surface.csv")]
         if not cands:
             cands = [c for c in self.d.all_cases if c.v is not None and c.file("static_surface.csv")]
@@ -516,20 +533,22 @@ class Figures:
         cases, m = self.d.nominal()
         if not cases:
             return self.skip(name, "no grid case at m_slope = −0.8")
-        fig, axes = self.new(3, f"Fig. 3 — cover area (volume per unit depth) of the static swollen state vs v "
-                                f"at {M_SYM} = {fmt_m(m)}")
+        # In 3D the *_area_* keys are volumes (m³).
+        what, scale, unit = ("volume", 1e9, "mm³") if self.d.dim3 else ("area", 1e6, "mm² per unit depth")
+        fig, axes = self.new(3, f"Fig. 3 — cover {'volume' if self.d.dim3 else 'area (volume per unit depth)'} "
+                                f"of the static swollen state vs v at {M_SYM} = {fmt_m(m)}")
         drew = False
         # (a) absolute
         ax = axes[0]
-        xs, ys = curve(cases, "cover_area_swollen_m2", 1e6)
+        xs, ys = curve(cases, "cover_area_swollen_m2", scale)
         if xs:
             ax.plot(xs, ys, "o-", color="C0", label="cover, swollen")
-            xr, yr = curve(cases, "cover_area_ref_m2", 1e6)
+            xr, yr = curve(cases, "cover_area_ref_m2", scale)
             if yr:
                 ax.plot(xr, yr, ":", color="0.4", label="cover, reference")
-            ax.set_title("absolute cover area")
+            ax.set_title(f"absolute cover {what}")
             ax.set_xlabel(V_LABEL)
-            ax.set_ylabel("cover area (mm² per unit depth)")
+            ax.set_ylabel(f"cover {what} ({unit})")
             ax.legend()
             drew = True
         else:
@@ -542,7 +561,7 @@ class Figures:
             ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", color="C1")
             ax.set_title("cover share of the whole fold")
             ax.set_xlabel(V_LABEL)
-            ax.set_ylabel("cover area / total area (%)")
+            ax.set_ylabel(f"cover {what} / total {what} (%)")
             drew = True
         else:
             key = "total_area_swollen_m2" if not curve(cases, "total_area_swollen_m2")[0] else "cover_area_swollen_m2"
@@ -555,9 +574,9 @@ class Figures:
             ax.plot(xs, [p[1] for p in pts], "o-", color="C2", label="actual (static equilibrium)")
             vv = [min(xs), max(xs)]
             ax.plot(vv, [100.0 * (v - 1.0) for v in vv], "--", color="0.3", label="prescribed $(v-1)\\cdot100$ %")
-            ax.set_title("cover area change vs v = 1")
+            ax.set_title(f"cover {what} change vs v = 1")
             ax.set_xlabel(V_LABEL)
-            ax.set_ylabel("cover area change (%)")
+            ax.set_ylabel(f"cover {what} change (%)")
             ax.legend()
             drew = True
         else:
@@ -604,6 +623,8 @@ class Figures:
                       f"Fig. 10 — collision: mean and maximum contact pressure and contact length vs v, per {M_SYM}",
                       [("collision_pressure_mean_pa", 1e-3, r"$\hat p_c$ (kPa)", "mean collision pressure", False),
                        ("collision_pressure_max_pa", 1e-3, r"max $p_c$ (kPa)", "maximum collision pressure", False),
+                       ("contact_length_mean_m", 1e6, r"$\tilde A_c$ (mm²)", "mean contact area (per contact)",
+                        False) if self.d.dim3 else
                        ("contact_length_mean_m", 1e3, r"$\tilde A_c$ (mm)", "mean contact length (per contact)",
                         False)])
 
@@ -1017,7 +1038,8 @@ class Trends:
                          rows[-1][1] < rows[0][1])
 
     def markdown(self, sources):
-        out = ["# Trends of the paper (physics-spec §9) checked against the data", ""]
+        out = ["# Trends of the paper (physics-spec §9) checked against the data"
+               + (" of the 3D model (the paper's trends are 2D: read them as a comparison)" if self.d.dim3 else ""), ""]
         out.append("Data: " + ", ".join(f"`{s}`" for s in sources) + ".")
         out.append(f"Nominal stiffness slope m = −0.8; changes from v = 1.0 to 1.3 unless stated. A trend "
                    f"holds when its direction matches and, where the paper gives a number, the value lies "
