@@ -5,7 +5,7 @@
 set(VFSIM_SWEEP_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/run_sweep_tests.py)
 add_test(NAME sweep_studies
   COMMAND /usr/bin/python3 ${VFSIM_SWEEP_TESTS} $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/scratch -k study_errors,shipped,complete,rerun,failures,interrupt)
+          ${CMAKE_CURRENT_BINARY_DIR}/scratch -k study_errors,shipped,complete,rerun,failures,interrupt,reference)
 set_tests_properties(sweep_studies PROPERTIES LABELS "sweep" TIMEOUT 300)
 
 # The same study over two MPI ranks (mpirun -np 2) and as two --shard processes (a Slurm job

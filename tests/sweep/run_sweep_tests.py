@@ -30,6 +30,13 @@ Every case runs 400 steps (t_end = 5 ms at dt = 1.25e-5 s), about a second each.
                   "pending", exit 3); a last plain sweep runs only what is missing; the locks
                   refuse a second copy of a shard, a split sharing a running case and a whole
                   sweep over running shards; a bad --shard is a usage error
+  reference       [reference_case] (physics-spec-3d-growth.md A11): a 2×2 grid whose v = 1.1
+                  cases read the damage field of their v = 1.0 case (listed after them):
+                  those run first (the dependent cases start after their summary.json is
+                  written), get its folder as cell_parameter_run, and distribute v (cover
+                  mean 1.1, min < max, field cell_parameter_v in fields/*.vtu); bad
+                  [reference_case] tables are refused with file:line:col; main_3d.toml
+                  --check lists 21 valid cases with the setup cases' folders as overrides
 Python 3 standard library only.
 """
 import argparse
@@ -437,9 +444,82 @@ def test_shards():
         check(code == EXIT_USAGE and "--shard needs K/N" in err, f"--shard {bad}: usage error (exit {code})")
 
 
+def reference_study(path, grid_v="[1.1, 1.0]", reference="{ \"params.v\" = 1.0 }", key="region.0.cell_parameter_run"):
+    mesh = os.path.join(args.source, "inputs", "m5", "m5_ga3_cl1.00.msh")
+    write(path, f"""\
+# v = 1.1 distributed by the viscous dissipation of the v = 1.0 run of the same m_slope
+deck = "{deck_rel(os.path.dirname(path))}"
+set = ["time.t_end=0.005", 'mesh.file="{mesh}"', 'region.0.cell_parameter="v"']
+
+[grid]
+"params.v" = {grid_v}
+"params.m_slope" = [0.0, -0.8]
+
+[reference_case]
+key = "{key}"
+grid = {reference}
+""")
+    return path
+
+
+def test_reference():
+    study = reference_study(os.path.join(args.scratch, "reference.toml"))
+    out = os.path.join(args.scratch, "reference")
+    code, _, err = run(["sweep", study, "-o", out, "-j", "2"])
+    check(code == EXIT_OK, f"sweep with [reference_case] -j 2 exits 0 (got {code}; stderr tail {err[-800:]!r})")
+    header, rows = read_csv(os.path.join(out, "study.csv"))
+    col = {h: i for i, h in enumerate(header)}
+    names = [r[0] for r in rows]
+    check(names == ["base__v=1.1__m_slope=0.0", "base__v=1.1__m_slope=-0.8", "base__v=1.0__m_slope=0.0",
+                    "base__v=1.0__m_slope=-0.8"], f"the table keeps the grid order: {names}")
+    check(all(r[col["status"]] == "completed" for r in rows), "every case completed")
+    for m in ("0.0", "-0.8"):
+        dep = os.path.join(out, "cases", f"base__v=1.1__m_slope={m}")
+        ref = os.path.join(out, "cases", f"base__v=1.0__m_slope={m}")
+        with open(os.path.join(dep, "case.toml")) as f:
+            case = f.read()
+        check(f'"region.0.cell_parameter_run=\\"{os.path.abspath(ref)}\\""' in case,
+              f"m_slope={m}: the dependent case reads its reference case's folder ({ref})")
+        started = os.path.getmtime(os.path.join(dep, "deck.resolved.toml"))
+        ended = os.path.getmtime(os.path.join(ref, "summary.json"))
+        check(started >= ended, f"m_slope={m}: the dependent case started after its reference finished "
+              f"({started - ended:+.3f} s)")
+        with open(os.path.join(dep, "summary.json")) as f:
+            summ = json.load(f)
+        check(abs(summ.get("cover_v_mean", 0) - 1.1) < 1e-12 and summ["cover_v_min"] < summ["cover_v_max"]
+              and summ["cover_v_min"] >= 1.0,
+              f"m_slope={m}: cover v distributed, mean 1.1 (mean {summ.get('cover_v_mean')}, "
+              f"min {summ.get('cover_v_min')}, max {summ.get('cover_v_max')})")
+        with open(os.path.join(dep, "fields", "step_000000.vtu")) as f:
+            check('Name="cell_parameter_v"' in f.read(), f"m_slope={m}: fields/*.vtu hold cell_parameter_v")
+        with open(os.path.join(ref, "case.toml")) as f:
+            check("cell_parameter_run" not in f.read(), f"m_slope={m}: the reference case reads no other case")
+    # Bad [reference_case] tables: file:line:col and what is wrong.
+    for grid_v, reference, key, want in [
+            ("[1.1, 1.0]", '{ "params.v" = 1.05 }', "region.0.cell_parameter_run", "is not one of the grid's values"),
+            ("[1.1, 1.0]", '{ "params.w" = 1.0 }', "region.0.cell_parameter_run", "is not a key of [grid]"),
+            ("[1.1, 1.0]", '{ "params.v" = 1.0 }', "params.v", "is a grid key")]:
+        bad = reference_study(os.path.join(args.scratch, "bad_reference.toml"), grid_v, reference, key)
+        code, _, err = run(["sweep", bad, "--check"])
+        check(code == EXIT_INPUT and want in err and re.search(r"bad_reference\.toml:\d+:\d+", err),
+              f"[reference_case] {reference} key {key}: refused with file:line:col, '{want}' (exit {code}: {err[-300:]!r})")
+    # The shipped 3D study: 21 valid cases, setup cases first, their folders given to the others.
+    code, outp, err = run(["sweep", os.path.join(args.source, "inputs", "studies", "main_3d.toml"), "--check",
+                           "-o", os.path.join(args.scratch, "main_3d")], timeout=600)
+    lines = outp.splitlines()
+    check(code == EXIT_OK and len(lines) == 21 and "21 cases, all valid" in err,
+          f"main_3d.toml: 21 valid cases (exit {code}, {len(lines)} listed; {err[-400:]!r})")
+    check([l.split()[0] for l in lines[:3]] == ["base__v=1.0__m_slope=0.0", "base__v=1.0__m_slope=-0.8",
+                                                "base__v=1.0__m_slope=-1.6"] and
+          "cell_parameter_run" not in " ".join(lines[:3]), "main_3d: the three setup runs first, reading nothing")
+    dep = [l for l in lines if l.startswith("base__v=1.3__m_slope=-0.8 ")]
+    check(len(dep) == 1 and "cases/base__v=1.0__m_slope=-0.8" in dep[0],
+          f"main_3d: v = 1.3, m = -0.8 reads the setup run of m = -0.8: {dep}")
+
+
 TESTS = [("study_errors", test_study_errors), ("shipped", test_shipped), ("complete", test_complete),
          ("rerun", test_rerun), ("failures", test_failures), ("interrupt", test_interrupt),
-         ("mpi", test_mpi), ("shards", test_shards)]
+         ("mpi", test_mpi), ("shards", test_shards), ("reference", test_reference)]
 NEEDS_COMPLETE = ("rerun", "interrupt", "mpi", "shards")  # they compare with the tables of complete
 
 

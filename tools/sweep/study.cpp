@@ -210,6 +210,57 @@ private:
     std::string file_;
 };
 
+// [reference_case]: each case's reference (Case::reference), see study.hpp.
+void read_reference_case(const Reader& rd, const toml::table& root, Study& st) {
+    const toml::node* n = root.get("reference_case");
+    if (!n) return;
+    const auto* t = n->as_table();
+    if (!t) rd.fail(*n, "'reference_case' must be a table: [reference_case] with key = \"...\" and grid = { ... }");
+    rd.known_keys(*t, {"key", "grid"}, "[reference_case]");
+    const toml::node* key = t->get("key");
+    const auto key_text = key ? key->value<std::string>() : std::nullopt;
+    if (!key_text || key_text->empty() || override_key(*key_text + "=0") != *key_text)
+        rd.fail(key ? *key : *n,
+                "[reference_case] needs key = \"<--set key>\", the deck key that gets the reference case's "
+                "folder, e.g. \"region.0.cell_parameter_run\"");
+    for (const GridKey& g : st.grid)
+        if (g.key == *key_text) rd.fail(*key, "[reference_case] key '" + *key_text + "' is a grid key");
+    const toml::node* grid = t->get("grid");
+    const auto* gt = grid ? grid->as_table() : nullptr;
+    if (!gt || gt->empty())
+        rd.fail(grid ? *grid : *n,
+                "[reference_case] needs grid = { \"<grid key>\" = <value> }: the values that make a case's "
+                "reference case, e.g. { \"params.v\" = 1.0 }");
+    std::vector<Leaf> leaves;
+    flatten(*gt, "", leaves);
+    std::vector<std::pair<std::size_t, std::size_t>> fixed;  // (grid key, value index)
+    for (const Leaf& l : leaves) {
+        std::size_t k = 0;
+        while (k < st.grid.size() && st.grid[k].key != l.key) ++k;
+        if (k == st.grid.size()) {
+            std::vector<std::string> keys;
+            for (const GridKey& g : st.grid) keys.push_back(g.key);
+            rd.fail(*l.node,
+                    "[reference_case] grid key '" + l.key + "' is not a key of [grid]" + did_you_mean(l.key, keys));
+        }
+        const std::string text = grid_value(*l.node).toml;
+        std::size_t i = 0;
+        while (i < st.grid[k].values.size() && st.grid[k].values[i].toml != text) ++i;
+        if (i == st.grid[k].values.size())
+            rd.fail(*l.node, "[reference_case] " + l.key + " = " + text + " is not one of the grid's values of '" +
+                                 l.key + "': no case would be the reference");
+        fixed.emplace_back(k, i);
+    }
+    st.reference_key = *key_text;
+    for (Case& c : st.cases) {
+        std::vector<std::size_t> want = c.value_index;
+        for (const auto& [k, i] : fixed) want[k] = i;
+        if (want == c.value_index) continue;  // its own reference
+        for (std::size_t r = 0; r < st.cases.size(); ++r)
+            if (st.cases[r].variant == c.variant && st.cases[r].value_index == want) c.reference = static_cast<int>(r);
+    }
+}
+
 }  // namespace
 
 std::string override_key(const std::string& text) {
@@ -239,7 +290,7 @@ Study load_study(const fs::path& file) {
     } catch (const toml::parse_error& e) {
         throw Error(position(e.source(), name) + ": TOML syntax error: " + std::string(e.description()));
     }
-    rd.known_keys(root, {"deck", "command", "set", "grid", "variant"}, "the study file");
+    rd.known_keys(root, {"deck", "command", "set", "grid", "variant", "reference_case"}, "the study file");
     if (const toml::node* c = root.get("command")) {
         const auto v = c->value<std::string>();
         if (!v || (*v != "run" && *v != "modal" && *v != "onset"))
@@ -392,6 +443,7 @@ Study load_study(const fs::path& file) {
             if (k == 0) break;
         }
     }
+    read_reference_case(rd, root, st);
     return st;
 }
 

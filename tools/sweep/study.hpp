@@ -19,6 +19,18 @@
 // then one "key=value" per grid key (so a variant may replace a study-wide value; setting a
 // grid key anywhere else is an error, since the grid would always win).
 //
+// A reference case (optional): cases that read an earlier case's run folder, e.g. the damage
+// field of the unswollen run that distributes the swelling (physics-spec-3d-growth.md A11):
+//
+//   [reference_case]
+//   key = "region.0.cell_parameter_run"  # the --set key the sweep gives that case's folder
+//   grid = { "params.v" = 1.0 }          # which case: this one's values with these replaced
+//
+// Each case whose values differ from `grid` depends on the case of the same variant with those
+// values replaced: it gets `--set key="<DIR/cases/<reference>>"` (absolute), starts only once
+// that case has completed, and fails without running when it failed. A case that is its own
+// reference gets nothing. Every `grid` key must be a grid key and its value one of its values.
+//
 // Cases are ordered by variant (file order), then by the grid's product in lexicographic order
 // of the keys as written (the first key varies slowest, values in the order listed). A case is
 // named "<variant>__<k1>=<x1>__<k2>=<x2>…" with the last component of each key (the whole key
@@ -57,6 +69,8 @@ struct Case {
     std::string variant;                   ///< Variant::name
     std::vector<std::size_t> value_index;  ///< per grid key, the index of its value
     std::vector<std::string> overrides;    ///< everything passed as --set, in order
+    /// Index (into Study::cases) of the case whose folder this one reads ([reference_case]), or -1.
+    int reference = -1;
 };
 
 struct Study {
@@ -68,6 +82,7 @@ struct Study {
     std::vector<Case> cases;
 
     std::string command = "run";  ///< what each case runs: "run", "modal" or "onset"
+    std::string reference_key;    ///< [reference_case] key ("" without one)
 };
 
 /// Read and check a study file, and expand its cases. Throws vfsim::Error with file:line:col

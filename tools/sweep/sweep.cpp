@@ -47,6 +47,7 @@
 #include "io/printable.hpp"
 #include "io/text_input.hpp"
 #include "plugins/loader.hpp"
+#include "run/cell_parameter.hpp"
 #include "run/deck_check.hpp"
 #include "run/run_folder.hpp"
 #include "run/simulation.hpp"
@@ -234,6 +235,8 @@ struct Job {
     std::string summary;  ///< the text of the case's summary.json once it finished (or was done)
     pid_t pid = -1;
     clock::time_point start;
+    Job* reference = nullptr;     ///< the case whose folder this one reads ([reference_case]), or null
+    bool check_at_start = false;  ///< its deck reads the reference's results: checked once they exist
 };
 
 std::string toml_quote(const std::string& s) {
@@ -309,7 +312,14 @@ void remove_stale_summary(const fs::path& dir) {
 // ------------------------------------------------------------------------------------------
 // Checking a case before anything runs: exactly what `vfsim check` does.
 
-std::string check_case(const Study& st, const Case& c) {
+/// `pending_reference`: the case reads the results of a case that has not run yet, so its
+/// deck is checked without them (run/cell_parameter.hpp) and again when it starts.
+std::string check_case(const Study& st, const Case& c, bool pending_reference = false) {
+    struct Allow {
+        explicit Allow(bool on) : was(allow_pending_earlier_runs()) { allow_pending_earlier_runs() = on; }
+        ~Allow() { allow_pending_earlier_runs() = was; }
+        bool was;
+    } allow(pending_reference);
     try {
         PluginManager pm;  // a fresh one per case: a deck's [plugins] must not leak into the next
         pm.load_default_folders();
@@ -419,10 +429,16 @@ Table build_table(const Study& st, const std::vector<Job>& jobs) {
 }
 
 // `--check`: every case's name and overrides on stdout, the invalid ones on stderr.
-int check_only(const Study& st) {
+int check_only(const Study& st, const fs::path& out) {
     std::size_t invalid = 0;
-    for (const Case& c : st.cases) {
-        const std::string why = check_case(st, c);
+    for (Case c : st.cases) {
+        // A case that reads its reference case's folder: checked as it will run, that folder
+        // being the one the sweep gives it (its results are read if they are there already).
+        if (c.reference >= 0)
+            c.overrides.push_back(
+                st.reference_key + "=" +
+                toml_quote(fs::absolute(out / "cases" / st.cases[c.reference].name).lexically_normal().string()));
+        const std::string why = check_case(st, c, c.reference >= 0);
         std::string line = c.name;
         for (const std::string& o : c.overrides) line += "  " + o;
         std::cout << line << "\n";
@@ -486,6 +502,18 @@ public:
             jobs_[i].c = &st_.cases[i];
             jobs_[i].dir = opt_.out / "cases" / st_.cases[i].name;
         }
+        // [reference_case]: a case reads its reference case's folder, so both run here, in order.
+        for (std::size_t i = 0; i < st_.cases.size(); ++i) {
+            Case& c = st_.cases[i];
+            if (c.reference < 0) continue;
+            if (parts_ > 1)
+                throw Error(st_.file.string() + ": [reference_case]: case " + c.name + " reads the results of case " +
+                            st_.cases[c.reference].name +
+                            ", so the study runs in one process (not split by --shard or mpirun); run it without them");
+            jobs_[i].reference = &jobs_[c.reference];
+            const fs::path ref = fs::absolute(jobs_[c.reference].dir).lexically_normal();
+            c.overrides.push_back(st_.reference_key + "=" + toml_quote(ref.string()));
+        }
         lock_output();
         if (opt_.table) return table_only();
 
@@ -501,7 +529,9 @@ public:
                 report(j, "skipped (done)");
                 continue;
             }
-            const std::string why = check_case(st_, *j.c);
+            // A case that reads its reference's results is checked when it starts (they exist then).
+            j.check_at_start = j.reference && j.reference->state != State::completed;
+            const std::string why = check_case(st_, *j.c, j.check_at_start);
             // A case folder is a run folder (the run refuses a foreign one): never one that
             // holds something else, and marked before case.toml and case.log go in.
             if (!fs::exists(j.dir / "case.toml")) RunFolder::check_usable(j.dir);
@@ -702,6 +732,15 @@ private:
     }
 
     void start(Job& j) {
+        if (j.check_at_start) {
+            if (const std::string why = check_case(st_, *j.c); !why.empty()) {
+                j.state = State::failed;
+                j.failure = "the deck of this case is invalid: " + why;
+                write_file_atomic(j.dir / "case.log", "vfsim sweep: case not run: " + j.failure + "\n");
+                report(j, "failed: " + j.failure + " (see " + (j.dir / "case.log").string() + ")");
+                return;
+            }
+        }
         std::vector<std::string> args = {st_.command, deck_abs_.string(), "-o", fs::absolute(j.dir).string()};
         for (const std::string& o : j.c->overrides) args.insert(args.end(), {"--set", o});
         args.push_back("--quiet");
@@ -754,9 +793,25 @@ private:
         ::sigprocmask(SIG_BLOCK, &wait_set, nullptr);
 
         int stop_signal = 0, signals = 0;
-        std::size_t next = 0;
+        std::vector<Job*> waiting = to_run;  // in case order; a case starts once its reference completed
         for (;;) {
-            while (!stop_signal && running_.size() < opt_.jobs && next < to_run.size()) start(*to_run[next++]);
+            for (auto it = waiting.begin(); !stop_signal && running_.size() < opt_.jobs && it != waiting.end();) {
+                Job& j = **it;
+                const State ref = j.reference ? j.reference->state : State::completed;
+                if (ref == State::completed) {
+                    it = waiting.erase(it);
+                    start(j);
+                } else if (ref == State::failed) {
+                    it = waiting.erase(it);
+                    j.state = State::failed;
+                    j.failure = "its reference case " + j.reference->c->name + " failed (see " +
+                                (j.reference->dir / "case.log").string() + ")";
+                    write_file_atomic(j.dir / "case.log", "vfsim sweep: case not run: " + j.failure + "\n");
+                    report(j, "failed: " + j.failure);
+                } else {
+                    ++it;  // its reference is pending or running
+                }
+            }
             if (running_.empty()) break;
             bool reaped = false;
             for (;;) {
@@ -837,7 +892,7 @@ int sweep_command(int argc, char** argv) {
         Study st = load_study(opt.study);
         // The checks of the cases (check_case) read the same switch as every other command.
         if (opt.no_deck_plugins) ::setenv("VFSIM_NO_DECK_PLUGINS", "1", 1);
-        if (opt.check) return check_only(st);
+        if (opt.check) return check_only(st, opt.out);
         return Sweep(opt, std::move(st), ranks.get(), child_mask).run();
     } catch (const std::exception& e) {
         std::cerr << "vfsim: error: " << printable(e.what(), true) << "\n";
