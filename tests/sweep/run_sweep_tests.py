@@ -35,7 +35,8 @@ Every case runs 400 steps (t_end = 5 ms at dt = 1.25e-5 s), about a second each.
                   those run first (the dependent cases start after their summary.json is
                   written), get its folder as cell_parameter_run, and distribute v (cover
                   mean 1.1, min < max, field cell_parameter_v in fields/*.vtu); bad
-                  [reference_case] tables are refused with file:line:col; main_3d.toml
+                  [reference_case] tables are refused with file:line:col; a failed reference
+                  case fails its dependents without running them; main_3d.toml
                   --check lists 21 valid cases with the setup cases' folders as overrides
 Python 3 standard library only.
 """
@@ -494,6 +495,15 @@ def test_reference():
             check('Name="cell_parameter_v"' in f.read(), f"m_slope={m}: fields/*.vtu hold cell_parameter_v")
         with open(os.path.join(ref, "case.toml")) as f:
             check("cell_parameter_run" not in f.read(), f"m_slope={m}: the reference case reads no other case")
+    # A reference case that fails (here its deck is rejected: v = 0): its dependents fail unrun.
+    bad = reference_study(os.path.join(args.scratch, "failing_reference.toml"), "[1.1, 0.0]", '{ "params.v" = 0.0 }')
+    out2 = os.path.join(args.scratch, "failing_reference")
+    code, _, err = run(["sweep", bad, "-o", out2, "-j", "2"])
+    dep_log = os.path.join(out2, "cases", "base__v=1.1__m_slope=0.0", "case.log")
+    text = open(dep_log).read() if os.path.isfile(dep_log) else ""
+    check(code == EXIT_FAILED and "its reference case base__v=0.0__m_slope=0.0 failed" in text and
+          not os.path.exists(os.path.join(out2, "cases", "base__v=1.1__m_slope=0.0", "summary.json")),
+          f"a failed reference case fails its dependent cases without running them (exit {code}; {text[-300:]!r})")
     # Bad [reference_case] tables: file:line:col and what is wrong.
     for grid_v, reference, key, want in [
             ("[1.1, 1.0]", '{ "params.v" = 1.05 }', "region.0.cell_parameter_run", "is not one of the grid's values"),
