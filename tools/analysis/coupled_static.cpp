@@ -10,7 +10,7 @@ namespace vfsim::analysis {
 void prepare_couplings(Model& m, const Vector& u_static) {
     Summary scratch;
     RunResults results(scratch);
-    m.couplings.setup(*m.system, u_static, results, m.constants);
+    m.couplings.setup(*m.system, u_static, m.settings.dt, results, m.constants);
     m.contacts.place_planes(*m.system, m.constants);
     std::string why;
     if (!m.couplings.start(*m.system, u_static, 0.0, m.signals, why)) throw Error(why);

@@ -61,6 +61,9 @@ struct CouplingSurface {
     std::vector<std::pair<std::string, int>> named_points;
     Vec3 body_max_reference = Vec3::Zero();  ///< componentwise maximum over all mesh nodes, reference (m)
     Vec3 body_max_static = Vec3::Zero();     ///< the same in the static state (m)
+    /// The run's nominal time step Δt (s, `[time] dt`), for a coupling whose discretisation is
+    /// tied to it (a wave-reflection duct); 0 where no time stepping follows. ABI 2.1.
+    double dt = 0;
 };
 
 /// What a coupling gets at a level.

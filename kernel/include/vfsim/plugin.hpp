@@ -20,7 +20,9 @@
 // ABI 2.0: couplings (stateful, time-aware, chained by signals) instead of flows; signals and
 // RunSetup for postprocessors; contact planes as block parameters; versionless entry point.
 #define VFSIM_ABI_MAJOR 2
-#define VFSIM_ABI_MINOR 0
+// ABI 2.1: CouplingSurface::dt (the run's Δt at setup) and Results::output_folder() (a file of
+// a postprocessor's own in the run folder), both appended.
+#define VFSIM_ABI_MINOR 1
 
 #define VFSIM_STR2(x) #x
 #define VFSIM_STR(x) VFSIM_STR2(x)

@@ -87,6 +87,9 @@ public:
     virtual void scalar(const std::string& key, double value) = 0;
     /// A per-cell field (one value per cell) for averages.vtu; the name carries the unit.
     virtual void cell_field(const std::string& name, const std::vector<double>& values) = 0;
+    /// The run's folder, where a postprocessor may write a file of its own at finish() (e.g.
+    /// sound.wav); empty when there is none (unit tests, summaries captured in memory). ABI 2.1.
+    virtual std::string output_folder() const { return {}; }
 };
 
 class Postprocessor {

@@ -245,7 +245,35 @@ Deck Deck::parse(const std::string& text, const std::string& source_name, const 
         d.overrides_.push_back(o);
     }
     d.substitute();
+    d.absolute_plugin_files();
     return d;
+}
+
+// A plugin key whose name ends in `_file` (e.g. a tract's `area_file`) is a path relative to the
+// deck's folder, as [mesh] file is: made absolute once at load, so the plugin opens it from any
+// working directory and the resolved deck (written into the run folder) still names it.
+void Deck::absolute_plugin_files() {
+    const fs::path base = dir();
+    const auto in_table = [&](toml::table& t) {
+        for (auto&& [key, node] : t) {
+            const std::string k(key.str());
+            toml::value<std::string>* v = node.as_string();
+            if (!v || v->get().empty() || k.size() < 5 || k.compare(k.size() - 5, 5, "_file") != 0) continue;
+            const fs::path p(v->get());
+            if (p.is_absolute()) continue;
+            std::error_code ec;
+            const fs::path a = fs::absolute(base / p, ec);
+            if (!ec) *v = a.lexically_normal().string();
+        }
+    };
+    for (const char* section : {"flow", "postprocess"}) {
+        toml::node* n = root_.get(section);
+        if (!n) continue;
+        if (toml::table* t = n->as_table()) in_table(*t);
+        if (toml::array* a = n->as_array())
+            for (toml::node& e : *a)
+                if (toml::table* t = e.as_table()) in_table(*t);
+    }
 }
 
 fs::path Deck::dir() const {

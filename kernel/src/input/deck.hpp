@@ -77,6 +77,7 @@ public:
 private:
     void apply_override(const std::string& text);
     void substitute();
+    void absolute_plugin_files();      ///< plugin keys `*_file`: relative to dir(), made absolute
     void forget(const toml::node& n);  ///< drop origin records of a node about to be replaced
 
     toml::table root_;

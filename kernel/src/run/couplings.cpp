@@ -56,7 +56,7 @@ void Couplings::gather_positions(const System& sys, const Vector& u, CouplingBlo
     for (size_t i = 0; i < b.surface.nodes.size(); ++i) b.x[i] = position(sys, u, b.surface.nodes[i]);
 }
 
-void Couplings::setup(System& sys, const Vector& u, Results& summary, SignalBus& constants) {
+void Couplings::setup(System& sys, const Vector& u, double dt, Results& summary, SignalBus& constants) {
     const Mesh& msh = sys.mesh();
     Vec3 max_ref = Vec3::Constant(-std::numeric_limits<double>::infinity()), max_static = max_ref;
     for (int n = 0; n < static_cast<int>(msh.nodes.size()); ++n) {
@@ -81,6 +81,7 @@ void Couplings::setup(System& sys, const Vector& u, Results& summary, SignalBus&
                 }
         s.body_max_reference = max_ref;
         s.body_max_static = max_static;
+        s.dt = dt;
         // The coupling's static scalars go to the summary; its declared constants also to the
         // constants bus, where other blocks (a contact plane) find them.
         struct Capture final : Results {

@@ -43,7 +43,7 @@ public:
 
     /// After the static state u: order each surface, set the couplings up (their static
     /// scalars go to `summary`, their constants to `constants`). Throws vfsim::Error.
-    void setup(System& sys, const Vector& u, Results& summary, SignalBus& constants);
+    void setup(System& sys, const Vector& u, double dt, Results& summary, SignalBus& constants);
     /// Signals of the static level (step 0). Returns false with `why` on a failed coupling.
     bool start(const System& sys, const Vector& u, double t, SignalBus& bus, std::string& why);
     /// Trial evaluation of every coupling at a new level, in deck order, with its signals on

@@ -42,7 +42,7 @@ void remove_previous_results(const fs::path& out_dir) {
     std::error_code ec;
     for (const char* f :
          {"summary.json", "timing.json", "timeseries.csv", "timeseries.csv.partial", "static_surface.csv",
-          "averages.vtu", "fields.pvd", "checkpoint.bin", "checkpoint.bin.partial"})
+          "averages.vtu", "fields.pvd", "checkpoint.bin", "checkpoint.bin.partial", "sound.wav"})
         fs::remove(out_dir / f, ec);
     const fs::path fields = out_dir / "fields";
     if (!fs::is_directory(fields, ec)) return;
@@ -122,7 +122,7 @@ void RunResults::claim(const std::string& name, const char* what) {
 }
 
 std::string finish_postprocessors(Model& m, Summary& summary, const fs::path& out_dir) {
-    RunResults results(summary);
+    RunResults results(summary, out_dir);
     for (size_t i = 0; i < m.post.size(); ++i) {
         results.writer(m.post_context[i]);
         try {

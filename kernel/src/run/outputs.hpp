@@ -38,7 +38,7 @@ private:
 /// Postprocessor and coupling results into the summary and the averaged-fields file.
 class RunResults final : public Results {
 public:
-    explicit RunResults(Summary& s) : summary_(s) {}
+    explicit RunResults(Summary& s, std::filesystem::path folder = {}) : summary_(s), folder_(std::move(folder)) {}
     /// The block whose results follow ("[[postprocess]] #2 (<type>)"): a key or field that
     /// another block wrote already is an error naming both, never a silent overwrite.
     void writer(const std::string& who) { who_ = who; }
@@ -51,10 +51,12 @@ public:
         fields_.emplace_back(name, values);
     }
     const std::vector<std::pair<std::string, std::vector<double>>>& fields() const { return fields_; }
+    std::string output_folder() const override { return folder_.string(); }
 
 private:
     void claim(const std::string& name, const char* what);
     Summary& summary_;
+    std::filesystem::path folder_;
     std::string who_;
     std::map<std::string, std::string> written_;  ///< name → the block that wrote it
     std::vector<std::pair<std::string, std::vector<double>>> fields_;

@@ -202,7 +202,7 @@ bool RunSession::static_phase(Vector& u) {
 /// gives the same constants, and the summary keys they set keep their place).
 void RunSession::setup_couplings(const Vector& u_static) {
     RunResults results(summary_);
-    m_.couplings.setup(sys_, u_static, results, m_.constants);
+    m_.couplings.setup(sys_, u_static, m_.settings.dt, results, m_.constants);
     m_.contacts.place_planes(sys_, m_.constants);
     if (!restart_) write_static_surface(out_dir_, m_, u_static);
 }
