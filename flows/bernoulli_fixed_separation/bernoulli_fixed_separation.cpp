@@ -16,7 +16,7 @@
 namespace vfsim::laws {
 
 BernoulliFixedSeparation::BernoulliFixedSeparation(const BernoulliFixedSeparationParameters& p)
-    : BernoulliFlow(p.channel, p.p_sup_from, "bernoulli_fixed_separation"), par_(p) {
+    : BernoulliFlow(p.channel, p.p_sup_from, "bernoulli_fixed_separation", p.p_sup_impedance_from), par_(p) {
     std::ostringstream why;
     if (!std::isfinite(p.p_sub)) why << "p_sub = " << p.p_sub << " Pa must be finite. ";
     if (!std::isfinite(p.p_sup)) why << "p_sup = " << p.p_sup << " Pa must be finite. ";
@@ -25,6 +25,7 @@ BernoulliFixedSeparation::BernoulliFixedSeparation(const BernoulliFixedSeparatio
     if (p.separation_point.empty()) why << "separation_point must name a point group of the mesh. ";
     if (!why.str().empty()) throw Error("bernoulli_fixed_separation: " + why.str());
     set_constant_p_sup(p.p_sup);
+    set_subglottal_pressure(p.p_sub);
 }
 
 void BernoulliFixedSeparation::setup_separation(const CouplingSurface& s) {

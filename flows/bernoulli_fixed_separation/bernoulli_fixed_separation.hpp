@@ -48,9 +48,10 @@ struct BernoulliFixedSeparationParameters {
     double p_sup = 0;      ///< supraglottal (= separation) pressure p_sup (Pa), when p_sup_from is empty
     double rho_air = 1.2;  ///< air density ρ (kg/m³)
     std::string separation_point =
-        "separation-sup";       ///< named mesh point; the flow separates there or at the minimum upstream of it
-    std::string p_sup_from;     ///< signal giving p_sup (empty: the constant)
-    ChannelParameters channel;  ///< the symmetric channel
+        "separation-sup";              ///< named mesh point; the flow separates there or at the minimum upstream of it
+    std::string p_sup_from;            ///< signal giving p_sup (empty: the constant)
+    std::string p_sup_impedance_from;  ///< signal giving Z of p_sup = P_b + Z q (empty: none)
+    ChannelParameters channel;         ///< the symmetric channel
 };
 
 class BernoulliFixedSeparation final : public BernoulliFlow {

@@ -16,6 +16,7 @@ vfsim::ParamList bernoulli_fixed_separation_params() {
              "narrowest section upstream of it if narrower")
         .fallback(std::string("separation-sup"));
     vfsim::laws::declare_p_sup_source(p);
+    vfsim::laws::declare_p_sup_impedance_source(p);
     vfsim::laws::declare_channel_params(p);
     return p;
 }
@@ -33,6 +34,7 @@ void register_all(vfsim::Registry& r) {
             p.rho_air = v.real("rho_air");
             p.separation_point = v.string("separation_point");
             p.p_sup_from = v.string("p_sup_from");
+            p.p_sup_impedance_from = v.string("p_sup_impedance_from");
             p.channel = vfsim::laws::read_channel_params(v);
             return std::make_unique<vfsim::laws::BernoulliFixedSeparation>(p);
         },

@@ -20,7 +20,7 @@ double flow_rate(double p_sub, double p_sup, double rho_air, double A_sep) {
 }
 
 BernoulliSeparation::BernoulliSeparation(const BernoulliSeparationParameters& p)
-    : BernoulliFlow(p.channel, p.p_sup_from, "bernoulli_separation"), par_(p) {
+    : BernoulliFlow(p.channel, p.p_sup_from, "bernoulli_separation", p.p_sup_impedance_from), par_(p) {
     std::ostringstream why;
     if (!std::isfinite(p.p_sub)) why << "p_sub = " << p.p_sub << " Pa must be finite. ";
     if (!std::isfinite(p.p_sup)) why << "p_sup = " << p.p_sup << " Pa must be finite. ";
@@ -29,6 +29,7 @@ BernoulliSeparation::BernoulliSeparation(const BernoulliSeparationParameters& p)
         why << "rho_air = " << p.rho_air << " kg/m^3 must be finite and > 0. ";
     if (!why.str().empty()) throw Error("bernoulli_separation: " + why.str());
     set_constant_p_sup(p.p_sup);
+    set_subglottal_pressure(p.p_sub);
 }
 
 Status BernoulliSeparation::solve(const std::vector<Vec3>& x, double p_sup, FlowSolution& out) const noexcept {

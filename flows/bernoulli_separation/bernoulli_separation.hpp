@@ -31,12 +31,13 @@
 namespace vfsim::laws {
 
 struct BernoulliSeparationParameters {
-    double p_sub = 0;           ///< subglottal pressure p_sub (Pa)
-    double p_sup = 0;           ///< supraglottal (= separation) pressure p_sup (Pa), when p_sup_from is empty
-    double r_sep = 1.2;         ///< separation area ratio r_sep ≥ 1 (1)
-    double rho_air = 1.2;       ///< air density ρ (kg/m³)
-    std::string p_sup_from;     ///< signal giving p_sup (empty: the constant)
-    ChannelParameters channel;  ///< the symmetric channel
+    double p_sub = 0;                  ///< subglottal pressure p_sub (Pa)
+    double p_sup = 0;                  ///< supraglottal (= separation) pressure p_sup (Pa), when p_sup_from is empty
+    double r_sep = 1.2;                ///< separation area ratio r_sep ≥ 1 (1)
+    double rho_air = 1.2;              ///< air density ρ (kg/m³)
+    std::string p_sup_from;            ///< signal giving p_sup (empty: the constant)
+    std::string p_sup_impedance_from;  ///< signal giving Z of p_sup = P_b + Z q (empty: none)
+    ChannelParameters channel;         ///< the symmetric channel
 };
 
 /// q = sign(Δp) sqrt(2|Δp|/ρ) A_sep (m²/s).

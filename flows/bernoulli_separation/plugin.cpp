@@ -12,6 +12,7 @@ vfsim::ParamList bernoulli_separation_params() {
     p.real("r_sep", "1", "separation area ratio: the flow separates where A ≈ r_sep·A_min").fallback(1.2).at_least(1.0);
     p.real("rho_air", "kg/m^3", "air density ρ").fallback(1.2).positive();
     vfsim::laws::declare_p_sup_source(p);
+    vfsim::laws::declare_p_sup_impedance_source(p);
     vfsim::laws::declare_channel_params(p);
     return p;
 }
@@ -27,6 +28,7 @@ void register_all(vfsim::Registry& r) {
                                p.r_sep = v.real("r_sep");
                                p.rho_air = v.real("rho_air");
                                p.p_sup_from = v.string("p_sup_from");
+                               p.p_sup_impedance_from = v.string("p_sup_impedance_from");
                                p.channel = vfsim::laws::read_channel_params(v);
                                return std::make_unique<vfsim::laws::BernoulliSeparation>(p);
                            },

@@ -7,13 +7,25 @@
 /// explicit function of the current surface positions. A derived flow supplies the separation
 /// rule, solve().
 ///
+/// A load that answers the flow at once (a vocal tract: p_sup = P_b + Z q, with P_b known from
+/// the tract's previous level and Z its input impedance per unit depth) is solved implicitly
+/// with `p_sup_impedance_from = "<signal of Z>"` and `p_sup_from = "<signal of P_b>"`: for a
+/// pressure-driven flow q = sign(Δ₀)·κ|Δ₀|^½ with Δ₀ = p_sub − p_sup and κ = √(2/ρ)·A_sep fixed
+/// by the geometry, so the root of q = q_B(P_b + Z q) is closed-form (physics-spec-models §3.6):
+///     q₀ = q_B(P_b),   a = Z q₀² / (2|p_sub − P_b|),   q = q₀|q₀| / (a + √(a² + q₀²))
+/// and the flow is then evaluated once more at p_sup = P_b + Z q (its q equals this root to
+/// round-off). Without it a narrow epilarynx makes the one-level lag of `p_sup_from` alone
+/// unstable (the loop gain Z A_sep²/(ρ q) is well above 1 for the M5 fold and Story's tract).
+///
 /// At the static level (step 0) the flow publishes the glottal width and q = 0 and applies no
 /// pressure (the explicit scheme's p⁰ = 0).
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
 
 #include <vfsim/coupling.hpp>
+#include <vfsim/error.hpp>
 #include <vfsim/params.hpp>
 
 #include "channel.hpp"
@@ -37,10 +49,23 @@ inline void declare_p_sup_source(ParamList& p) {
         .fallback(std::string());
 }
 
+/// Declares p_sup_impedance_from (the implicit tract load of the file comment).
+inline void declare_p_sup_impedance_source(ParamList& p) {
+    p.string("p_sup_impedance_from",
+             "signal of another coupling giving an impedance Z (Pa·s/m², per unit depth) so that "
+             "p_sup = (signal p_sup_from) + Z·q, solved implicitly (a vocal tract: tract_impedance_pa_s_m2); "
+             "empty: p_sup is the p_sup_from signal (or the constant) alone")
+        .fallback(std::string());
+}
+
 class BernoulliFlow : public Coupling {
 public:
-    BernoulliFlow(const ChannelParameters& channel, std::string p_sup_from, std::string law)
-        : channel_(channel), p_sup_from_(std::move(p_sup_from)), law_(std::move(law)) {}
+    BernoulliFlow(const ChannelParameters& channel, std::string p_sup_from, std::string law,
+                  std::string p_sup_impedance_from = {})
+        : channel_(channel),
+          p_sup_from_(std::move(p_sup_from)),
+          impedance_from_(std::move(p_sup_impedance_from)),
+          law_(std::move(law)) {}
 
     SignalList signals() const override {
         return {{"glottal_width_m", "m", "unclamped glottal width min 2(Y_mid − y)"},
@@ -48,12 +73,18 @@ public:
     }
     SignalList constants() const override { return SymmetricChannel::constants(); }
     std::vector<std::string> input_signals() const override {
-        return p_sup_from_.empty() ? std::vector<std::string>{} : std::vector<std::string>{p_sup_from_};
+        std::vector<std::string> in;
+        if (!p_sup_from_.empty()) in.push_back(p_sup_from_);
+        if (!impedance_from_.empty()) in.push_back(impedance_from_);
+        return in;
     }
     SurfaceOrder surface_order() const override { return SurfaceOrder::chain; }
 
     /// The channel (Y_mid, Y_c, A_lb, the prephonatory gap into r), then setup_separation().
     void setup(const CouplingSurface& s, Results& r) override {
+        if (!impedance_from_.empty() && p_sup_from_.empty())
+            throw Error(law_ + ": p_sup_impedance_from = \"" + impedance_from_ +
+                        "\" needs p_sup_from (the pressure P_b the impedance's term Z·q is added to)");
         channel_.setup(s, r, law_);
         setup_separation(s);
         ready_ = true;
@@ -65,8 +96,19 @@ public:
     }
     Status evaluate(const CouplingStep& in, CouplingOutput& out) noexcept override {
         const double p_sup = p_sup_from_.empty() ? p_sup_ : in.inputs[0];
-        const Status st = solve(*in.x, p_sup, work_);
+        Status st = solve(*in.x, p_sup, work_);
         if (st != Status::ok) return st;
+        if (!impedance_from_.empty()) {
+            const double Z = in.inputs[1], q0 = work_.q, dp = std::abs(p_sub_ - p_sup);
+            if (!std::isfinite(Z) || Z < 0) return Status::inadmissible;
+            double q = 0;
+            if (q0 != 0 && dp > 0) {
+                const double a = Z * q0 * q0 / (2 * dp);
+                q = q0 * std::abs(q0) / (a + std::sqrt(a * a + q0 * q0));
+            }
+            st = solve(*in.x, p_sup + Z * q, work_);
+            if (st != Status::ok) return st;
+        }
         for (std::size_t i = 0; i < work_.p.size() && i < out.pressure.size(); ++i) out.pressure[i] = work_.p[i];
         out.signals[0] = channel_.width(*in.x);
         out.signals[1] = work_.q;
@@ -86,14 +128,18 @@ protected:
     /// Derived flows' set-up (e.g. finding a named separation point); throws vfsim::Error.
     virtual void setup_separation(const CouplingSurface& s) { (void)s; }
     void set_constant_p_sup(double p_sup) { p_sup_ = p_sup; }
+    /// p_sub (Pa), which the implicit impedance load needs (Δ₀ = p_sub − P_b).
+    void set_subglottal_pressure(double p_sub) { p_sub_ = p_sub; }
     bool ready() const { return ready_; }
 
     SymmetricChannel channel_;
 
 private:
     std::string p_sup_from_;
+    std::string impedance_from_;
     std::string law_;
     double p_sup_ = 0;
+    double p_sub_ = 0;
     bool ready_ = false;
     FlowSolution work_;  ///< sized at the first evaluation, reused
 };
