@@ -2,3 +2,5 @@
 add_subdirectory(bernoulli_separation)
 add_subdirectory(bernoulli_fixed_separation)
 add_subdirectory(bernoulli_strips)
+add_subdirectory(wra_tract)
+add_subdirectory(prescribed_flow)

@@ -1,0 +1,1 @@
+vfsim_add_plugin(vfsim_prescribed_flow SOURCES plugin.cpp prescribed_flow.cpp)
