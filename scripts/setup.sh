@@ -20,6 +20,8 @@ packages=(
   python3-jsonschema                   # tests/schema: the shipped decks against `vfsim schema`
   python3-matplotlib                   # `vfsim plot`: the figures (Debian's matplotlib, numpy)
   binutils                             # nm/ldd checks of the plugin ABI
+  libsndfile1-dev                      # sound.wav of the radiated pressure (plugins/postprocessors/sound)
+  sox                                  # tests/tract: `sox --i` reads sound.wav back (rate, duration)
 )
 missing=()
 for p in "${packages[@]}"; do
