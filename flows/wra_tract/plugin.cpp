@@ -32,7 +32,8 @@ vfsim::ParamList wra_tract_params() {
 void register_all(vfsim::Registry& r) {
     r.add<vfsim::Coupling>(
         "wra_tract", "wave-reflection-analog vocal tract fed by the glottal flow rate (loads no surface)",
-        wra_tract_params(), [](const vfsim::ParamValues& v) {
+        wra_tract_params(),
+        [](const vfsim::ParamValues& v) {
             using namespace vfsim::acoustics;
             TractParameters p;
             p.flow_rate = v.string("flow_rate");
@@ -54,7 +55,8 @@ void register_all(vfsim::Registry& r) {
             p.lips = l == "closed" ? LipLoad::closed : (l == "open" ? LipLoad::open : LipLoad::rl);
             p.distance = v.real("distance");
             return std::make_unique<WraTract>(p);
-        });
+        },
+        {{"length", 0.343}});  // N = 2 at the conformance suite's Δt = 1 ms (the decks: 0.1715 m, N = 80 at 12.5 µs)
 }
 
 }  // namespace

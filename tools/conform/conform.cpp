@@ -131,10 +131,19 @@ void check_spread(const TypeEntry& e, const ParamValues& base, TypeReport& r) {
             continue;
         }
         ++accepted;
-        r.notes.push_back(id + ": " + sets[k].text);
         TypeReport sub;
         sub.entry = &e;
         check_kind(e, sets[k].values, sub);
+        // A coupling may refuse a parameter set only once it knows the run (e.g. a duct whose
+        // section count must follow from the Δt): noted, and its checks are not counted.
+        const auto at_setup = std::find_if(sub.checks.begin(), sub.checks.end(), [](const CheckResult& c) {
+            return c.name == "state: set up on a channel surface" && c.outcome == Outcome::fail;
+        });
+        if (at_setup != sub.checks.end()) {
+            r.notes.push_back(id + ": " + sets[k].text + " (refused by the law at setup: " + at_setup->measured + ")");
+            continue;
+        }
+        r.notes.push_back(id + ": " + sets[k].text);
         for (const CheckResult& c : sub.checks) {
             if (c.outcome == Outcome::not_applicable) continue;
             auto it = std::find_if(rows.begin(), rows.end(), [&](const SpreadRow& x) { return x.name == c.name; });

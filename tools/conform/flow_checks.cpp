@@ -65,6 +65,7 @@ CouplingSurface surface_of(int n, double y_mid_guess) {
     }
     s.static_position = s.reference;
     s.body_max_reference = s.body_max_static = Vec3(channel_length, body_top, 0.0);
+    s.dt = 1e-3;  // the Δt evaluate() steps with below (ABI 2.1: a duct's sections follow from it)
     const int m = (n - 1) / 20;
     s.named_points = {{"separation-inf", 9 * m}, {"minimum", 11 * m}, {"separation-sup", 14 * m}};
     return s;
