@@ -21,7 +21,9 @@
 // RunSetup for postprocessors; contact planes as block parameters; versionless entry point.
 // ABI 2.1: the optional PressureDerivative interface of a coupling (coupling.hpp). A 2.0
 // library loads unchanged (its couplings do not have it); a 2.1 library is refused by a 2.0
-// kernel, which lacks the interface's type info.
+// kernel, which lacks the interface's type info. Also in 2.1: CouplingSurface::dt (the run's Δt
+// at setup) and Results::output_folder() (a file of a postprocessor's own in the run folder),
+// both appended.
 #define VFSIM_ABI_MAJOR 2
 #define VFSIM_ABI_MINOR 1
 
