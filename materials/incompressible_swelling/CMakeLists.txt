@@ -1,0 +1,3 @@
+vfsim_add_plugin(vfsim_incompressible_swelling SOURCES plugin.cpp incompressible_swelling.cpp)
+vfsim_add_test(test_incompressible_swelling SOURCES test_incompressible_swelling.cpp incompressible_swelling.cpp
+  LIBS vfsim_kernel_internal)
