@@ -2,3 +2,4 @@
 add_subdirectory(bernoulli_separation)
 add_subdirectory(bernoulli_fixed_separation)
 add_subdirectory(bernoulli_strips)
+add_subdirectory(bernoulli_smooth_min)
