@@ -19,6 +19,13 @@ double flow_rate(double p_sub, double p_sup, double rho_air, double A_sep) {
     return sign * std::sqrt(2.0 * std::abs(dp) / rho_air) * A_sep;
 }
 
+std::size_t area_ratio_separation(const std::vector<double>& area, std::size_t i_min, double A_sep) {
+    std::size_t i_sep = i_min;
+    for (std::size_t i = i_min + 1; i < area.size(); ++i)
+        if (std::abs(area[i] - A_sep) < std::abs(area[i_sep] - A_sep)) i_sep = i;
+    return i_sep;
+}
+
 BernoulliSeparation::BernoulliSeparation(const BernoulliSeparationParameters& p)
     : BernoulliFlow(p.channel, p.p_sup_from, "bernoulli_separation"), par_(p) {
     std::ostringstream why;
@@ -47,9 +54,7 @@ Status BernoulliSeparation::solve(const std::vector<Vec3>& x, double p_sup, Flow
 
     // separation: the first node at or after the minimum whose width is closest to A_sep
     const double A_sep = par_.r_sep * A_min;
-    std::size_t i_sep = i_min;
-    for (std::size_t i = i_min + 1; i < n; ++i)
-        if (std::abs(out.area[i] - A_sep) < std::abs(out.area[i_sep] - A_sep)) i_sep = i;
+    const std::size_t i_sep = area_ratio_separation(out.area, i_min, A_sep);
 
     const double q = flow_rate(par_.p_sub, p_sup, par_.rho_air, A_sep);
     const double dynamic = 0.5 * par_.rho_air * q * q;  // ½ρq² (Pa·m²)

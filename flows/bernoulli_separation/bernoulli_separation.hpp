@@ -42,6 +42,10 @@ struct BernoulliSeparationParameters {
 /// q = sign(Δp) sqrt(2|Δp|/ρ) A_sep (m²/s).
 double flow_rate(double p_sub, double p_sup, double rho_air, double A_sep);
 
+/// The separation node of the area-ratio rule: the first index i ≥ i_min whose width A_i (m)
+/// is closest to A_sep (m); i_min is a candidate. Shared with bernoulli_flow_driven.
+std::size_t area_ratio_separation(const std::vector<double>& area, std::size_t i_min, double A_sep);
+
 class BernoulliSeparation final : public BernoulliFlow {
 public:
     /// Throws vfsim::Error for non-finite pressures, r_sep < 1 or ρ ≤ 0.
