@@ -10,7 +10,7 @@ foreach(lib vfsim_linear_elastic vfsim_swelling_svk vfsim_swelling_neohookean vf
             vfsim_epithelium_membrane vfsim_bernoulli_separation vfsim_bernoulli_fixed_separation
             vfsim_cubic_penalty vfsim_collision vfsim_cover_volume vfsim_glottal_width vfsim_spl
             vfsim_viscous_dissipation vfsim_von_mises vfsim_incompressible_swelling vfsim_bernoulli_smooth_min
-            vfsim_bernoulli_flow_driven)
+            vfsim_bernoulli_flow_driven vfsim_rayleigh_damping vfsim_ap_tension)
   vfsim_add_conformance_test(${lib})
 endforeach()
 
@@ -62,7 +62,7 @@ set_target_properties(vfsim_abi_v1_0_svk PROPERTIES CXX_VISIBILITY_PRESET hidden
 target_link_options(vfsim_abi_v1_0_svk PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/abi_v1_0/exports_v1.map")
 add_test(NAME conform_abi_v1_0_refused
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
-          --expect-refused "built for vfsim plugin ABI 1.0" --expect-refused "this kernel has ABI 2.0"
+          --expect-refused "built for vfsim plugin ABI 1.0" --expect-refused "this kernel has ABI 2.1"
           --lib $<TARGET_FILE:vfsim_abi_v1_0_svk>)
 set_tests_properties(conform_abi_v1_0_refused PROPERTIES LABELS conformance TIMEOUT 120)
 # A correct surface law on 3D facets (none ships yet): the suite's 3D facet checks must pass it.

@@ -100,5 +100,6 @@ void check_surface_law(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_coupling(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_contact(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_postprocessor(const TypeEntry& e, const ParamValues& v, TypeReport& r);
+void check_body_law(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 
 }  // namespace vfsim::conform

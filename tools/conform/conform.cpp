@@ -92,6 +92,7 @@ void check_kind(const TypeEntry& e, const ParamValues& v, TypeReport& r) {
             case Kind::coupling: check_coupling(e, v, r); break;
             case Kind::contact: check_contact(e, v, r); break;
             case Kind::postprocessor: check_postprocessor(e, v, r); break;
+            case Kind::body_law: check_body_law(e, v, r); break;
             default:
                 r.checks.push_back(not_applicable("kind '" + std::string(to_string(e.kind)) + "'",
                                                   "no conformance checks for this kind yet"));

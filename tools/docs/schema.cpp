@@ -235,8 +235,8 @@ std::string deck_schema_json(const Registry& registry) {
         kinds.emplace_back(k, JsonArray{});
         return kinds.back().second;
     };
-    for (Kind k :
-         {Kind::material, Kind::viscosity, Kind::surface_law, Kind::coupling, Kind::contact, Kind::postprocessor})
+    for (Kind k : {Kind::material, Kind::viscosity, Kind::surface_law, Kind::coupling, Kind::contact,
+                   Kind::postprocessor, Kind::body_law})
         kind_list(k);
     for (const TypeEntry* e : registry.entries()) {
         // A plugin section's own keys (the [flow]'s `facets`) join every type of its kind.

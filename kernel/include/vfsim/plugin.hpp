@@ -19,8 +19,10 @@
 
 // ABI 2.0: couplings (stateful, time-aware, chained by signals) instead of flows; signals and
 // RunSetup for postprocessors; contact planes as block parameters; versionless entry point.
+// ABI 2.1: the body-law kind (vfsim/body_law.hpp, `[[region]] body = {...}`); a 2.0 plugin
+// loads unchanged.
 #define VFSIM_ABI_MAJOR 2
-#define VFSIM_ABI_MINOR 0
+#define VFSIM_ABI_MINOR 1
 
 #define VFSIM_STR2(x) #x
 #define VFSIM_STR(x) VFSIM_STR2(x)

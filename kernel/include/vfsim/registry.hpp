@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <vfsim/body_law.hpp>
 #include <vfsim/contact.hpp>
 #include <vfsim/coupling.hpp>
 #include <vfsim/material.hpp>
@@ -19,7 +20,8 @@
 
 namespace vfsim {
 
-enum class Kind { material, viscosity, surface_law, coupling, contact, postprocessor };
+/// Plugin kinds; body_law was added in ABI 2.1 (appended: the values of the others are unchanged).
+enum class Kind { material, viscosity, surface_law, coupling, contact, postprocessor, body_law };
 const char* to_string(Kind k);
 
 template <class T>
@@ -47,6 +49,10 @@ struct KindOf<Contact> {
 template <>
 struct KindOf<Postprocessor> {
     static constexpr Kind value = Kind::postprocessor;
+};
+template <>
+struct KindOf<BodyLaw> {
+    static constexpr Kind value = Kind::body_law;
 };
 
 /// Example parameter values of a type: name → value (same units as the declarations).

@@ -239,6 +239,36 @@ void System::finalize_elements(P1Elements<Dim>& el) {
                 for (int i = 0; i < Dim; ++i)
                     m[el.cell_nz[c][nd * (Dim * a + i) + (Dim * b + i)]] += rhoA * (a == b ? 2 : 1);
     }
+
+    // Body laws: K_b = k M₁ and C_b = c M₁ per region, with the mass matrix's exact integration.
+    std::vector<BodyCoefficients> body(regions_.size());
+    has_body_ = false;
+    for (size_t r = 0; r < regions_.size(); ++r) {
+        if (!regions_[r].body) continue;
+        const Status s = regions_[r].body->coefficients(regions_[r].density, body[r]);
+        if (s != Status::ok || !std::isfinite(body[r].stiffness) || !std::isfinite(body[r].damping))
+            throw Error("region " + regions_[r].name + ", body law " + regions_[r].body_type +
+                        ": no finite coefficients k, c for the density " + std::to_string(regions_[r].density) +
+                        " kg/m^3 (" + to_string(s) + ")");
+        has_body_ = true;
+    }
+    if (has_body_) {
+        body_stiffness_ = pattern_;
+        body_damping_ = pattern_;
+        double* k = body_stiffness_.valuePtr();
+        double* cb = body_damping_.valuePtr();
+        for (size_t c = 0; c < mesh_.cells.size(); ++c) {
+            const BodyCoefficients& bc = body[cell_region_[c]];
+            const double A = el.measure[c] / denominator;
+            for (int a = 0; a < El::cell_nodes; ++a)
+                for (int b = 0; b < El::cell_nodes; ++b)
+                    for (int i = 0; i < Dim; ++i) {
+                        const int z = el.cell_nz[c][nd * (Dim * a + i) + (Dim * b + i)];
+                        k[z] += bc.stiffness * A * (a == b ? 2 : 1);
+                        cb[z] += bc.damping * A * (a == b ? 2 : 1);
+                    }
+        }
+    }
 }
 
 void System::finalize() {
@@ -288,6 +318,18 @@ AssemblyStatus System::assemble(const AssemblyRequest& q, Vector& R, SparseMatri
         if (K && q.c_a != 0) {
             const double* m = mass_.valuePtr();
             for (int k = 0; k < mass_.nonZeros(); ++k) K[k] += q.c_a * m[k];
+        }
+    }
+
+    // Body laws: constant, symmetric K_b and C_b (as M: the transposed product is the product).
+    if (has_body_) {
+        R.noalias() += body_stiffness_.transpose() * (*q.u);
+        if (q.v) R.noalias() += body_damping_.transpose() * (*q.v);
+        if (K) {
+            const double* k = body_stiffness_.valuePtr();
+            const double* cb = body_damping_.valuePtr();
+            const double c_v = q.v ? q.c_v : 0.0;
+            for (int z = 0; z < body_stiffness_.nonZeros(); ++z) K[z] += k[z] + c_v * cb[z];
         }
     }
 

@@ -7,8 +7,9 @@
 //
 // Residual (internal − external, N/m per unit depth in 2D, N in 3D, reference configuration):
 //   R(u, u̇, ü) = M ü + f_visc(u̇) + f_el(u) + f_surf(u) + f_pres(u; p) + f_cont(u) − f_dead
+//                + K_b u + C_b u̇     (body laws: K_b = Σ k M₁, C_b = Σ c M₁ over their regions)
 // Tangent for a time integrator with u̇ = c_v u + …, ü = c_a u + …:
-//   J = c_a M + c_v C_visc + K_el + K_surf + K_pres + K_cont
+//   J = c_a M + c_v (C_visc + C_b) + K_el + K_surf + K_pres + K_cont + K_b
 #include <array>
 #include <cmath>
 #include <memory>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include <Eigen/SparseCore>
+#include <vfsim/body_law.hpp>
 #include <vfsim/contact.hpp>
 #include <vfsim/material.hpp>
 #include <vfsim/surface_law.hpp>
@@ -41,14 +43,15 @@ struct OrientedFacet {
     std::array<int, 3> nodes() const { return {a, b, c}; }
 };
 
-/// A region of cells with one elastic law and an optional viscous law.
+/// A region of cells with one elastic law, an optional viscous law and an optional body law.
 struct Region {
     std::string name;
     std::vector<int> cells;
     std::shared_ptr<const Material> material;
     std::shared_ptr<const Viscosity> viscosity;  ///< may be null
+    std::shared_ptr<const BodyLaw> body;         ///< may be null: f_b = −(k u + c u̇) per volume
     /// Plugin type names of the laws ("my_material"), named when a law refuses a state.
-    std::string material_type, viscosity_type;
+    std::string material_type, viscosity_type, body_type;
     double density = 0;  ///< kg/m³ used in the mass matrix
 };
 
@@ -141,6 +144,8 @@ public:
     int num_dofs() const { return dofs_.size(); }
     const SparseMatrix& pattern() const { return pattern_; }
     const SparseMatrix& mass() const { return mass_; }
+    /// C_b = Σ c M₁ of the regions' body laws (N·s/m; all zero without body laws, pattern of pattern()).
+    SparseMatrix body_damping() const { return has_body_ ? body_damping_ : SparseMatrix(); }
     const std::vector<OrientedFacet>& facets() const { return facets_; }
     const std::vector<Region>& regions() const { return regions_; }
     std::vector<ContactTerm>& contacts() { return contacts_; }
@@ -192,6 +197,9 @@ private:
     P1Elements<2> tri_;                          ///< the elements of a 2D mesh (empty in 3D)
     P1Elements<3> tet_;                          ///< the elements of a 3D mesh (empty in 2D)
     SparseMatrix pattern_, mass_;
+    /// Body laws' constant matrices K_b = Σ k M₁ and C_b = Σ c M₁ (empty without body laws).
+    SparseMatrix body_stiffness_, body_damping_;
+    bool has_body_ = false;
     std::vector<int> constrained_row_nz_;   ///< value indices lying in constrained rows
     std::vector<int> constrained_diag_nz_;  ///< diagonal value index per constrained dof
     std::vector<int> constrained_dofs_;

@@ -179,7 +179,9 @@ std::vector<Section> build_table() {
     t.push_back(make("region", array, C::keys, "a triangle group with its material (and viscosity)", region_keys()));
     t.back().required = true;
     t.back().sub_tables = {{"material", Kind::material, true, "the hyperelastic law of the region's cells"},
-                           {"viscosity", Kind::viscosity, false, "a viscous stress added to the material's"}};
+                           {"viscosity", Kind::viscosity, false, "a viscous stress added to the material's"},
+                           {"body", Kind::body_law, false,
+                            "a body force -(k u + c u̇) per volume (e.g. mass-proportional damping, 2.5D tension)"}};
     t.push_back(make("surface", array, C::keys, "a surface law on a line group", surface_keys()));
     t.back().sub_tables = {{"law", Kind::surface_law, true, "the surface law (e.g. a membrane)"}};
     t.push_back(make("traction", array, C::keys, "a dead traction on a line group", traction_keys()));

@@ -1,6 +1,7 @@
 // Out-of-line virtual destructors: the key functions that give each plugin interface exactly
 // one vtable and one type_info, inside libvfsim_kernel (so RTTI and exceptions work across
 // the plugin boundary).
+#include <vfsim/body_law.hpp>
 #include <vfsim/contact.hpp>
 #include <vfsim/coupling.hpp>
 #include <vfsim/error.hpp>
@@ -23,6 +24,7 @@ StepView::~StepView() = default;
 RunSetup::~RunSetup() = default;
 Results::~Results() = default;
 Postprocessor::~Postprocessor() = default;
+BodyLaw::~BodyLaw() = default;
 
 const char* kernel_fingerprint() { return VFSIM_BUILD_FINGERPRINT; }
 

@@ -12,6 +12,7 @@ const char* to_string(Kind k) {
         case Kind::coupling: return "coupling";
         case Kind::contact: return "contact";
         case Kind::postprocessor: return "postprocessor";
+        case Kind::body_law: return "body law";
     }
     return "?";
 }

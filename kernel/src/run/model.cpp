@@ -252,6 +252,10 @@ void ModelReader::read_regions() {
             r.viscosity = make_plugin<Viscosity>(deck_, reg_, *vt, ctx + " viscosity");
             r.viscosity_type = plugin_entry(deck_, reg_, *vt, Kind::viscosity, ctx + " viscosity").name;
         }
+        if (toml::table* bt = table_at(deck_, t, "body", ctx)) {
+            r.body = make_plugin<BodyLaw>(deck_, reg_, *bt, ctx + " body");
+            r.body_type = plugin_entry(deck_, reg_, *bt, Kind::body_law, ctx + " body").name;
+        }
         r.density = reference_density_ ? r.material->reference_density() : r.material->current_density();
         m_.system->add_region(std::move(r));
     }
