@@ -54,7 +54,7 @@ struct BernoulliFixedSeparationParameters {
     ChannelParameters channel;         ///< the symmetric channel
 };
 
-class BernoulliFixedSeparation final : public BernoulliFlow {
+class BernoulliFixedSeparation final : public BernoulliFlow, public PressureDerivative {
 public:
     /// Throws vfsim::Error for non-finite pressures, ρ ≤ 0 or an empty point name.
     explicit BernoulliFixedSeparation(const BernoulliFixedSeparationParameters& p);
@@ -63,6 +63,10 @@ public:
     /// coordinate count that does not match it or when A_{i_eff} ≤ 0 (only possible with A_lb ≤ 0).
     Status solve(const std::vector<Vec3>& x, double p_sup, FlowSolution& out) const noexcept override;
     using BernoulliFlow::solve;
+    /// ∂p/∂x (Pa/m) of the hard minimum (BernoulliFlow::hard_minimum_derivative).
+    Status pressure_derivative(const CouplingStep& in, std::vector<PressureSensitivity>& out) noexcept override {
+        return hard_minimum_derivative(in, out);
+    }
 
     /// Index of the named separation node i_sep in the surface (valid after setup()); the node
     /// where the flow actually separates, i_eff ≤ i_sep, is FlowSolution::i_sep of solve().

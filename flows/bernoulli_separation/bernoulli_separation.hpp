@@ -47,7 +47,7 @@ double flow_rate(double p_sub, double p_sup, double rho_air, double A_sep);
 /// is closest to A_sep (m); i_min is a candidate. Shared with bernoulli_flow_driven.
 std::size_t area_ratio_separation(const std::vector<double>& area, std::size_t i_min, double A_sep);
 
-class BernoulliSeparation final : public BernoulliFlow {
+class BernoulliSeparation final : public BernoulliFlow, public PressureDerivative {
 public:
     /// Throws vfsim::Error for non-finite pressures, r_sep < 1 or ρ ≤ 0.
     explicit BernoulliSeparation(const BernoulliSeparationParameters& p);
@@ -57,6 +57,10 @@ public:
     /// A_lb ≤ 0), and fills every field of `out` on success.
     Status solve(const std::vector<Vec3>& x, double p_sup, FlowSolution& out) const noexcept override;
     using BernoulliFlow::solve;
+    /// ∂p/∂x (Pa/m) of the hard minimum (BernoulliFlow::hard_minimum_derivative).
+    Status pressure_derivative(const CouplingStep& in, std::vector<PressureSensitivity>& out) noexcept override {
+        return hard_minimum_derivative(in, out);
+    }
 
 private:
     BernoulliSeparationParameters par_;

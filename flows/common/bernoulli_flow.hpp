@@ -71,7 +71,7 @@ inline void declare_p_sup_impedance_source(ParamList& p) {
         .fallback(std::string());
 }
 
-class BernoulliFlow : public Coupling, public PressureDerivative {
+class BernoulliFlow : public Coupling {
 public:
     BernoulliFlow(const ChannelParameters& channel, std::string p_sup_from, std::string law,
                   std::string p_sup_impedance_from = {})
@@ -128,7 +128,10 @@ public:
         return Status::ok;
     }
 
-    Status pressure_derivative(const CouplingStep& in, std::vector<PressureSensitivity>& out) noexcept override {
+    /// The derivative of the file comment (two separation rules of the hard minimum), for the
+    /// flows whose pressures are of that form to return as their PressureDerivative (the
+    /// smooth-minimum and the flow-driven flows are not, and do not offer one).
+    Status hard_minimum_derivative(const CouplingStep& in, std::vector<PressureSensitivity>& out) noexcept {
         // With the implicit impedance load p_sup depends on the positions through q: not this
         // derivative (the analysis reads none from a coupling with input signals anyway).
         if (!impedance_from_.empty()) return Status::failed;
