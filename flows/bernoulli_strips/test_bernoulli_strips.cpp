@@ -238,7 +238,8 @@ TEST_CASE("bernoulli_strips: refuses a 4D surface, a wrong plane count and unequ
     CHECK_THROWS_AS(BernoulliStrips(p), vfsim::Error);
 }
 
-TEST_CASE("bernoulli_strips: the pressure derivative equals central differences, strip by strip", "[bernoulli_strips]") {
+TEST_CASE("bernoulli_strips: the pressure derivative equals central differences, strip by strip",
+          "[bernoulli_strips]") {
     Extruded e = extrude();
     BernoulliStrips f(params());
     NullResults nr;
@@ -263,7 +264,7 @@ TEST_CASE("bernoulli_strips: the pressure derivative equals central differences,
         CHECK(e.plane[s.node] == e.plane[s.wrt]);  // no entry couples two strips
         T[s.node * 3 * n + 3 * s.wrt + s.component] += s.value;
     }
-    CHECK(d.size() > n);  // the jet node's column is there, not only the diagonal
+    CHECK(d.size() > n);                           // the jet node's column is there, not only the diagonal
     const double h = 1e-10, scale = p_sub / 2e-4;  // Pa/m: p_sub over a channel width
     double worst = 0;
     for (size_t j = 0; j < n; ++j)
