@@ -24,7 +24,7 @@
 /// differences. vfsim/tensor.hpp has the identity tensors, λ and μ from (E, ν), the Green
 /// strain and the Saint Venant–Kirchhoff stress.
 ///
-/// `eigen_load` ∈ [0, 1] scales a law's eigenstrain (swelling) for the static load stepping of
+/// `eigen_load` ∈ [0, 1] scales a law's eigenstrain (e.g. a volume change) for the static load stepping of
 /// the kernel: 0 = no eigenstrain, 1 = the full value from the deck. Laws without an
 /// eigenstrain ignore it.
 #include <vfsim/types.hpp>
@@ -72,7 +72,7 @@ public:
     /// Mass density ρ0 of the undeformed material, before any eigenstrain (kg/m³).
     virtual double reference_density() const = 0;
     /// Mass density of the material as the deck describes it, e.g. ρ0 + (v − 1)ρ_v for a
-    /// swelling law (kg/m³, per reference volume). Defaults to reference_density().
+    /// law whose eigenstrain adds mass (kg/m³, per reference volume). Defaults to reference_density().
     virtual double current_density() const { return reference_density(); }
 };
 

@@ -68,7 +68,7 @@ namespace vfsim {
 struct PluginInfo {
     int abi_major;
     int abi_minor;
-    const char* name;         ///< plugin name, e.g. "swelling_svk"
+    const char* name;         ///< plugin name, e.g. "neo_hookean"
     const char* version;      ///< plugin version string
     const char* fingerprint;  ///< VFSIM_BUILD_FINGERPRINT at the plugin's build
     void (*register_all)(Registry&);

@@ -88,7 +88,7 @@ ParamList region_keys() {
     ParamList p;
     p.string("cells", "triangle group of the region; its name prefixes the region's summary keys");
     p.string("cell_parameter",
-             "a real parameter of the material given per cell (e.g. the swelling ratio \"v\"); empty: the same "
+             "a real parameter of the material given per cell (e.g. \"v\"); empty: the same "
              "law in every cell")
         .fallback(std::string());
     p.string("cell_parameter_rule",

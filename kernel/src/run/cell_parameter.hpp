@@ -1,7 +1,7 @@
 #pragma once
 // A material parameter given per cell of a region (the `cell_parameter*` keys of [[region]]):
-// the swelling ratio v of the cover distributed by a damage field of an earlier run
-// (physics-spec-3d-growth.md A11), or taken as it is from a cell field of an earlier run.
+// a parameter distributed in proportion to a cell field of an earlier run (the application's
+// use: physics-spec-3d-growth.md A11), or taken as it is from a cell field of an earlier run.
 //
 //   rule "distribute": x_c = base + κ D_c,  κ = (x̄ − base) Σ_c V_c / Σ_c V_c D_c
 //       with x̄ the deck's value of the parameter (the target mean over the region's reference
@@ -9,12 +9,12 @@
 //       dissipation), V_c the reference cell areas (2D) or volumes (3D). Hence
 //       Σ V_c x_c = x̄ Σ V_c exactly and x_c − base ∝ D_c. x̄ = base needs no earlier run: the
 //       field is uniform.
-//   rule "values": x_c = the earlier run's cell field as it is (e.g. a swelling field of a
-//       growth step, on every cell of the region).
+//   rule "values": x_c = the earlier run's cell field as it is (e.g. a field another study
+//       step computed, on every cell of the region).
 //
 // The earlier run is a vfsim run folder: its summary.json says "completed", its averages.vtu
 // holds the field, its deck.resolved.toml names the same mesh file and (rule "distribute")
-// gives the region's parameter the value `base` (the unswollen run R0 of A11).
+// gives the region's parameter the value `base` (the run the distribution is relative to).
 #include <filesystem>
 #include <string>
 #include <vector>
