@@ -18,10 +18,9 @@ namespace vfsim::laws {
 BernoulliFixedSeparation::BernoulliFixedSeparation(const BernoulliFixedSeparationParameters& p)
     : BernoulliFlow(p.channel, p.p_sup_from, "bernoulli_fixed_separation", p.p_sup_impedance_from), par_(p) {
     std::ostringstream why;
-    if (!std::isfinite(p.p_sub)) why << "p_sub = " << p.p_sub << " Pa must be finite. ";
-    if (!std::isfinite(p.p_sup)) why << "p_sup = " << p.p_sup << " Pa must be finite. ";
-    if (!(p.rho_air > 0) || !std::isfinite(p.rho_air))
-        why << "rho_air = " << p.rho_air << " kg/m^3 must be finite and > 0. ";
+    require_finite(why, "p_sub", p.p_sub, "Pa");
+    require_finite(why, "p_sup", p.p_sup, "Pa");
+    require_positive(why, "rho_air", p.rho_air, "kg/m^3");
     if (p.separation_point.empty()) why << "separation_point must name a point group of the mesh. ";
     if (!why.str().empty()) throw Error("bernoulli_fixed_separation: " + why.str());
     set_constant_p_sup(p.p_sup);

@@ -16,11 +16,10 @@ namespace vfsim::laws {
 BernoulliFlowDriven::BernoulliFlowDriven(const BernoulliFlowDrivenParameters& p)
     : BernoulliFlow(p.channel, p.p_sup_from, "bernoulli_flow_driven"), par_(p) {
     std::ostringstream why;
-    if (!std::isfinite(p.q_sub)) why << "q_sub = " << p.q_sub << " m^2/s must be finite. ";
-    if (!std::isfinite(p.p_sup)) why << "p_sup = " << p.p_sup << " Pa must be finite. ";
-    if (!(p.r_sep >= 1) || !std::isfinite(p.r_sep)) why << "r_sep = " << p.r_sep << " must be finite and >= 1. ";
-    if (!(p.rho_air > 0) || !std::isfinite(p.rho_air))
-        why << "rho_air = " << p.rho_air << " kg/m^3 must be finite and > 0. ";
+    require_finite(why, "q_sub", p.q_sub, "m^2/s");
+    require_finite(why, "p_sup", p.p_sup, "Pa");
+    require_separation_ratio(why, p.r_sep);
+    require_positive(why, "rho_air", p.rho_air, "kg/m^3");
     if (!why.str().empty()) throw Error("bernoulli_flow_driven: " + why.str());
     set_constant_p_sup(p.p_sup);
 }

@@ -29,11 +29,10 @@ std::size_t area_ratio_separation(const std::vector<double>& area, std::size_t i
 BernoulliSeparation::BernoulliSeparation(const BernoulliSeparationParameters& p)
     : BernoulliFlow(p.channel, p.p_sup_from, "bernoulli_separation", p.p_sup_impedance_from), par_(p) {
     std::ostringstream why;
-    if (!std::isfinite(p.p_sub)) why << "p_sub = " << p.p_sub << " Pa must be finite. ";
-    if (!std::isfinite(p.p_sup)) why << "p_sup = " << p.p_sup << " Pa must be finite. ";
-    if (!(p.r_sep >= 1) || !std::isfinite(p.r_sep)) why << "r_sep = " << p.r_sep << " must be finite and >= 1. ";
-    if (!(p.rho_air > 0) || !std::isfinite(p.rho_air))
-        why << "rho_air = " << p.rho_air << " kg/m^3 must be finite and > 0. ";
+    require_finite(why, "p_sub", p.p_sub, "Pa");
+    require_finite(why, "p_sup", p.p_sup, "Pa");
+    require_separation_ratio(why, p.r_sep);
+    require_positive(why, "rho_air", p.rho_air, "kg/m^3");
     if (!why.str().empty()) throw Error("bernoulli_separation: " + why.str());
     set_constant_p_sup(p.p_sup);
     set_subglottal_pressure(p.p_sub);

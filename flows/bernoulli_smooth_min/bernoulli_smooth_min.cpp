@@ -37,14 +37,11 @@ SmoothMinimum smooth_minimum(const std::vector<double>& A, const std::vector<dou
 BernoulliSmoothMin::BernoulliSmoothMin(const BernoulliSmoothMinParameters& p)
     : BernoulliFlow(p.channel, p.p_sup_from, "bernoulli_smooth_min"), par_(p) {
     std::ostringstream why;
-    if (!std::isfinite(p.p_sub)) why << "p_sub = " << p.p_sub << " Pa must be finite. ";
-    if (!std::isfinite(p.p_sup)) why << "p_sup = " << p.p_sup << " Pa must be finite. ";
-    if (!(p.rho_air > 0) || !std::isfinite(p.rho_air))
-        why << "rho_air = " << p.rho_air << " kg/m^3 must be finite and > 0. ";
-    if (!(p.zeta_min > 0) || !std::isfinite(p.zeta_min))
-        why << "zeta_min = " << p.zeta_min << " m must be finite and > 0. ";
-    if (!(p.zeta_sep > 0) || !std::isfinite(p.zeta_sep))
-        why << "zeta_sep = " << p.zeta_sep << " m must be finite and > 0. ";
+    require_finite(why, "p_sub", p.p_sub, "Pa");
+    require_finite(why, "p_sup", p.p_sup, "Pa");
+    require_positive(why, "rho_air", p.rho_air, "kg/m^3");
+    require_positive(why, "zeta_min", p.zeta_min, "m");
+    require_positive(why, "zeta_sep", p.zeta_sep, "m");
     if (!why.str().empty()) throw Error("bernoulli_smooth_min: " + why.str());
     set_constant_p_sup(p.p_sup);
 }

@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstddef>
 #include <new>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,19 @@ struct FlowSolution {
     int i_jet = -1;            ///< node whose width sets the jet: A_jet = (a constant) · A_{i_jet}
     double dynamic = 0;        ///< ½ρq² (Pa·m²): p_i = p_sub − dynamic / A_i² upstream of i_sep
 };
+
+/// Parameter checks shared by the flows' constructors: each appends "key = value unit must be
+/// finite[ and > 0 | and >= 1]. " to `why` when the value fails (the flow throws the lot).
+inline void require_finite(std::ostream& why, const char* key, double v, const char* unit) {
+    if (!std::isfinite(v)) why << key << " = " << v << " " << unit << " must be finite. ";
+}
+inline void require_positive(std::ostream& why, const char* key, double v, const char* unit) {
+    if (!(v > 0) || !std::isfinite(v)) why << key << " = " << v << " " << unit << " must be finite and > 0. ";
+}
+/// r_sep (1): the separation area ratio A_sep/A_min.
+inline void require_separation_ratio(std::ostream& why, double r_sep) {
+    if (!(r_sep >= 1) || !std::isfinite(r_sep)) why << "r_sep = " << r_sep << " must be finite and >= 1. ";
+}
 
 /// Declares p_sup_from in a flow's ParamList.
 inline void declare_p_sup_source(ParamList& p) {
