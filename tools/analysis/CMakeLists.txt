@@ -2,7 +2,7 @@
 # (header-only, Debian libspectra-dev) provides the Krylov eigensolvers; the linear solves are
 # the kernel's KLU.
 find_package(Spectra 1.0 REQUIRED)
-vfsim_add_tool(analysis analysis_args.cpp static_state.cpp linearised_solid.cpp klu_shift_invert.cpp
+vfsim_add_tool(analysis analysis_args.cpp analysis_record.cpp static_state.cpp linearised_solid.cpp klu_shift_invert.cpp
   modal_solver.cpp modal_outputs.cpp modal_command.cpp coupled_static.cpp coupled_linearisation.cpp
   stability_solver.cpp hopf_newton.cpp onset_scan.cpp onset_command.cpp)
 target_link_libraries(vfsim_analysis PUBLIC Spectra::Spectra)

@@ -6,17 +6,13 @@
 #include <vfsim/error.hpp>
 
 #include "analysis/analysis_args.hpp"
+#include "analysis/analysis_record.hpp"
 #include "analysis/modal_outputs.hpp"
-#include "analysis/static_state.hpp"
-#include "io/summary.hpp"
-#include "run/outputs.hpp"
-#include "run/run_folder.hpp"
-#include "run/simulation.hpp"
 
 namespace vfsim::analysis {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using Clock = AnalysisRecord::Clock;
 
 namespace {
 
@@ -30,8 +26,6 @@ slider steps through the modes), deck.resolved.toml, timing.json, run.log.
 Exit status: 0 success, 1 input error, 2 usage error, 3 solver failure.
 )";
 
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
 int run_modal(const AnalysisArgs& args, int modes) {
     const auto t0 = Clock::now();
     PluginManager pm;
@@ -42,33 +36,13 @@ int run_modal(const AnalysisArgs& args, int modes) {
     free_bodies.require_supports = false;  // a free body's rigid modes are modes at 0 Hz
     Model m = build_model(pm.registry(), deck, free_bodies);
     System& sys = *m.system;
-    const fs::path out =
-        args.out.empty() ? fs::path("results") / (fs::path(args.deck).stem().string() + "-modal") : fs::path(args.out);
-    const RunFolder folder(out);  // claimed (marker + lock) like a run's; refuses a foreign folder
-    remove_previous_results(out);
-    remove_previous_modal_results(out);
-    RunLog log(out / "run.log", false);
-    deck.write_resolved(out / "deck.resolved.toml");
-    Summary summary, timing;
-    summary.set("status", "running");
-    summary.set("analysis", "modal");
-    auto finish = [&](const std::string& status, int code) {
-        summary.set("status", status);
-        timing.set("wall_time_s", seconds_since(t0));
-        timing.write(out / "timing.json");
-        summary.write(out / "summary.json");  // last, as for `vfsim run`
-        return code;
-    };
+    AnalysisRecord rec(analysis_folder(args, "-modal"), deck, "modal", remove_previous_modal_results, t0);
+    const fs::path& out = rec.folder();
+    Summary& summary = rec.summary;
+    Summary& timing = rec.timing;
 
-    const auto t_static = Clock::now();
-    const StaticState st = solve_static_state(m);
-    timing.set("static_s", seconds_since(t_static));
-    summary.set("static_newton_iterations", st.newton_iterations);
-    if (!st.converged) {
-        log.line("vfsim: " + st.failure);
-        summary.set("failure", st.failure);
-        return finish("failed", exit_solver_failure);
-    }
+    const StaticState st = rec.solve_static(m);
+    if (!st.converged) return rec.finish("failed", exit_solver_failure);
 
     const auto t_modes = Clock::now();
     const ReducedSolid rs = linearise_solid(sys, st.u);
@@ -81,11 +55,7 @@ int run_modal(const AnalysisArgs& args, int modes) {
     summary.set("shift_rad2_s2", r.shift);
     summary.set("lanczos_restarts", r.restarts);
     summary.set("operator_applications", r.operations);
-    if (!r.converged) {
-        log.line("vfsim: modal analysis failed: " + r.failure);
-        summary.set("failure", r.failure);
-        return finish("failed", exit_solver_failure);
-    }
+    if (!r.converged) return rec.fail("modal analysis failed: " + r.failure, exit_solver_failure);
     summary.set("modes", static_cast<std::int64_t>(r.eigenvalues.size()));
     for (int k = 0; k < r.eigenvalues.size(); ++k)
         summary.set("mode_" + std::to_string(k + 1) + "_frequency_hz", frequency_hz(r.eigenvalues[k]));
@@ -93,10 +63,10 @@ int run_modal(const AnalysisArgs& args, int modes) {
     write_modes_csv(out / "modes.csv", sys, rs, r);
     write_mode_shapes(out, sys, rs, r, st.u);
     timing.set("output_s", seconds_since(t_out));
-    log.line("vfsim: " + std::to_string(r.eigenvalues.size()) +
-             " modes, f1 = " + std::to_string(frequency_hz(r.eigenvalues[0])) + " Hz (" + std::to_string(r.restarts) +
-             " Lanczos restarts)");
-    return finish("completed", exit_ok);
+    rec.log.line("vfsim: " + std::to_string(r.eigenvalues.size()) +
+                 " modes, f1 = " + std::to_string(frequency_hz(r.eigenvalues[0])) + " Hz (" +
+                 std::to_string(r.restarts) + " Lanczos restarts)");
+    return rec.finish("completed", exit_ok);
 }
 
 }  // namespace

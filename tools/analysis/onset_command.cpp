@@ -9,19 +9,16 @@
 #include <vfsim/error.hpp>
 
 #include "analysis/analysis_args.hpp"
+#include "analysis/analysis_record.hpp"
 #include "analysis/coupled_static.hpp"
 #include "analysis/onset_scan.hpp"
-#include "analysis/static_state.hpp"
 #include "io/atomic_file.hpp"
-#include "io/summary.hpp"
-#include "run/outputs.hpp"
-#include "run/run_folder.hpp"
 #include "run/simulation.hpp"
 
 namespace vfsim::analysis {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using Clock = AnalysisRecord::Clock;
 
 namespace {
 
@@ -93,8 +90,6 @@ void write_scan_csv(const fs::path& file, const OnsetResult& r) {
     write_file_atomic(file, out);
 }
 
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
 int run_onset(const AnalysisArgs& args, const OnsetSettings& os) {
     const auto t0 = Clock::now();
     PluginManager pm;
@@ -103,33 +98,18 @@ int run_onset(const AnalysisArgs& args, const OnsetSettings& os) {
     load_deck_plugins(pm, deck);
     Model m = build_model(pm.registry(), deck);
     if (m.couplings.empty()) throw Error(args.deck + ": vfsim onset needs a [flow] block (the deck has none)");
-    const fs::path out =
-        args.out.empty() ? fs::path("results") / (fs::path(args.deck).stem().string() + "-onset") : fs::path(args.out);
-    const RunFolder folder(out);  // claimed (marker + lock) like a run's; refuses a foreign folder
-    remove_previous_results(out);
-    std::error_code ec;
-    fs::remove(out / "scan.csv", ec);
-    RunLog log(out / "run.log", false);
-    deck.write_resolved(out / "deck.resolved.toml");
-    Summary summary, timing;
-    summary.set("status", "running");
-    summary.set("analysis", "onset");
-    auto finish = [&](const std::string& status, int code) {
-        summary.set("status", status);
-        timing.set("wall_time_s", seconds_since(t0));
-        timing.write(out / "timing.json");
-        summary.write(out / "summary.json");
-        return code;
-    };
-    const auto t_static = Clock::now();
-    const StaticState st = solve_static_state(m);
-    timing.set("static_s", seconds_since(t_static));
-    summary.set("static_newton_iterations", st.newton_iterations);
-    if (!st.converged) {
-        log.line("vfsim: " + st.failure);
-        summary.set("failure", st.failure);
-        return finish("failed", exit_solver_failure);
-    }
+    AnalysisRecord rec(
+        analysis_folder(args, "-onset"), deck, "onset",
+        [](const fs::path& out) {
+            std::error_code ec;
+            fs::remove(out / "scan.csv", ec);
+        },
+        t0);
+    const fs::path& out = rec.folder();
+    Summary& summary = rec.summary;
+    Summary& timing = rec.timing;
+    const StaticState st = rec.solve_static(m);
+    if (!st.converged) return rec.finish("failed", exit_solver_failure);
     const auto t_scan = Clock::now();
     PressureModels models(pm, args, st.u);
     const OnsetResult r = find_onset([&](double p) -> Model& { return models.at(p); }, st.u, os);
@@ -149,14 +129,14 @@ int run_onset(const AnalysisArgs& args, const OnsetSettings& os) {
         summary.set("onset_frequency_hz", r.f_onset_hz);
         summary.set("onset_bracket_lo_pa", r.bracket_lo);
         summary.set("onset_bracket_hi_pa", r.bracket_hi);
-        log.line("vfsim: onset at p_sub = " + number(r.p_onset) + " Pa, f = " + number(r.f_onset_hz) + " Hz");
-        return finish("completed", exit_ok);
+        rec.log.line("vfsim: onset at p_sub = " + number(r.p_onset) + " Pa, f = " + number(r.f_onset_hz) + " Hz");
+        return rec.finish("completed", exit_ok);
     }
-    summary.set("failure", r.failure);
-    log.line("vfsim: " + r.failure);
     const bool failed_point = !r.scan.empty() && !r.scan.back().ok;
-    if (failed_point || !r.refinement.empty()) return finish("failed", exit_solver_failure);
-    return finish("completed", exit_ok);
+    if (failed_point || !r.refinement.empty()) return rec.fail(r.failure, exit_solver_failure);
+    rec.log.line("vfsim: " + r.failure);  // no onset in the range: a result, not a failure
+    summary.set("failure", r.failure);
+    return rec.finish("completed", exit_ok);
 }
 
 }  // namespace
