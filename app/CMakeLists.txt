@@ -3,7 +3,7 @@
 # has its own folder rather than living inside the kernel it depends on.
 add_executable(vfsim main.cpp)
 add_executable(vfsim::vfsim ALIAS vfsim)
-target_link_libraries(vfsim PRIVATE vfsim::kernel_internal vfsim::sweep vfsim::conform vfsim::docs vfsim::plot
+target_link_libraries(vfsim PRIVATE vfsim::kernel_internal vfsim::sweep vfsim::conform vfsim::docs vfsim::plot vfsim::grow
   vfsim::analysis)
 set_target_properties(vfsim PROPERTIES INSTALL_RPATH "$ORIGIN/../lib" EXPORT_NAME vfsim)
 vfsim_warnings(vfsim)

@@ -22,6 +22,7 @@
 #include "conform/conform.hpp"
 #include "docs/describe.hpp"
 #include "docs/schema.hpp"
+#include "grow/grow.hpp"
 #include "plot/plot.hpp"
 #include "sweep/sweep.hpp"
 
@@ -54,6 +55,9 @@ commands:
                       the paper's figures (PNG) and trends.md from sweep folders
   sweep STUDY.toml [-o DIR] [-j N]
                       run a parameter study: every case in parallel, then DIR/study.csv
+  grow STUDY.toml [-o DIR]
+                      a swelling-growth study: compensated voicing runs, damage-driven growth
+                      and healing of a per-cell swelling field, resumable (vfsim grow -h)
   modal DECK [-n N] [-o DIR] [--set key=value]...
                       the lowest N natural modes about the deck's static state (vfsim modal -h)
   onset DECK [--p-min P] [--p-max P] [-o DIR] [--set key=value]...
@@ -197,6 +201,7 @@ int main(int argc, char** argv) {
     if (argc >= 2 && std::strcmp(argv[1], "conform") == 0) return vfsim::conform::conform_command(argc - 2, argv + 2);
     if (argc >= 2 && std::strcmp(argv[1], "schema") == 0) return vfsim::schema_command(argc - 2, argv + 2);
     if (argc >= 2 && std::strcmp(argv[1], "plot") == 0) return vfsim::plot_command(argc - 2, argv + 2);
+    if (argc >= 2 && std::strcmp(argv[1], "grow") == 0) return vfsim::grow_command(argc - 2, argv + 2);
     if (argc >= 2 && std::strcmp(argv[1], "modal") == 0) return vfsim::analysis::modal_command(argc - 2, argv + 2);
     if (argc >= 2 && std::strcmp(argv[1], "onset") == 0) return vfsim::analysis::onset_command(argc - 2, argv + 2);
     if (argc >= 2 && std::strcmp(argv[1], "sweep") == 0) return vfsim::sweep::sweep_command(argc - 2, argv + 2);

@@ -7,6 +7,7 @@
 #   conform/  `vfsim conform`: the conformance suite every plugin must pass
 #   docs/     `vfsim describe`, `vfsim schema`: Markdown and JSON Schema from the declarations
 #   plot/     `vfsim plot`: the paper's figures (hands over to plot_study.py)
+#   grow/     `vfsim grow`: swelling-growth studies (hands over to grow_study.py)
 set(VFSIM_TOOLS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 function(vfsim_add_tool name)
@@ -21,4 +22,5 @@ add_subdirectory(sweep)
 add_subdirectory(conform)
 add_subdirectory(docs)
 add_subdirectory(plot)
+add_subdirectory(grow)
 add_subdirectory(analysis)

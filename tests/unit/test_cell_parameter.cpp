@@ -278,3 +278,57 @@ TEST_CASE("distribute_by_field: the mean, the proportionality and the refusals",
     CHECK_THROWS_WITH(distribute_by_field(V, {0, 0, 0, 0}, 1.2, 1.0), Catch::Contains("zero in every cell"));
     CHECK_THROWS_WITH(distribute_by_field(V, {1, NAN, 0, 0}, 1.2, 1.0), Catch::Contains("finite field"));
 }
+
+TEST_CASE("rule file: v per cell from a file, bit for bit, on every region that names it; refusals",
+          "[cell_parameter]") {
+    // The growth driver's way in (tools/grow): a field of 17-digit values, one per mesh cell.
+    PluginManager pm;
+    pm.load_folder(VFSIM_PLUGIN_DIR);
+    const fs::path tmp = fs::temp_directory_path() / ("vfsim_cpf_" + std::to_string(::getpid()));
+    fs::create_directories(tmp);
+    for (const Case& k : cases()) {
+        const Mesh mesh = read_gmsh(k.mesh, 1.0);
+        std::vector<double> v(mesh.cells.size());
+        for (size_t c = 0; c < v.size(); ++c) v[c] = 1.0 + 0.1 * std::sin(0.37 * static_cast<double>(c)) / 3.0;
+        {
+            std::ofstream f(tmp / "v.txt");
+            f << "# v per cell\n";
+            char buf[40];
+            for (double x : v) {
+                std::snprintf(buf, sizeof buf, "%.17g\n", x);
+                f << buf;
+            }
+        }
+        const std::string file = "cell_parameter_file=" + quoted(tmp / "v.txt");
+        auto sim = build(pm, k,
+                         {"params.v=1.0", "region.0.cell_parameter=\"v\"", "region.0.cell_parameter_rule=\"file\"",
+                          "region.0." + file, "region.1.cell_parameter=\"v\"", "region.1.cell_parameter_rule=\"file\"",
+                          "region.1." + file, "region.1.cell_parameter_density=\"per_cell\""});
+        const std::vector<double>& got = v_field(*sim);
+        REQUIRE(got.size() == v.size());
+        for (size_t c = 0; c < v.size(); ++c) REQUIRE(got[c] == v[c]);  // exact: both regions
+        // Density: the cover the mean's (v = 1: ρ0), the body each cell's ρ0 + (v_c − 1)ρ_v.
+        for (int c : sim->system().mesh().cells_of("cover")) REQUIRE(sim->system().density(c) == 1000.0);
+        for (int c : sim->system().mesh().cells_of("body"))
+            REQUIRE(sim->system().density(c) == Approx(1000.0 + (v[c] - 1.0) * 1000.0).epsilon(1e-14));
+        // Refusals: too few values, a bad number (its line), no file named.
+        std::ofstream(tmp / "short.txt") << "1.0\n1.0\n";
+        std::ofstream(tmp / "bad.txt") << "# x\n1.0\n1.0x\n";
+        auto refused = [&](const std::vector<std::string>& set, const std::string& why) {
+            std::vector<std::string> o = {"params.v=1.0", "region.0.cell_parameter=\"v\"",
+                                          "region.0.cell_parameter_rule=\"file\""};
+            o.insert(o.end(), set.begin(), set.end());
+            try {
+                build(pm, k, o);
+                FAIL("accepted: " << why);
+            } catch (const Error& e) {
+                INFO(e.what());
+                CHECK(std::string(e.what()).find(why) != std::string::npos);
+            }
+        };
+        refused({"region.0.cell_parameter_file=" + quoted(tmp / "short.txt")}, "2 values, but the mesh has");
+        refused({"region.0.cell_parameter_file=" + quoted(tmp / "bad.txt")}, "bad.txt:3: expected one finite number");
+        refused({}, "needs cell_parameter_file");
+    }
+    fs::remove_all(tmp);
+}

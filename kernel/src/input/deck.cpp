@@ -789,9 +789,9 @@ void emit_table(std::ostream& os, const toml::table& t, const std::string& path)
 
 namespace {
 
-// The file paths of a deck ([mesh] file, [[region]] cell_parameter_run, [plugins] load and paths) are relative to the
-// deck's folder; the resolved deck is written elsewhere (into the run's folder), so it names them absolute and runs
-// again from wherever it is.
+// The file paths of a deck ([mesh] file, [[region]] cell_parameter_run and _file, [plugins] load and paths) are
+// relative to the deck's folder; the resolved deck is written elsewhere (into the run's folder), so it names them
+// absolute and runs again from wherever it is.
 void absolute_paths(toml::table& root, const fs::path& deck_dir) {
     const auto absolute = [&](toml::node& n) {
         toml::value<std::string>* v = n.as_string();
@@ -807,7 +807,8 @@ void absolute_paths(toml::table& root, const fs::path& deck_dir) {
     if (toml::array* regions = root["region"].as_array())  // an earlier run's folder (run/cell_parameter.hpp)
         for (toml::node& r : *regions)
             if (toml::table* t = r.as_table())
-                if (toml::node* f = t->get("cell_parameter_run")) absolute(*f);
+                for (const char* key : {"cell_parameter_run", "cell_parameter_file"})
+                    if (toml::node* f = t->get(key)) absolute(*f);
     if (toml::table* plugins = root["plugins"].as_table())
         for (const char* key : {"load", "paths"})
             if (toml::array* a = (*plugins)[key].as_array())

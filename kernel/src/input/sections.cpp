@@ -93,12 +93,16 @@ ParamList region_keys() {
         .fallback(std::string());
     p.string("cell_parameter_rule",
              "distribute: x_c = base + κ D_c with the deck's value as the region's volume mean (D = the earlier "
-             "run's field); values: x_c = the earlier run's field as it is")
+             "run's field); values: x_c = the earlier run's field as it is; file: x_c from cell_parameter_file")
         .fallback(std::string("distribute"))
-        .one_of({"distribute", "values"});
+        .one_of({"distribute", "values", "file"});
     p.string("cell_parameter_run",
              "folder of the earlier vfsim run whose cell field sets the parameter (relative to the deck); not "
              "needed when the deck's value equals cell_parameter_base")
+        .fallback(std::string());
+    p.string("cell_parameter_file",
+             "rule file: text file of one value per mesh cell in the mesh's cell order (relative to the deck; "
+             "'#' lines are comments), read exactly (17 significant digits round-trip)")
         .fallback(std::string());
     p.string("cell_parameter_field", "cell array of the earlier run's averages.vtu, e.g. a damage measure")
         .fallback(std::string("viscous_dissipation_mean_w_m3"));

@@ -1,6 +1,7 @@
 // A material parameter per cell from an earlier run (cell_parameter.hpp).
 #include "run/cell_parameter.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -108,6 +109,35 @@ std::vector<double> read_earlier_run_field(const EarlierRun& run, const fs::path
     if (static_cast<long>(values.size()) != num_cells)
         throw Error(dir + ": its averages.vtu has " + std::to_string(values.size()) + " cells, this mesh " +
                     std::to_string(num_cells));
+    return values;
+}
+
+std::vector<double> read_cell_values_file(const fs::path& file, long num_cells) {
+    std::string text;
+    try {
+        text = read_text_input(file, "cell values");
+    } catch (const Error& e) {
+        throw Error("cell_parameter_file '" + file.string() + "': " + e.what());
+    }
+    std::vector<double> values;
+    std::istringstream in(text);
+    std::string line;
+    for (long number = 1; std::getline(in, line); ++number) {
+        const auto first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        const auto last = line.find_last_not_of(" \t\r");
+        const char* b = line.data() + first;
+        const char* e = line.data() + last + 1;
+        double x = 0;
+        const auto r = std::from_chars(b, e, x);
+        if (r.ec != std::errc() || r.ptr != e || !std::isfinite(x))
+            throw Error(file.string() + ":" + std::to_string(number) + ": expected one finite number per line, got '" +
+                        std::string(b, e) + "'");
+        values.push_back(x);
+    }
+    if (static_cast<long>(values.size()) != num_cells)
+        throw Error(file.string() + ": " + std::to_string(values.size()) + " values, but the mesh has " +
+                    std::to_string(num_cells) + " cells (one value per cell, in the mesh's order)");
     return values;
 }
 

@@ -11,6 +11,9 @@
 //       field is uniform.
 //   rule "values": x_c = the earlier run's cell field as it is (e.g. a field another study
 //       step computed, on every cell of the region).
+//   rule "file": x_c = the value of cell c in a text file of one number per mesh cell (a field
+//       a driver computed, e.g. the swelling of a growth step); read exactly, so a field
+//       written with 17 significant digits enters the run bit for bit.
 //
 // The earlier run is a vfsim run folder: its summary.json says "completed", its averages.vtu
 // holds the field, its deck.resolved.toml names the same mesh file and (rule "distribute")
@@ -46,5 +49,12 @@ bool& allow_pending_earlier_runs();
 /// is missing or different and what to run first.
 std::vector<double> read_earlier_run_field(const EarlierRun& run, const std::filesystem::path& mesh_file,
                                            long num_cells, const std::string& region_param, double expected);
+
+/// The values of a cell-values file: one number per line for every cell of the mesh, in the
+/// mesh's cell order; blank lines and lines starting with '#' are skipped. Parsed with
+/// std::from_chars (correctly rounded: a value written with 17 significant digits reads back
+/// as the same double). Throws vfsim::Error naming the file and the line of a bad value, or
+/// the counts when the file holds other than `num_cells` values.
+std::vector<double> read_cell_values_file(const std::filesystem::path& file, long num_cells);
 
 }  // namespace vfsim

@@ -309,7 +309,18 @@ void ModelReader::read_cell_parameter(toml::table& t, const ParamValues& v, toml
     fs::path run = run_text;
     if (run.is_relative()) run = deck_.dir() / run;
     std::error_code ec;
-    if (distribute && mean == base) {
+    if (v.string("cell_parameter_rule") == "file") {
+        const toml::node* fnode = t.get("cell_parameter_file");
+        if (!fnode || v.string("cell_parameter_file").empty())
+            throw Error(deck_.where(fnode ? *fnode : pnode) + ": " + ctx + " cell_parameter_rule = \"file\" needs " +
+                        "cell_parameter_file = \"<file of one " + param + " per mesh cell>\"");
+        fs::path file = v.string("cell_parameter_file");
+        if (file.is_relative()) file = deck_.dir() / file;
+        const std::vector<double> field =
+            at_node(deck_, *fnode, [&] { return read_cell_values_file(file, m_.system->mesh().num_cells()); });
+        values.resize(r.cells.size());
+        for (size_t k = 0; k < r.cells.size(); ++k) values[k] = field[r.cells[k]];
+    } else if (distribute && mean == base) {
         values.assign(r.cells.size(), base);  // A11.1: x̄ = base is the uniform field, no earlier run
     } else if (allow_pending_earlier_runs() && !run_text.empty() && !fs::exists(run, ec)) {
         values.assign(r.cells.size(), base);  // a sweep's check before the earlier case has run

@@ -23,6 +23,11 @@ vfsim::ParamList spl_params() {
         .one_of({"rfft_bins", "samples"});
     p.string("flow_rate", "the published signal of the flow rate per unit depth q (m²/s)")
         .fallback(std::string("flow_rate_m2_s"));
+    p.string("p_rms_window",
+             "none, or last_half: also p_rms_last_half_pa, the paper recipe's p_rms (Pa) on the second half "
+             "n >= floor(N_t/2) alone (the voice output of a growth study), and its sample count")
+        .fallback(std::string("none"))
+        .one_of({"none", "last_half"});
     return p;
 }
 
@@ -37,7 +42,8 @@ void register_all(vfsim::Registry& r) {
             air.c = v.real("c");
             const auto norm = v.string("power_normalisation") == "samples" ? vfsim::post::PowerNormalisation::samples
                                                                            : vfsim::post::PowerNormalisation::rfft_bins;
-            return std::make_unique<vfsim::post::Spl>(air, v.real("tukey_alpha"), norm, v.string("flow_rate"));
+            return std::make_unique<vfsim::post::Spl>(air, v.real("tukey_alpha"), norm, v.string("flow_rate"),
+                                                      v.string("p_rms_window") == "last_half");
         });
 }
 

@@ -110,6 +110,11 @@ double spl_from_pressure(double p_pa) { return 20 * std::log10(p_pa / 20e-6); }
 
 double paper_spl_db(const std::vector<double>& q, double dt, const PistonRadiation& air, double tukey_alpha,
                     PowerNormalisation norm) {
+    return spl_from_pressure(paper_p_rms(q, dt, air, tukey_alpha, norm));
+}
+
+double paper_p_rms(const std::vector<double>& q, double dt, const PistonRadiation& air, double tukey_alpha,
+                   PowerNormalisation norm) {
     const int M = static_cast<int>(q.size());
     if (M == 0) return std::numeric_limits<double>::quiet_NaN();
     const std::vector<double> w = tukey_window(M, tukey_alpha);
@@ -124,7 +129,7 @@ double paper_spl_db(const std::vector<double>& q, double dt, const PistonRadiati
         S += (k == 0 || k == K - 1 ? 1.0 : 2.0) * P * P;               // K = 1: the one bin once
     }
     S /= norm == PowerNormalisation::rfft_bins ? static_cast<double>(K) : static_cast<double>(M);
-    return spl_from_pressure(std::sqrt(S / static_cast<double>(K)));
+    return std::sqrt(S / static_cast<double>(K));
 }
 
 double radiated_pressure_rms(const std::vector<double>& q, double dt, const PistonRadiation& air) {
@@ -145,8 +150,8 @@ double radiated_pressure_rms(const std::vector<double>& q, double dt, const Pist
     return std::sqrt(S / static_cast<double>(M));
 }
 
-Spl::Spl(const PistonRadiation& air, double tukey_alpha, PowerNormalisation norm, std::string flow_rate)
-    : air_(air), alpha_(tukey_alpha), norm_(norm), signal_(std::move(flow_rate)) {
+Spl::Spl(const PistonRadiation& air, double tukey_alpha, PowerNormalisation norm, std::string flow_rate, bool last_half)
+    : air_(air), alpha_(tukey_alpha), norm_(norm), signal_(std::move(flow_rate)), last_half_(last_half) {
     require_positive(air.length, "L_VF", "m");
     require_positive(air.distance, "r", "m");
     require_positive(air.rho, "rho", "kg/m^3");
@@ -181,6 +186,10 @@ void Spl::finish(Results& r) {
     const size_t start = std::min(q_.size(), static_cast<size_t>(window_start(total_steps_)));
     const std::vector<double> steady(q_.begin() + static_cast<std::ptrdiff_t>(start), q_.end());
     r.scalar("spl_corrected_db", spl_from_pressure(radiated_pressure_rms(steady, dt_, air_)));
+    if (last_half_) {
+        r.scalar("p_rms_last_half_pa", paper_p_rms(steady, dt_, air_, alpha_, norm_));
+        r.scalar("p_rms_last_half_samples", static_cast<double>(steady.size()));
+    }
 }
 
 std::string Spl::save_state() const {

@@ -76,6 +76,11 @@ enum class PowerNormalisation {
     samples,    ///< N = M, physics-spec §7.4 step 5 as written
 };
 
+/// p_rms (Pa) of the paper recipe (§7.4 steps 1–6, the p_rms whose level is spl_db) on the
+/// samples q_0 … q_{M−1} (m²/s) sampled every dt (s); NaN for no samples.
+double paper_p_rms(const std::vector<double>& q, double dt, const PistonRadiation& air, double tukey_alpha,
+                   PowerNormalisation norm = PowerNormalisation::rfft_bins);
+
 /// spl_db of the paper recipe on the whole record q_0 … q_{M−1} (m²/s) sampled every dt (s).
 double paper_spl_db(const std::vector<double>& q, double dt, const PistonRadiation& air, double tukey_alpha,
                     PowerNormalisation norm = PowerNormalisation::rfft_bins);
@@ -91,11 +96,14 @@ public:
     /// Throws vfsim::Error unless every constant is finite and positive and α ∈ [0, 1].
     /// `flow_rate`: the published signal of the flow rate per unit depth q (m²/s).
     Spl(const PistonRadiation& air, double tukey_alpha, PowerNormalisation norm = PowerNormalisation::rfft_bins,
-        std::string flow_rate = "flow_rate_m2_s");
+        std::string flow_rate = "flow_rate_m2_s", bool last_half = false);
     /// Resolves the flow-rate signal; throws vfsim::Error when no plugin publishes it.
     void setup(const RunSetup& s) override;
     void observe(const StepView& s, double* row) override;
-    /// Scalars spl_db (paper recipe) and spl_corrected_db (true RMS over W_A).
+    /// Scalars spl_db (paper recipe) and spl_corrected_db (true RMS over W_A); with last_half
+    /// also p_rms_last_half_pa (the paper recipe applied to W_A alone, window and FFT over that
+    /// segment: the voice output of a growth study, physics-spec-3d-growth.md B4) and
+    /// p_rms_last_half_samples (the number of samples of W_A).
     void finish(Results& r) override;
     /// Checkpoint state: every member observe() accumulates, doubles bit for bit (state.hpp).
     std::string save_state() const override;
@@ -106,6 +114,7 @@ private:
     double alpha_;
     PowerNormalisation norm_;
     std::string signal_;
+    bool last_half_ = false;
     int slot_ = -1;
     double dt_ = 0;  ///< s
     int total_steps_ = 0;

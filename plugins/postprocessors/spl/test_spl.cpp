@@ -196,6 +196,29 @@ TEST_CASE("spl: the postprocessor on a run reproduces the recipe by a direct DFT
     CHECK(std::abs(r.at("spl_db") - r.at("spl_corrected_db")) > 1.0);
 }
 
+TEST_CASE("spl: p_rms_last_half_pa is the paper recipe on the second half alone (growth studies, B4)", "[spl]") {
+    // N_t = 2001 samples: the window W_A = n ≥ 1000 holds 1001; N_t = 2000: 1000 (n ≥ 1000).
+    const double dt = 1e-4;
+    auto flow = [](int n) { return n == 0 ? 0.0 : 0.2 + 0.1 * std::sin(0.07 * n) + 0.03 * std::cos(0.31 * n); };
+    PistonRadiation air;
+    for (int total : {2000, 1999}) {
+        std::vector<double> half;
+        for (int n = (total + 1) / 2; n <= total; ++n) half.push_back(flow(n));
+        Spl spl(air, 0.15, vfsim::post::PowerNormalisation::rfft_bins, "flow_rate_m2_s", true);
+        MockStepView v;
+        auto r = play(spl, v, total, dt, [&](MockStepView& s, int n) { s.q = flow(n); });
+        CHECK(r.scalars.size() == 4);
+        CHECK(r.at("p_rms_last_half_samples") == static_cast<double>(total + 1 - (total + 1) / 2));
+        const double expected_db = recipe_spl_db(half, dt, air.length, air.distance, air.rho, 0.15, true);
+        CHECK(20 * std::log10(r.at("p_rms_last_half_pa") / 20e-6) == Approx(expected_db).margin(1e-9));
+        CHECK(r.at("p_rms_last_half_pa") == vfsim::post::paper_p_rms(half, dt, air, 0.15));
+    }
+    // Off by default: the run's summary keys are unchanged.
+    Spl plain(air, 0.15);
+    MockStepView v;
+    CHECK(play(plain, v, 100, dt, [&](MockStepView& s, int n) { s.q = flow(n); }).scalars.size() == 2);
+}
+
 TEST_CASE("spl: the corrected RMS equals the time-domain RMS of the spectral derivative", "[spl]") {
     // Parseval check on a non-periodic record: p_n = IDFT(i ρ f_k Q̂_k / r) in the time domain
     // (the phase e^{−iκr} is a delay and does not change the RMS).
