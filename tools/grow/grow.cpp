@@ -19,10 +19,12 @@ namespace {
 
 constexpr const char* python = "/usr/bin/python3";
 
-constexpr const char* grow_usage = R"(usage: vfsim grow STUDY.toml [-o DIR] [--quiet]
+constexpr const char* grow_usage = R"(usage: vfsim grow STUDY.toml [-o DIR] [--quiet] [--neutral]
   STUDY  a growth study file (README "Growth studies"; e.g. inputs/studies/growth_2d.toml)
   DIR    the study folder (default: results/<study name>); run the same command again to
          resume an interrupted study from its last finished voicing run
+  --neutral  only the linearised growth rate K* (spec B9) from three voicing runs into
+             DIR/neutral/ and DIR/neutral.json
 )";
 
 }  // namespace

@@ -2,6 +2,7 @@
 """vfsim grow: a swelling-growth ("vicious cycle") study, physics-spec-3d-growth.md Part B.
 
     vfsim grow STUDY.toml [-o DIR] [--quiet]      (runs /usr/bin/python3 -I grow_study.py …)
+    vfsim grow STUDY.toml -o DIR --neutral        the linearised growth rate K* (neutral_rate.py, B9)
 
 Every growth step n = 0 … n_steps − 1 (slow time T in hours):
   1. the compensated voicing run (compensation.py, B5): Newton on x = Δp_sub (Pa) so that the
@@ -295,10 +296,12 @@ def main(argv):
     ap.add_argument("-o", "--output")
     ap.add_argument("--vfsim", required=True, help=argparse.SUPPRESS)
     ap.add_argument("-q", "--quiet", action="store_true")
+    ap.add_argument("--neutral", action="store_true", help="the linearised growth rate K* (B9) into DIR/neutral.json")
     a = ap.parse_args(argv)
     try:
         study = read_study(a.study)
         out = a.output or os.path.join("results", os.path.splitext(os.path.basename(a.study))[0])
+        out = os.path.abspath(out)  # the runs' decks name the swelling files; relative to the deck otherwise
         os.makedirs(out, exist_ok=True)
         lock = open(os.path.join(out, ".grow.lock"), "w")
         try:
@@ -308,6 +311,13 @@ def main(argv):
             return 7
         check_same_study(out, study)
         driver = Driver(study, out, a.vfsim, a.quiet)
+        if a.neutral:
+            from neutral_rate import neutral_rate
+
+            driver.signals.install()
+            r = neutral_rate(driver)
+            log(f"K* = {r['y']['K_star']!r} h⁻¹ per W m⁻³ (y held), {r['spl']['K_star']!r} (SPL held): {out}/neutral.json")
+            return 0
         return driver.run()
     except StudyError as e:
         log(f"error: {e}")

@@ -4,3 +4,5 @@
 vfsim_add_tool(plot plot.cpp)
 configure_file(plot_study.py ${CMAKE_BINARY_DIR}/share/vfsim/plot_study.py COPYONLY)
 install(FILES plot_study.py DESTINATION share/vfsim)
+configure_file(plot_growth.py ${CMAKE_BINARY_DIR}/share/vfsim/plot_growth.py COPYONLY)
+install(FILES plot_growth.py DESTINATION share/vfsim)

@@ -17,6 +17,7 @@ The folders are sorted by what they contain:
   * a sweep of `vfsim onset` (study `command = "onset"`, grid v × m_slope): fig_onset.png, the
     onset pressure onset_pressure_pa and frequency onset_frequency_hz against v, one line per
     m_slope (a case without an onset in its range has no point).
+A `vfsim grow` folder (growth.csv, steps/NNN/) gets the figures of plot_growth.py instead.
 A study of the 3D model (its cases' summaries have `flow_strips`: one Bernoulli strip per node
 plane) gives the same figures from its per-case summaries, titled "3D model", with volumes
 (mm³) for the cover (Fig. 3) and contact areas (mm²) for the contact extent (Fig. 10); Fig. 2
@@ -1075,6 +1076,16 @@ def main(argv=None):
     args = ap.parse_args(argv)
 
     plt = setup_matplotlib()
+    growth = [d for d in args.dirs if os.path.exists(os.path.join(d, "growth.csv"))]
+    if growth:  # `vfsim grow` folders: their own figures (plot_growth.py)
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        from plot_growth import plot_growth
+        for d in growth:
+            paths = plot_growth(plt, d, os.path.abspath(args.output or os.path.join(d, "figures")))
+            print(f"{PROG}: {len(paths)} figure(s) of the growth study {d} in {os.path.dirname(paths[0])}")
+        if len(growth) == len(args.dirs):
+            return 0
+        args.dirs = [d for d in args.dirs if d not in growth]
     studies = [s for s in (load_study(d) for d in args.dirs) if s is not None]
     if not studies or not any(s.cases for s in studies):
         fail("no cases found in " + ", ".join(args.dirs) + " (expected study.csv and cases/<case>/ "
