@@ -14,6 +14,9 @@ checks C12) on the coarsest 2D M5 mesh (inputs/m5/m5_ga3_cl1.00.msh) with short 
   interrupt     must-show 2: SIGINT during a voicing run, SIGTERM during a compensation
                 iteration's finite-difference run, SIGKILL of the driver during a run: each rerun
                 finishes with a growth.csv byte for byte the uninterrupted study's
+  options       the physical choices (density per cell, planes from the swollen state, the body
+                not swelling) reach the voicing run's resolved deck, and the body keeps v = 1
+  neutral       --neutral (B9): three runs, K* = K_h/(ê·Δ) recomputed here from their files
   errors        bad study files name the file and key (exit 1); a changed study in a used folder
                 is refused
 """
@@ -237,6 +240,71 @@ def test_interrupt(vfsim, src, scratch):
         check(got == expected, f"interrupt: {name}: growth.csv byte for byte the uninterrupted study's")
 
 
+def resolved(run_dir):
+    import tomllib
+
+    with open(os.path.join(run_dir, "deck.resolved.toml"), "rb") as f:
+        return tomllib.load(f)
+
+
+def test_options(vfsim, src, scratch):
+    base_growth = {"n_steps": 1, "K_d": 1.0, "initial": {"cover": 1.1}}
+    study, out = os.path.join(scratch, "ref_opts.toml"), os.path.join(scratch, "ref_opts")
+    write_study(study, src, base_growth)
+    r = grow(vfsim, study, out)
+    check(r.returncode == 0, f"options: the reference choices run ({r.stderr[-300:]})")
+    d = resolved(os.path.join(out, "steps", "000", "voicing"))
+    check(d["model"]["density"] == "reference", "options: default density = reference (ρ not updated, B1)")
+    check(d["flow"]["y_max_from"] == "reference", "options: default planes from the unswollen fold (B1)")
+    check(all(x.get("cell_parameter_rule") == "file" for x in d["region"]), "options: default every region swells")
+    physical = dict(base_growth, density="per_cell", planes="swollen", swelling_regions=["cover"])
+    study, out = os.path.join(scratch, "phys_opts.toml"), os.path.join(scratch, "phys_opts")
+    write_study(study, src, physical)
+    r = grow(vfsim, study, out)
+    check(r.returncode == 0, f"options: the physical choices run ({r.stderr[-300:]})")
+    if r.returncode:
+        return
+    d = resolved(os.path.join(out, "steps", "000", "voicing"))
+    check(d["model"]["density"] == "current", "options: density = per_cell uses the current density")
+    check(d["region"][0]["cell_parameter_density"] == "per_cell", "options: ρ0 + (v_c − 1)ρ_v per cover cell")
+    check(d["flow"]["y_max_from"] == "swollen", "options: planes = swollen follows the static state")
+    check(d["region"][1].get("cell_parameter", "") == "", "options: the body has no per-cell v")
+    body = [x for x in cells(out, 0) if x["region"] == "body"]
+    check(all(float(x["v_next"]) == 1.0 and float(x["R_d_per_h"]) == 0.0 for x in body), "options: body v stays 1")
+    with open(os.path.join(out, "steps", "000", "voicing", "summary.json")) as f:
+        s1 = json.load(f)
+    with open(os.path.join(scratch, "ref_opts", "steps", "000", "voicing", "summary.json")) as f:
+        s0 = json.load(f)
+    check(s1["y_mid_m"] > s0["y_mid_m"], "options: the swollen fold's Y_mid lies higher than the reference's")
+
+
+def test_neutral(vfsim, src, scratch):
+    study, out = os.path.join(scratch, "neutral.toml"), os.path.join(scratch, "neutral")
+    write_study(study, src, {"n_steps": 1})
+    r = subprocess.run([vfsim, "grow", study, "-o", out, "--neutral"], capture_output=True, text=True)
+    check(r.returncode == 0, f"neutral: exit 0 ({r.stderr[-300:]})")
+    if r.returncode:
+        return
+    with open(os.path.join(out, "neutral.json")) as f:
+        res = json.load(f)
+    sys.path.insert(0, os.path.join(src, "tools", "grow"))
+    from growth_fields import read_cell_array, read_values
+
+    field = "viscous_dissipation_mean_w_m3"
+    D = {n: read_cell_array(os.path.join(out, "neutral", n, "averages.vtu"), field) for n in ("base", "swollen", "pressure")}
+    y = {}
+    for n in D:
+        with open(os.path.join(out, "neutral", n, "summary.json")) as f:
+            y[n] = json.load(f)["p_rms_last_half_pa"]
+    dv = [x - 1 for x in read_values(os.path.join(out, "neutral", "swollen.txt"))]
+    alpha = math.sqrt(sum(x * x for x in dv))
+    dpda = -((y["swollen"] - y["base"]) / alpha) / ((y["pressure"] - y["base"]) / 10.0)
+    proj = sum(dv[c] / alpha * ((D["pressure"][c] - D["base"][c]) / 10 * dpda + (D["swollen"][c] - D["base"][c]) / alpha)
+               for c in range(len(dv)))
+    K = (math.log(2) / 5) / proj
+    check(abs(res["y"]["K_star"] - K) <= 1e-9 * abs(K), f"neutral: K* = {res['y']['K_star']:.6e} (recomputed {K:.6e})")
+
+
 def test_errors(vfsim, src, scratch):
     bad = os.path.join(scratch, "bad.toml")
     with open(bad, "w") as f:
@@ -263,6 +331,8 @@ TESTS = {
     "healing": test_healing,
     "windows": test_windows,
     "interrupt": test_interrupt,
+    "options": test_options,
+    "neutral": test_neutral,
     "errors": test_errors,
 }
 
