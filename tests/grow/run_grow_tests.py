@@ -17,6 +17,8 @@ checks C12) on the coarsest 2D M5 mesh (inputs/m5/m5_ga3_cl1.00.msh) with short 
   options       the physical choices (density per cell, planes from the swollen state, the body
                 not swelling) reach the voicing run's resolved deck, and the body keeps v = 1
   neutral       --neutral (B9): three runs, K* = K_h/(ê·Δ) recomputed here from their files
+  shipped       inputs/studies/growth_{2d,3d}.toml read and name usable decks (nothing runs)
+  3d            one growth step on the coarsest 3D mesh (11 samples): the 3D path end to end
   errors        bad study files name the file and key (exit 1); a changed study in a used folder
                 is refused
 """
@@ -206,6 +208,10 @@ def test_interrupt(vfsim, src, scratch):
     with open(os.path.join(ref, "growth.csv"), "rb") as f:
         expected = f.read()
     rows = table(ref)
+    for row in rows:  # C12(c) with damage-driven growth: every step capped here
+        capped = float(row["dT_h"]) < 1.0
+        d = float(row["dv_max"])
+        check(d <= 0.05 * (1 + 1e-12) and (abs(d - 0.05) <= 1e-12) == capped, f"interrupt: step {row['step']} C12(c)")
     check(int(rows[1]["updates"]) >= 1, f"interrupt: step 1 needs compensation updates ({rows[1]['updates']})")
     cases = [
         ("int_run", "steps/001/run_k0/timeseries.csv.partial", signal.SIGINT, 130, "a voicing run"),
@@ -305,6 +311,41 @@ def test_neutral(vfsim, src, scratch):
     check(abs(res["y"]["K_star"] - K) <= 1e-9 * abs(K), f"neutral: K* = {res['y']['K_star']:.6e} (recomputed {K:.6e})")
 
 
+def test_shipped(vfsim, src, scratch):
+    """The shipped study files read, and name decks whose regions, spl block and mesh the driver takes."""
+    sys.path.insert(0, os.path.join(src, "tools", "grow"))
+    from growth_config import read_study
+    from grow_study import Model
+
+    for name, cells in (("growth_2d.toml", None), ("growth_3d.toml", None)):
+        path = os.path.join(src, "inputs", "studies", name)
+        try:
+            m = Model(read_study(path))
+            ok = m.swelling_regions == ["cover", "body"] and m.p_sub0 == 400.0 and len(m.v0) > 0
+            check(ok, f"shipped: {name}: {len(m.v0)} cells ({m.mesh.dim}D), regions {m.swelling_regions}")
+        except Exception as e:  # noqa: BLE001
+            check(False, f"shipped: {name}: {type(e).__name__}: {e}")
+    del cells
+
+
+def test_3d(vfsim, src, scratch):
+    """The driver on the coarsest 3D mesh (CL3.00, NZ 15): 2 time steps, one growth step."""
+    study, out = os.path.join(scratch, "g3d.toml"), os.path.join(scratch, "g3d")
+    deck = os.path.join(src, "inputs", "decks", "m5_3d_swelling.toml")
+    with open(study, "w") as f:
+        f.write(
+            f'deck = "{deck}"\nset = [\'mesh.file="../m5/m5_ga3_3d_nz15_cl3.00.msh"\', "params.m_slope=0.0", '
+            '"params.v=1.0", "output.fields_every=100000"]\n[growth]\nn_steps = 1\nn_t = 11\nK_d = 0.0\n'
+            "initial = { cover = 1.05 }\np_sub0 = 400.0\n"
+        )
+    r = grow(vfsim, study, out)
+    check(r.returncode == 0, f"3d: one growth step on the CL3.00 mesh ({r.stderr[-400:]})")
+    if r.returncode == 0:
+        c = cells(out, 0)
+        check(all(float(x["v"]) == (1.05 if x["region"] == "cover" else 1.0) for x in c), "3d: v_0 per region")
+        check(float(table(out)[0]["window_samples"]) == 6, "3d: the window holds 6 of 11 samples")
+
+
 def test_errors(vfsim, src, scratch):
     bad = os.path.join(scratch, "bad.toml")
     with open(bad, "w") as f:
@@ -332,6 +373,8 @@ TESTS = {
     "windows": test_windows,
     "interrupt": test_interrupt,
     "options": test_options,
+    "shipped": test_shipped,
+    "3d": test_3d,
     "neutral": test_neutral,
     "errors": test_errors,
 }

@@ -84,6 +84,8 @@ def run_voicing(vfsim, deck, overrides, folder, label, signals, checkpoint_every
     summary = read_summary(folder)
     if summary and summary.get("status") == "completed" and _same_request(folder, request):
         return summary
+    if signals.count:  # a signal between two runs: start no other
+        raise Interrupted()
     os.makedirs(folder, exist_ok=True)
     restart = os.path.exists(os.path.join(folder, "checkpoint.bin")) and _same_request(folder, request)
     if not restart:
