@@ -185,7 +185,7 @@ def interrupted_study(vfsim, src, scratch, name, growth):
     return study, out
 
 
-def run_until(vfsim, study, out, path, sig, delay=0.3, timeout=120):
+def run_until(vfsim, study, out, path, sig, delay=0.0, timeout=120):
     """Start the study, send `sig` to the driver once `path` (under out) exists, wait for it."""
     p = subprocess.Popen([vfsim, "grow", study, "-o", out, "--quiet"], stderr=subprocess.PIPE, text=True)
     t0 = time.monotonic()
@@ -199,7 +199,9 @@ def run_until(vfsim, study, out, path, sig, delay=0.3, timeout=120):
 
 
 def test_interrupt(vfsim, src, scratch):
-    growth = {"n_steps": 2, "K_d": 4.0, "n_t": 1001}
+    # Runs of 6001 steps checkpointing every 100: the signal goes out as soon as the cut run has
+    # its first checkpoint, so it lands mid-run also on an idle machine (a run takes ~0.5 s there).
+    growth = {"n_steps": 2, "K_d": 4.0, "n_t": 6001}
     ref_study, ref = interrupted_study(vfsim, src, scratch, "int_ref", growth)
     r = grow(vfsim, ref_study, ref)
     check(r.returncode == 0, f"interrupt: the uninterrupted study exits 0 ({r.stderr[-400:]})")
@@ -214,8 +216,8 @@ def test_interrupt(vfsim, src, scratch):
         check(d <= 0.05 * (1 + 1e-12) and (abs(d - 0.05) <= 1e-12) == capped, f"interrupt: step {row['step']} C12(c)")
     check(int(rows[1]["updates"]) >= 1, f"interrupt: step 1 needs compensation updates ({rows[1]['updates']})")
     cases = [
-        ("int_run", "steps/001/run_k0/timeseries.csv.partial", signal.SIGINT, 130, "a voicing run"),
-        ("int_fd", "steps/001/fd_k0/timeseries.csv.partial", signal.SIGTERM, 143, "a compensation iteration (FD run)"),
+        ("int_run", "steps/001/run_k0/checkpoint.bin", signal.SIGINT, 130, "a voicing run"),
+        ("int_fd", "steps/001/fd_k0/checkpoint.bin", signal.SIGTERM, 143, "a compensation iteration (FD run)"),
         ("int_kill", "steps/001/run_k1/checkpoint.bin", signal.SIGKILL, -9, "a voicing run (driver killed)"),
     ]
     for name, path, sig, status, what in cases:
