@@ -47,6 +47,15 @@ foreach(case IN LISTS broken_cases)
   set_tests_properties(conform_fails_${name} PROPERTIES LABELS conformance TIMEOUT 120)
 endforeach()
 
+# A material whose block interface (ABI 2.2) returns 2 S_xy in plane strain (the shipped
+# swelling_svk law compiled in, so every per-cell check passes).
+vfsim_add_plugin(vfsim_broken_block_shear SOURCES broken/broken_block_shear.cpp
+  ${CMAKE_SOURCE_DIR}/materials/swelling_svk/swelling_svk.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
+add_test(NAME conform_fails_broken_block_shear
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
+          --expect-fail "block = per cell, plane strain" $<TARGET_FILE:vfsim_broken_block_shear>)
+set_tests_properties(conform_fails_broken_block_shear PROPERTIES LABELS conformance TIMEOUT 120)
+
 # A flow whose pressures are right but whose pressure derivative holds q fixed (the
 # bernoulli_separation law compiled in, so every other flow check passes).
 vfsim_add_plugin(vfsim_broken_flow_derivative SOURCES broken/broken_flow_derivative.cpp

@@ -12,6 +12,9 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <vfsim/cell_block.hpp>
+#include <vfsim/material.hpp>
+#include <vfsim/viscosity.hpp>
 
 #include "conform/conform.hpp"
 
@@ -101,5 +104,12 @@ void check_coupling(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_contact(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_postprocessor(const TypeEntry& e, const ParamValues& v, TypeReport& r);
 void check_body_law(const TypeEntry& e, const ParamValues& v, TypeReport& r);
+
+/// The optional block interfaces (block_checks.cpp): a Material's MaterialBlock against its
+/// stress() at `states` (M: the law's tangent scale, Pa), a Viscosity's ViscosityBlock against
+/// its stress() at `rates` (M: Pa·s, r0: 1/s); a not-applicable row for a law without one.
+void check_material_block(const Material& m, const std::vector<Mat3>& states, double M, std::vector<CheckResult>& out);
+void check_viscosity_block(const Viscosity& m, const std::vector<Mat3>& rates, double M, double r0,
+                           std::vector<CheckResult>& out);
 
 }  // namespace vfsim::conform

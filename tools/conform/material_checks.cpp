@@ -242,6 +242,9 @@ void check_material(const TypeEntry& entry, const ParamValues& v, TypeReport& r)
                           sci(worst), worst <= 1e-4));
     }
 
+    // --- the block interface (ABI 2.2), if the law has it, against stress()
+    check_material_block(m, Fs, M, out);
+
     // --- inadmissible input: a clean status, no throw (the call is noexcept)
     {
         Mat3 reflect = Mat3::Identity(), singular = Mat3::Identity(), nan_F = Mat3::Identity(),

@@ -99,6 +99,8 @@ void check_viscosity(const TypeEntry& entry, const ParamValues& v, TypeReport& r
                       min_dissipation >= -1e-12));
     fd.rows("rate tangent d(sigma_v)/d(rate)", out);
 
+    check_viscosity_block(m, all, M, r0, out);
+
     {
         Mat3 nan_rate = Mat3::Zero();
         nan_rate(0, 1) = nan_rate(1, 0) = NAN;

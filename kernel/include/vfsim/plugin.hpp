@@ -24,8 +24,11 @@
 // kernel, which lacks the interface's type info. Also in 2.1: CouplingSurface::dt (the run's Δt
 // at setup) and Results::output_folder() (a file of a postprocessor's own in the run folder),
 // both appended; the body-law kind (vfsim/body_law.hpp, `[[region]] body = {...}`).
+// ABI 2.2: the optional block interfaces MaterialBlock and ViscosityBlock (cell_block.hpp): a
+// law evaluates a block of cells per call. A 2.1 library loads unchanged (its laws are
+// evaluated cell by cell, as before); a 2.2 library is refused by a 2.1 kernel.
 #define VFSIM_ABI_MAJOR 2
-#define VFSIM_ABI_MINOR 1
+#define VFSIM_ABI_MINOR 2
 
 #define VFSIM_STR2(x) #x
 #define VFSIM_STR(x) VFSIM_STR2(x)

@@ -7,23 +7,18 @@
 //
 // with V the cell's area or volume, B = ∂E/∂u in Voigt form (shears doubled), B0 its small-
 // strain counterpart, C = ∂S/∂E and D = ∂σ_v/∂ε̇. In 2D the order of every operation is that
-// of the earlier triangle-only kernel, so 2D results are unchanged bit for bit.
+// of the earlier triangle-only kernel, so 2D results are unchanged bit for bit. The laws are
+// evaluated either in blocks (fem/cell_blocks.hpp, when every law has the block interface of
+// ABI 2.2) or cell by cell; both fill the same CellResponse, which add_cell turns into the
+// cell's forces and tangent, in mesh order, so the two give the same sums in the same order.
 // Included by fem/system.cpp only.
 #include <cstdio>
 #include <string>
 
+#include "fem/cell_blocks.hpp"
 #include "fem/system.hpp"
 
 namespace vfsim::cells {
-
-/// (I, J) of each Voigt component: normal ones first, then xy (2D) or xy, yz, xz (3D).
-template <int Dim>
-constexpr std::array<std::array<int, 2>, P1Elements<Dim>::voigt> voigt_pairs() {
-    if constexpr (Dim == 2)
-        return {{{0, 0}, {1, 1}, {0, 1}}};
-    else
-        return {{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}};
-}
 
 /// The Voigt matrix of a 9×9 tensor with minor symmetries: D(p, q) = C(3I+J, 3K+L).
 template <int Dim>
@@ -37,12 +32,38 @@ Eigen::Matrix<double, P1Elements<Dim>::voigt, P1Elements<Dim>::voigt> voigt_tang
 }
 
 /// Σ_J M(i, J) g_J, summed in the order J = 0, 1 (, 2).
-template <int Dim, class G>
-inline double row_dot(const Mat3& M, int i, const G& g) {
+template <int Dim, class M, class G>
+inline double row_dot(const M& A, int i, const G& g) {
     if constexpr (Dim == 2)
-        return M(i, 0) * g.x() + M(i, 1) * g.y();
+        return A(i, 0) * g.x() + A(i, 1) * g.y();
     else
-        return M(i, 0) * g.x() + M(i, 1) * g.y() + M(i, 2) * g.z();
+        return A(i, 0) * g.x() + A(i, 1) * g.y() + A(i, 2) * g.z();
+}
+
+/// What the cell terms need of one cell: F (1) and the laws' S (Pa), ∂S/∂E (Pa, Voigt),
+/// σ_v (Pa) and ∂σ_v/∂ε̇ (Pa·s, Voigt): the in-plane components in 2D (plane strain: the z
+/// row and column of F are those of the identity), all in 3D.
+template <int Dim>
+struct CellResponse {
+    using MatD = std::conditional_t<Dim == 3, Mat3, Eigen::Matrix2d>;
+    using VoigtMat = Eigen::Matrix<double, P1Elements<Dim>::voigt, P1Elements<Dim>::voigt>;
+    MatD F, S, Sv;
+    VoigtMat D, Dv;
+};
+
+/// P = F S (Pa). 2D: the in-plane block, F_i0 S_0J + F_i1 S_1J; the 3×3 product of the
+/// embedded tensors adds F_iz S_zJ = 0 exactly (F_iz = 0), so the values are the same bit for bit.
+template <int Dim>
+inline typename CellResponse<Dim>::MatD first_piola(const typename CellResponse<Dim>::MatD& F,
+                                                    const typename CellResponse<Dim>::MatD& S) {
+    if constexpr (Dim == 2) {
+        Eigen::Matrix2d P;
+        for (int i = 0; i < 2; ++i)
+            for (int J = 0; J < 2; ++J) P(i, J) = F(i, 0) * S(0, J) + F(i, 1) * S(1, J);
+        return P;
+    } else {
+        return F * S;
+    }
 }
 
 /// The materials' per-cell history: offsets per cell (null: no law has any), committed values
@@ -63,20 +84,74 @@ inline std::string refusal(Status s, const char* what, double value, const char*
     return buf;
 }
 
-/// Elastic and viscous cell terms of every cell into R and (if K) the tangent values; each
-/// cell's elastic law is cell_material[c] (its region's, or its own).
+/// The elastic and viscous terms of cell c from its response into R and (if K) the tangent
+/// values: f_a = V (P + σ_v) ∇N_a and K_e as in the header comment.
 template <int Dim>
-AssemblyStatus assemble(const P1Elements<Dim>& el, const std::vector<Region>& regions,
-                        const std::vector<int>& cell_region, const std::vector<const Material*>& cell_material,
-                        const History& history, const AssemblyRequest& q, Vector& R, double* K) {
+inline void add_cell(const P1Elements<Dim>& el, int c, const CellResponse<Dim>& x, bool viscous,
+                     const AssemblyRequest& q, Vector& R, double* K) {
     using El = P1Elements<Dim>;
     constexpr int nn = El::cell_nodes, nd = El::cell_dofs, nv = El::voigt;
     constexpr auto pairs = voigt_pairs<Dim>();
-    const Vector& u = *q.u;
-    AssemblyStatus st;
+    const auto& g = el.grad[c];
+    const auto& dof = el.cell_dof[c];
+    const double A = el.measure[c];
     Eigen::Matrix<double, nd, 1> f;
+    const auto P = first_piola<Dim>(x.F, x.S);
+    for (int a = 0; a < nn; ++a)
+        for (int i = 0; i < Dim; ++i) f[Dim * a + i] = A * row_dot<Dim>(P, i, g[a]);
+    if (viscous)
+        for (int a = 0; a < nn; ++a)
+            for (int i = 0; i < Dim; ++i) f[Dim * a + i] += A * row_dot<Dim>(x.Sv, i, g[a]);
+    for (int p = 0; p < nd; ++p) R[dof[p]] += f[p];
+    if (!K) return;
+
+    // Material stiffness A Bᵀ D B with B = ∂(E_xx, E_yy, …, 2E_xy, …)/∂u, plus geometric stiffness.
     Eigen::Matrix<double, nd, nd> Ke;
     Eigen::Matrix<double, nv, nd> B, B0;
+    const auto& F = x.F;
+    for (int a = 0; a < nn; ++a)
+        for (int i = 0; i < Dim; ++i) {
+            const int col = Dim * a + i;
+            for (int p = 0; p < Dim; ++p) B(p, col) = F(i, p) * g[a][p];
+            for (int p = Dim; p < nv; ++p) {
+                const int I = pairs[p][0], J = pairs[p][1];
+                B(p, col) = F(i, I) * g[a][J] + F(i, J) * g[a][I];
+            }
+        }
+    Ke.noalias() = A * B.transpose() * x.D * B;
+    for (int a = 0; a < nn; ++a)
+        for (int b = 0; b < nn; ++b) {
+            double gSg = g[a][0] * row_dot<Dim>(x.S, 0, g[b]);
+            for (int I = 1; I < Dim; ++I) gSg += g[a][I] * row_dot<Dim>(x.S, I, g[b]);
+            const double sab = A * gSg;
+            for (int i = 0; i < Dim; ++i) Ke(Dim * a + i, Dim * b + i) += sab;
+        }
+    if (viscous && q.c_v != 0) {
+        B0.setZero();
+        for (int a = 0; a < nn; ++a) {
+            for (int p = 0; p < Dim; ++p) B0(p, Dim * a + p) = g[a][p];
+            for (int p = Dim; p < nv; ++p) {
+                const int I = pairs[p][0], J = pairs[p][1];
+                B0(p, Dim * a + I) = g[a][J];
+                B0(p, Dim * a + J) = g[a][I];
+            }
+        }
+        Ke.noalias() += (q.c_v * A) * B0.transpose() * x.Dv * B0;
+    }
+    const auto& map = el.cell_nz[c];
+    for (int k = 0; k < nd * nd; ++k) K[map[k]] += Ke(k / nd, k % nd);
+}
+
+/// Elastic and viscous cell terms of every cell, each law called once per cell (the per-cell
+/// interfaces of material.hpp and viscosity.hpp); each cell's elastic law is cell_material[c]
+/// (its region's, or its own). Names the first cell (in mesh order) whose law refuses its state.
+template <int Dim>
+AssemblyStatus assemble_per_cell(const P1Elements<Dim>& el, const std::vector<Region>& regions,
+                                 const std::vector<int>& cell_region, const std::vector<const Material*>& cell_material,
+                                 const History& history, const AssemblyRequest& q, Vector& R, double* K) {
+    const Vector& u = *q.u;
+    AssemblyStatus st;
+    CellResponse<Dim> x;
     Mat3 S, Sv;
     Tensor4 C, Dv;
     StressPoint sp;
@@ -84,9 +159,6 @@ AssemblyStatus assemble(const P1Elements<Dim>& el, const std::vector<Region>& re
     const int ncells = static_cast<int>(el.measure.size());
     for (int c = 0; c < ncells; ++c) {
         const Region& reg = regions[cell_region[c]];
-        const auto& g = el.grad[c];
-        const auto& dof = el.cell_dof[c];
-        const double A = el.measure[c];
         sp.F = el.deformation_gradient(c, u);
         if (history.offset) {
             const int h = (*history.offset)[c];
@@ -101,9 +173,9 @@ AssemblyStatus assemble(const P1Elements<Dim>& el, const std::vector<Region>& re
                        "): " + refusal(s, "det F", sp.F.determinant(), "", "the stress S is not finite (NaN or Inf)");
             return st;
         }
-        const Mat3 P = sp.F * S;
-        for (int a = 0; a < nn; ++a)
-            for (int i = 0; i < Dim; ++i) f[Dim * a + i] = A * row_dot<Dim>(P, i, g[a]);
+        x.F = sp.F.topLeftCorner<Dim, Dim>();
+        x.S = S.topLeftCorner<Dim, Dim>();
+        if (K) x.D = voigt_tangent<Dim>(C);
         const bool viscous = reg.viscosity && q.v;
         if (viscous) {
             const Mat3 rate = el.strain_rate(c, *q.v);
@@ -115,47 +187,49 @@ AssemblyStatus assemble(const P1Elements<Dim>& el, const std::vector<Region>& re
                            "): " + refusal(s, "|strain rate|", rate.norm(), " 1/s", "");
                 return st;
             }
-            for (int a = 0; a < nn; ++a)
-                for (int i = 0; i < Dim; ++i) f[Dim * a + i] += A * row_dot<Dim>(Sv, i, g[a]);
+            x.Sv = Sv.topLeftCorner<Dim, Dim>();
+            if (K) x.Dv = voigt_tangent<Dim>(Dv);
         }
-        for (int p = 0; p < nd; ++p) R[dof[p]] += f[p];
-        if (!K) continue;
-
-        // Material stiffness A Bᵀ D B with B = ∂(E_xx, E_yy, …, 2E_xy, …)/∂u, plus geometric stiffness.
-        const Mat3& F = sp.F;
-        for (int a = 0; a < nn; ++a)
-            for (int i = 0; i < Dim; ++i) {
-                const int col = Dim * a + i;
-                for (int p = 0; p < Dim; ++p) B(p, col) = F(i, p) * g[a][p];
-                for (int p = Dim; p < nv; ++p) {
-                    const int I = pairs[p][0], J = pairs[p][1];
-                    B(p, col) = F(i, I) * g[a][J] + F(i, J) * g[a][I];
-                }
-            }
-        Ke.noalias() = A * B.transpose() * voigt_tangent<Dim>(C) * B;
-        for (int a = 0; a < nn; ++a)
-            for (int b = 0; b < nn; ++b) {
-                double gSg = g[a][0] * row_dot<Dim>(S, 0, g[b]);
-                for (int I = 1; I < Dim; ++I) gSg += g[a][I] * row_dot<Dim>(S, I, g[b]);
-                const double sab = A * gSg;
-                for (int i = 0; i < Dim; ++i) Ke(Dim * a + i, Dim * b + i) += sab;
-            }
-        if (viscous && q.c_v != 0) {
-            B0.setZero();
-            for (int a = 0; a < nn; ++a) {
-                for (int p = 0; p < Dim; ++p) B0(p, Dim * a + p) = g[a][p];
-                for (int p = Dim; p < nv; ++p) {
-                    const int I = pairs[p][0], J = pairs[p][1];
-                    B0(p, Dim * a + I) = g[a][J];
-                    B0(p, Dim * a + J) = g[a][I];
-                }
-            }
-            Ke.noalias() += (q.c_v * A) * B0.transpose() * voigt_tangent<Dim>(Dv) * B0;
-        }
-        const auto& map = el.cell_nz[c];
-        for (int k = 0; k < nd * nd; ++k) K[map[k]] += Ke(k / nd, k % nd);
+        add_cell<Dim>(el, c, x, viscous, q, R, K);
     }
     return st;
+}
+
+/// A symmetric Dim×Dim tensor from its Voigt components (cell_block.hpp order).
+template <int Dim>
+inline void from_voigt(const double* v, typename CellResponse<Dim>::MatD& M) {
+    constexpr auto pairs = voigt_pairs<Dim>();
+    for (int p = 0; p < P1Elements<Dim>::voigt; ++p) M(pairs[p][0], pairs[p][1]) = M(pairs[p][1], pairs[p][0]) = v[p];
+}
+
+/// The same terms with the laws evaluated in blocks (fem/cell_blocks.hpp); the cells are then
+/// added in mesh order from their slots. A law that refuses a state sends the whole assembly
+/// to assemble_per_cell, so the message names the cell exactly as before.
+template <int Dim>
+AssemblyStatus assemble(const P1Elements<Dim>& el, CellBlocks<Dim>& blocks, const std::vector<Region>& regions,
+                        const std::vector<int>& cell_region, const std::vector<const Material*>& cell_material,
+                        const History& history, const AssemblyRequest& q, Vector& R, double* K) {
+    if (!blocks.enabled() ||
+        !evaluate_blocks<Dim>(el, blocks, history.committed, history.trial, *q.u, q.v, q.load, K != nullptr))
+        return assemble_per_cell<Dim>(el, regions, cell_region, cell_material, history, q, R, K);
+    constexpr int nv = CellBlocks<Dim>::nv, nf = CellBlocks<Dim>::nf;
+    using VoigtMap = Eigen::Map<const Eigen::Matrix<double, nv, nv, Eigen::RowMajor>>;
+    CellResponse<Dim> x;
+    const int ncells = static_cast<int>(el.measure.size());
+    for (int c = 0; c < ncells; ++c) {
+        const int s = blocks.cell_slot[c];
+        const bool viscous = regions[cell_region[c]].viscosity && q.v;
+        for (int i = 0; i < Dim; ++i)
+            for (int J = 0; J < Dim; ++J) x.F(i, J) = blocks.F[nf * s + Dim * i + J];
+        from_voigt<Dim>(&blocks.S[nv * s], x.S);
+        if (viscous) from_voigt<Dim>(&blocks.Sv[nv * s], x.Sv);
+        if (K) {
+            x.D = VoigtMap(&blocks.C[nv * nv * s]);
+            if (viscous) x.Dv = VoigtMap(&blocks.Dv[nv * nv * s]);
+        }
+        add_cell<Dim>(el, c, x, viscous, q, R, K);
+    }
+    return {};
 }
 
 }  // namespace vfsim::cells

@@ -294,16 +294,25 @@ void System::finalize() {
         finalize_elements(tet_);
     else
         finalize_elements(tri_);
+    std::vector<const Viscosity*> cell_viscosity(cell_region_.size());
+    for (size_t c = 0; c < cell_region_.size(); ++c) cell_viscosity[c] = regions_[cell_region_[c]].viscosity.get();
+    if (mesh_.dim == 3)
+        tet_blocks_.build(cell_material_, cell_viscosity, history_offset_);
+    else
+        tri_blocks_.build(cell_material_, cell_viscosity, history_offset_);
     finalized_ = true;
 }
 
 template <int Dim>
-AssemblyStatus System::assemble_terms(const P1Elements<Dim>& el, const AssemblyRequest& q, Vector& R, double* K) {
+AssemblyStatus System::assemble_terms(const P1Elements<Dim>& el, cells::CellBlocks<Dim>& blocks,
+                                      const AssemblyRequest& q, Vector& R, double* K) {
     const Vector& u = *q.u;
     // Cells: elastic (total Lagrangian, P = F S) and viscous (small strain rate) stress.
     const cells::History history{history_offset_.empty() ? nullptr : &history_offset_, history_.data(),
                                  history_new_.data()};
-    AssemblyStatus st = cells::assemble(el, regions_, cell_region_, cell_material_, history, q, R, K);
+    AssemblyStatus st = allow_blocks_
+                            ? cells::assemble(el, blocks, regions_, cell_region_, cell_material_, history, q, R, K)
+                            : cells::assemble_per_cell(el, regions_, cell_region_, cell_material_, history, q, R, K);
     if (!st.ok()) return st;
     // Surface laws (e.g. a membrane) on facet groups.
     st = facets::surfaces(el, surfaces_, facet_geometry_, u, R, K);
@@ -347,7 +356,8 @@ AssemblyStatus System::assemble(const AssemblyRequest& q, Vector& R, SparseMatri
         }
     }
 
-    AssemblyStatus st = mesh_.dim == 3 ? assemble_terms(tet_, q, R, K) : assemble_terms(tri_, q, R, K);
+    AssemblyStatus st =
+        mesh_.dim == 3 ? assemble_terms(tet_, tet_blocks_, q, R, K) : assemble_terms(tri_, tri_blocks_, q, R, K);
     if (!st.ok()) return st;
 
     // Dirichlet u = 0: zero residual rows, identity rows in the tangent.

@@ -23,6 +23,7 @@
 #include <vfsim/surface_law.hpp>
 #include <vfsim/viscosity.hpp>
 
+#include "fem/cell_blocks.hpp"
 #include "fem/dof_map.hpp"
 #include "fem/p1_element.hpp"
 #include "mesh/mesh.hpp"
@@ -185,12 +186,23 @@ public:
     /// Small strain rate (1/s, 3×3; zero z row/column in 2D) of cell c for velocity v.
     Mat3 strain_rate(int c, const Vector& v) const;
 
+    // --- how the cell laws are evaluated ---
+    /// True when the assembly evaluates the cell laws in blocks (vfsim/cell_block.hpp): every
+    /// material and viscosity of the regions has the block interface, and blocks are allowed.
+    bool evaluates_in_blocks() const {
+        return allow_blocks_ && (mesh_.dim == 3 ? tet_blocks_.enabled() : tri_blocks_.enabled());
+    }
+    /// Allow (default) or forbid the block evaluation; forbidden, every law is called cell by
+    /// cell through its per-cell interface. For tests and benchmarks that compare the two.
+    void allow_block_evaluation(bool allow) { allow_blocks_ = allow; }
+
 private:
     void build_facets();
     template <int Dim>
     void finalize_elements(P1Elements<Dim>& el);
     template <int Dim>
-    AssemblyStatus assemble_terms(const P1Elements<Dim>& el, const AssemblyRequest& q, Vector& R, double* K);
+    AssemblyStatus assemble_terms(const P1Elements<Dim>& el, cells::CellBlocks<Dim>& blocks, const AssemblyRequest& q,
+                                  Vector& R, double* K);
     Mesh mesh_;
     DofMap dofs_;
     std::vector<OrientedFacet> facets_;
@@ -208,6 +220,9 @@ private:
     std::vector<Facet> facet_geometry_;           ///< what a surface law gets of each facet
     P1Elements<2> tri_;                           ///< the elements of a 2D mesh (empty in 3D)
     P1Elements<3> tet_;                           ///< the elements of a 3D mesh (empty in 2D)
+    cells::CellBlocks<2> tri_blocks_;             ///< the cells grouped by law (2D; empty: cell by cell)
+    cells::CellBlocks<3> tet_blocks_;             ///< the same in 3D
+    bool allow_blocks_ = true;
     SparseMatrix pattern_, mass_;
     /// Body laws' constant matrices K_b = Σ k M₁ and C_b = Σ c M₁ (empty without body laws).
     SparseMatrix body_stiffness_, body_damping_;

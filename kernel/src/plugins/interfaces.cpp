@@ -2,6 +2,7 @@
 // one vtable and one type_info, inside libvfsim_kernel (so RTTI and exceptions work across
 // the plugin boundary).
 #include <vfsim/body_law.hpp>
+#include <vfsim/cell_block.hpp>
 #include <vfsim/contact.hpp>
 #include <vfsim/coupling.hpp>
 #include <vfsim/error.hpp>
@@ -17,6 +18,8 @@ Error::Error(const std::string& what) : std::runtime_error(what) {}
 Error::~Error() = default;
 Material::~Material() = default;
 Viscosity::~Viscosity() = default;
+MaterialBlock::~MaterialBlock() = default;
+ViscosityBlock::~ViscosityBlock() = default;
 SurfaceLaw::~SurfaceLaw() = default;
 Coupling::~Coupling() = default;
 PressureDerivative::~PressureDerivative() = default;

@@ -1,0 +1,92 @@
+#pragma once
+/// @file cell_block.hpp
+/// Optional (plugin ABI 2.2): evaluation of a region's elastic or viscous law on a block of
+/// cells in one call, on contiguous arrays, with the space dimension a compile-time constant.
+///
+/// A Material or Viscosity may also derive from MaterialBlock or ViscosityBlock. The kernel
+/// finds the interface with dynamic_cast (as vfsim::PressureDerivative of ABI 2.1), so the
+/// vtables of Material and Viscosity are those of ABI 2.1 and a library with only the per-cell
+/// interface loads and runs as before. The assembly takes the block path only when every law of
+/// every region has the block interface; otherwise it calls the per-cell interface for every
+/// cell, exactly as an ABI 2.1 kernel does.
+///
+///     class MyLaw final : public vfsim::Material, public vfsim::MaterialBlock { ... };
+///
+/// Contract: for each point the block returns what the per-cell stress() returns for the same
+/// state, read in the components below; `vfsim conform` checks it (S and the tangent against
+/// stress() at plane-strain and 3D states, a block against its points one by one). In 2D the
+/// plane-strain state is the in-plane block of F with F_zz = 1 and F_iz = F_zi = 0 implied,
+/// and of S and the tangent only the in-plane components are returned (S_zz is not used by
+/// the solve; the postprocessors call stress()).
+///
+/// Voigt order (tensor components, no doubled shears): 2D xx, yy, xy; 3D xx, yy, zz, xy, yz, xz.
+/// The tangent of point k is the nv × nv matrix D(p, q) = C(pair p, pair q), row-major at
+/// C + nv·nv·k, i.e. the entries of the 9×9 tangent the kernel reads (material.hpp,
+/// viscosity.hpp); a block law must therefore have the minor symmetries the kernel assumes.
+#include <vfsim/types.hpp>
+
+namespace vfsim {
+
+/// Components of a symmetric Dim×Dim tensor in Voigt order: 3 (2D) or 6 (3D).
+template <int Dim>
+constexpr int voigt_size() {
+    static_assert(Dim == 2 || Dim == 3, "plane strain (2) or 3D (3)");
+    return Dim == 2 ? 3 : 6;
+}
+
+/// Input of a material block: the deformation gradients of n cells.
+template <int Dim>
+struct MaterialCells {
+    int n = 0;                ///< number of points (cells) in the block
+    double eigen_load = 1.0;  ///< load-stepping factor ℓ ∈ [0, 1] of the eigenstrain (1), as StressPoint
+    /// n × Dim·Dim: F_iJ of point k at F[Dim·Dim·k + Dim·i + J] (1); 2D: the in-plane block.
+    const double* F = nullptr;
+    /// History (Material::history_size() values per point, null for a law without): point k's
+    /// committed values at history + history_offset[k], the new ones to history_new +
+    /// history_offset[k], with the commit/discard rules of StressPoint.
+    const double* history = nullptr;
+    double* history_new = nullptr;
+    const int* history_offset = nullptr;
+};
+
+/// Input of a viscosity block: the small strain rates ε̇ (1/s) of n cells.
+template <int Dim>
+struct RateCells {
+    int n = 0;  ///< number of points (cells) in the block
+    /// n × voigt_size<Dim>(): ε̇ of point k in Voigt order at rate[nv·k] (1/s; tensor shears).
+    const double* rate = nullptr;
+};
+
+/// Output of a block: stresses and, on request, tangents of n points.
+template <int Dim>
+struct CellStresses {
+    /// n × voigt_size<Dim>(): the stress of point k in Voigt order at S[nv·k] (Pa): the 2nd
+    /// Piola–Kirchhoff S of a material, σ_v of a viscosity.
+    double* S = nullptr;
+    /// Null (no tangent wanted), or n × nv·nv: point k's D(p, q) row-major at C[nv·nv·k + nv·p + q]:
+    /// ∂S/∂E (Pa) of a material, ∂σ_v/∂ε̇ (Pa·s) of a viscosity.
+    double* C = nullptr;
+};
+
+/// Optional block interface of a Material (ABI 2.2).
+class MaterialBlock {
+public:
+    virtual ~MaterialBlock();
+    /// S and optionally the tangent of every point of a plane-strain (2D) or 3D block. Returns
+    /// the first status that is not ok, as stress() would return it for that point (the outputs
+    /// of the other points are then unspecified); never throws; reentrant.
+    virtual Status stress_cells(const MaterialCells<2>& in, CellStresses<2>& out) const noexcept = 0;
+    virtual Status stress_cells(const MaterialCells<3>& in, CellStresses<3>& out) const noexcept = 0;
+};
+
+/// Optional block interface of a Viscosity (ABI 2.2).
+class ViscosityBlock {
+public:
+    virtual ~ViscosityBlock();
+    /// σ_v and optionally D of every point of a 2D (zero z row and column implied) or 3D block;
+    /// the status rules of MaterialBlock::stress_cells.
+    virtual Status stress_cells(const RateCells<2>& in, CellStresses<2>& out) const noexcept = 0;
+    virtual Status stress_cells(const RateCells<3>& in, CellStresses<3>& out) const noexcept = 0;
+};
+
+}  // namespace vfsim

@@ -1,0 +1,174 @@
+#pragma once
+// The cells of a mesh grouped by their laws for block evaluation (vfsim/cell_block.hpp, ABI
+// 2.2): one block per (elastic law, viscous law) pair, its cells in mesh order, laid out in
+// consecutive slots of flat arrays. Per assembly: the kinematics of every cell into its slot
+// (F, ε̇; inlined, dimension a compile-time constant), one call per block into each law, and the
+// stresses and tangents back per slot. Built once by System::finalize, only when every law of
+// every region has the block interface; the arrays are allocated there, so an assembly
+// allocates nothing.
+#include <array>
+#include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include <vfsim/cell_block.hpp>
+#include <vfsim/material.hpp>
+#include <vfsim/viscosity.hpp>
+
+#include "fem/p1_element.hpp"
+
+namespace vfsim::cells {
+
+/// (I, J) of each Voigt component: normal ones first, then xy (2D) or xy, yz, xz (3D).
+template <int Dim>
+constexpr std::array<std::array<int, 2>, P1Elements<Dim>::voigt> voigt_pairs() {
+    if constexpr (Dim == 2)
+        return {{{0, 0}, {1, 1}, {0, 1}}};
+    else
+        return {{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}};
+}
+
+template <int Dim>
+struct CellBlocks {
+    static constexpr int nv = P1Elements<Dim>::voigt;
+    static constexpr int nf = Dim * Dim;
+    struct Block {
+        const MaterialBlock* material = nullptr;
+        const ViscosityBlock* viscosity = nullptr;  ///< null: the region has no viscous law
+        int begin = 0, end = 0;                     ///< its slots [begin, end)
+    };
+    std::vector<Block> blocks;      ///< empty: the laws are evaluated cell by cell
+    std::vector<int> cell_slot;     ///< slot of each cell
+    std::vector<int> slot_cell;     ///< cell of each slot
+    std::vector<int> slot_history;  ///< per slot: offset into the history arrays (-1: none)
+    bool has_history = false;
+    // Per slot, in the layouts of cell_block.hpp: F (1), S (Pa) and ∂S/∂E (Pa), ε̇ (1/s), σ_v (Pa)
+    // and ∂σ_v/∂ε̇ (Pa·s).
+    std::vector<double> F, S, C, rate, Sv, Dv;
+
+    bool enabled() const { return !blocks.empty(); }
+
+    /// Groups the cells by their laws; leaves the blocks empty (cell by cell) unless every
+    /// material and every viscosity of the regions has the block interface.
+    /// cell_viscosity[c] may be null (no viscous law); history_offset is empty or per cell (-1: none).
+    void build(const std::vector<const Material*>& cell_material, const std::vector<const Viscosity*>& cell_viscosity,
+               const std::vector<int>& history_offset) {
+        blocks.clear();
+        const int nc = static_cast<int>(cell_material.size());
+        std::map<std::pair<const Material*, const Viscosity*>, int> index;
+        std::vector<std::vector<int>> members;
+        for (int c = 0; c < nc; ++c) {
+            const Material* m = cell_material[c];
+            const Viscosity* v = cell_viscosity[c];
+            if (!dynamic_cast<const MaterialBlock*>(m) || (v && !dynamic_cast<const ViscosityBlock*>(v))) {
+                blocks.clear();
+                return;
+            }
+            auto [it, added] = index.emplace(std::make_pair(m, v), static_cast<int>(blocks.size()));
+            if (added) {
+                Block b;
+                b.material = dynamic_cast<const MaterialBlock*>(m);
+                b.viscosity = v ? dynamic_cast<const ViscosityBlock*>(v) : nullptr;
+                blocks.push_back(b);
+                members.emplace_back();
+            }
+            members[it->second].push_back(c);
+        }
+        cell_slot.assign(nc, -1);
+        slot_cell.clear();
+        slot_history.clear();
+        has_history = false;
+        for (size_t b = 0; b < blocks.size(); ++b) {
+            blocks[b].begin = static_cast<int>(slot_cell.size());
+            for (int c : members[b]) {
+                cell_slot[c] = static_cast<int>(slot_cell.size());
+                slot_cell.push_back(c);
+                const int h = history_offset.empty() ? -1 : history_offset[c];
+                slot_history.push_back(h);
+                has_history = has_history || h >= 0;
+            }
+            blocks[b].end = static_cast<int>(slot_cell.size());
+        }
+        F.assign(static_cast<size_t>(nc) * nf, 0.0);
+        S.assign(static_cast<size_t>(nc) * nv, 0.0);
+        C.assign(static_cast<size_t>(nc) * nv * nv, 0.0);
+        rate.assign(static_cast<size_t>(nc) * nv, 0.0);
+        Sv.assign(static_cast<size_t>(nc) * nv, 0.0);
+        Dv.assign(static_cast<size_t>(nc) * nv * nv, 0.0);
+    }
+};
+
+/// F = I + Σ_a u_a ⊗ ∇N_a (1) of cell c into f[Dim·i + J], summed in the order of
+/// P1Elements::deformation_gradient (so the values are the same bit for bit).
+template <int Dim>
+inline void deformation_gradient(const P1Elements<Dim>& el, int c, const Eigen::VectorXd& u, double* f) {
+    const auto& g = el.grad[c];
+    const auto& dof = el.cell_dof[c];
+    for (int i = 0; i < Dim; ++i)
+        for (int J = 0; J < Dim; ++J) f[Dim * i + J] = i == J ? 1.0 : 0.0;
+    for (int a = 0; a < Dim + 1; ++a)
+        for (int i = 0; i < Dim; ++i) {
+            const double ua = u[dof[Dim * a + i]];
+            for (int J = 0; J < Dim; ++J) f[Dim * i + J] += ua * g[a][J];
+        }
+}
+
+/// ε̇ = sym Σ_a v_a ⊗ ∇N_a (1/s) of cell c in Voigt order into r, summed in the order of
+/// P1Elements::strain_rate.
+template <int Dim>
+inline void strain_rate(const P1Elements<Dim>& el, int c, const Eigen::VectorXd& v, double* r) {
+    const auto& g = el.grad[c];
+    const auto& dof = el.cell_dof[c];
+    double L[Dim][Dim] = {};
+    for (int a = 0; a < Dim + 1; ++a)
+        for (int i = 0; i < Dim; ++i) {
+            const double va = v[dof[Dim * a + i]];
+            for (int J = 0; J < Dim; ++J) L[i][J] += va * g[a][J];
+        }
+    constexpr auto pairs = voigt_pairs<Dim>();
+    for (int p = 0; p < P1Elements<Dim>::voigt; ++p) {
+        const int I = pairs[p][0], J = pairs[p][1];
+        r[p] = 0.5 * (L[I][J] + L[J][I]);
+    }
+}
+
+/// The kinematics of every cell for displacement u (m) and velocity v (m/s; null: no viscous
+/// terms), and one call per block into its laws at eigen_load `load`, with tangents when
+/// `tangent`. False when a law refused a state or returned a non-finite stress: the caller then
+/// evaluates cell by cell, which names the cell as before.
+template <int Dim>
+bool evaluate_blocks(const P1Elements<Dim>& el, CellBlocks<Dim>& w, const double* history, double* history_new,
+                     const Eigen::VectorXd& u, const Eigen::VectorXd* v, double load, bool tangent) {
+    constexpr int nv = CellBlocks<Dim>::nv, nf = CellBlocks<Dim>::nf;
+    for (const auto& b : w.blocks) {
+        for (int s = b.begin; s < b.end; ++s) deformation_gradient<Dim>(el, w.slot_cell[s], u, &w.F[nf * s]);
+        MaterialCells<Dim> in;
+        in.n = b.end - b.begin;
+        in.eigen_load = load;
+        in.F = &w.F[nf * b.begin];
+        if (w.has_history) {
+            in.history = history;
+            in.history_new = history_new;
+            in.history_offset = &w.slot_history[b.begin];
+        }
+        CellStresses<Dim> out;
+        out.S = &w.S[nv * b.begin];
+        out.C = tangent ? &w.C[nv * nv * b.begin] : nullptr;
+        if (b.material->stress_cells(in, out) != Status::ok) return false;
+        for (int k = nv * b.begin; k < nv * b.end; ++k)
+            if (!std::isfinite(w.S[k])) return false;
+        if (!b.viscosity || !v) continue;
+        for (int s = b.begin; s < b.end; ++s) strain_rate<Dim>(el, w.slot_cell[s], *v, &w.rate[nv * s]);
+        RateCells<Dim> rin;
+        rin.n = in.n;
+        rin.rate = &w.rate[nv * b.begin];
+        CellStresses<Dim> vout;
+        vout.S = &w.Sv[nv * b.begin];
+        vout.C = tangent ? &w.Dv[nv * nv * b.begin] : nullptr;
+        if (b.viscosity->stress_cells(rin, vout) != Status::ok) return false;
+    }
+    return true;
+}
+
+}  // namespace vfsim::cells

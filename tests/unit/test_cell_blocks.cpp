@@ -1,0 +1,269 @@
+// Block evaluation of the cell laws (vfsim/cell_block.hpp, ABI 2.2): the shipped laws' block
+// interfaces against their per-cell ones, and the assembly with blocks against the assembly
+// cell by cell (the path of a law with only the per-cell interface), both bit for bit in 2D
+// and in 3D: residual, tangent, history-free laws in two interleaved regions, with and without
+// eigenstrain load, and the message naming a refused cell.
+#include <catch2/catch.hpp>
+
+#include <iostream>
+#include <random>
+
+#include <Eigen/Geometry>
+
+#include "../../materials/kelvin_voigt/kelvin_voigt.hpp"
+#include "../../materials/swelling_svk/swelling_svk.hpp"
+#include "../support/structured_mesh.hpp"
+#include "../support/tet_mesh.hpp"
+#include "fem/system.hpp"
+
+using namespace vfsim;
+
+namespace {
+
+laws::SwellingSVKParameters svk(double E, double v, double m, laws::StiffnessLaw law = laws::StiffnessLaw::linear) {
+    laws::SwellingSVKParameters p;
+    p.E = E;
+    p.nu = 0.45;
+    p.v = v;
+    p.m_slope = m;
+    p.stiffness_law = law;
+    return p;
+}
+
+/// Random F near a rotation: R(θ)·(I + H), |H| ≤ 0.2; in-plane only when dim = 2.
+Mat3 random_F(std::mt19937& g, int dim) {
+    std::uniform_real_distribution<double> d(-0.2, 0.2), angle(-3.0, 3.0);
+    Mat3 H = Mat3::Zero();
+    for (int i = 0; i < dim; ++i)
+        for (int j = 0; j < dim; ++j) H(i, j) = d(g);
+    const Vec3 axis = dim == 2 ? Vec3::UnitZ() : Vec3(d(g), d(g), 1.0).normalized();
+    Mat3 F = Eigen::AngleAxisd(angle(g), axis).toRotationMatrix() * (Mat3::Identity() + H);
+    if (dim == 2) {  // exactly plane strain (the rotation's F_zz = (1 − cos θ) + cos θ may miss 1 by an ulp)
+        F.row(2).setZero();
+        F.col(2).setZero();
+        F(2, 2) = 1.0;
+    }
+    return F;
+}
+
+template <int Dim>
+constexpr std::array<std::array<int, 2>, 6> pairs() {
+    if constexpr (Dim == 2)
+        return {{{0, 0}, {1, 1}, {0, 1}}};
+    else
+        return {{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}};
+}
+
+/// The block of n random states against stress() point by point: every component equal (==).
+template <int Dim>
+void material_block_matches(const laws::SwellingSVK& law, double load) {
+    constexpr int nv = voigt_size<Dim>();
+    constexpr auto pr = pairs<Dim>();
+    std::mt19937 g(Dim * 100 + static_cast<unsigned>(10 * load));
+    const int n = 50;
+    std::vector<double> F(static_cast<size_t>(n) * Dim * Dim), S(n * nv), C(n * nv * nv);
+    std::vector<Mat3> Fs;
+    for (int k = 0; k < n; ++k) {
+        Fs.push_back(random_F(g, Dim));
+        for (int i = 0; i < Dim; ++i)
+            for (int J = 0; J < Dim; ++J) F[Dim * Dim * k + Dim * i + J] = Fs[k](i, J);
+    }
+    MaterialCells<Dim> in;
+    in.n = n;
+    in.eigen_load = load;
+    in.F = F.data();
+    CellStresses<Dim> out;
+    out.S = S.data();
+    out.C = C.data();
+    REQUIRE(law.stress_cells(in, out) == Status::ok);
+    int differ = 0;
+    for (int k = 0; k < n; ++k) {
+        Mat3 Sk;
+        Tensor4 Ck;
+        REQUIRE(law.stress(StressPoint{Fs[k], load}, Sk, &Ck) == Status::ok);
+        for (int p = 0; p < nv; ++p) {
+            if (S[nv * k + p] != Sk(pr[p][0], pr[p][1]))
+                std::cerr << "dim " << Dim << " point " << k << " S" << p << ": " << S[nv * k + p] << " vs "
+                          << Sk(pr[p][0], pr[p][1]) << "\n";
+            differ += S[nv * k + p] != Sk(pr[p][0], pr[p][1]);
+            for (int q = 0; q < nv; ++q) {
+                if (C[nv * nv * k + nv * p + q] != Ck(3 * pr[p][0] + pr[p][1], 3 * pr[q][0] + pr[q][1]))
+                    std::cerr << "dim " << Dim << " point " << k << " C" << p << q << ": "
+                              << C[nv * nv * k + nv * p + q] << " vs "
+                              << Ck(3 * pr[p][0] + pr[p][1], 3 * pr[q][0] + pr[q][1]) << "\n";
+                differ += C[nv * nv * k + nv * p + q] != Ck(3 * pr[p][0] + pr[p][1], 3 * pr[q][0] + pr[q][1]);
+            }
+        }
+    }
+    CHECK(differ == 0);
+    // A refused point: the status stress() gives it.
+    F[Dim * Dim * 7] = NAN;
+    CHECK(law.stress_cells(in, out) == Status::inadmissible);
+    Mat3 reflected = Mat3::Identity();  // det F = -1
+    reflected(0, 0) = -1.0;
+    for (int i = 0; i < Dim; ++i)
+        for (int J = 0; J < Dim; ++J) F[Dim * Dim * 7 + Dim * i + J] = reflected(i, J);
+    Mat3 Sk;
+    CHECK(law.stress(StressPoint{reflected, load}, Sk, nullptr) == Status::inadmissible);
+    CHECK(law.stress_cells(in, out) == Status::inadmissible);
+}
+
+template <int Dim>
+void viscosity_block_matches(const laws::KelvinVoigt& law) {
+    constexpr int nv = voigt_size<Dim>();
+    constexpr auto pr = pairs<Dim>();
+    std::mt19937 g(7 + Dim);
+    std::uniform_real_distribution<double> d(-300.0, 300.0);
+    const int n = 40;
+    std::vector<double> rate(n * nv), S(n * nv), D(n * nv * nv);
+    for (double& r : rate) r = d(g);
+    RateCells<Dim> in;
+    in.n = n;
+    in.rate = rate.data();
+    CellStresses<Dim> out;
+    out.S = S.data();
+    out.C = D.data();
+    REQUIRE(law.stress_cells(in, out) == Status::ok);
+    int differ = 0;
+    for (int k = 0; k < n; ++k) {
+        Mat3 r = Mat3::Zero();
+        for (int p = 0; p < nv; ++p) r(pr[p][0], pr[p][1]) = r(pr[p][1], pr[p][0]) = rate[nv * k + p];
+        Mat3 s;
+        Tensor4 Dk;
+        REQUIRE(law.stress(r, s, &Dk) == Status::ok);
+        for (int p = 0; p < nv; ++p) {
+            differ += S[nv * k + p] != s(pr[p][0], pr[p][1]);
+            for (int q = 0; q < nv; ++q)
+                differ += D[nv * nv * k + nv * p + q] != Dk(3 * pr[p][0] + pr[p][1], 3 * pr[q][0] + pr[q][1]);
+        }
+    }
+    CHECK(differ == 0);
+    rate[5] = INFINITY;
+    CHECK(law.stress_cells(in, out) == Status::inadmissible);
+}
+
+/// The same law behind the per-cell interface only (what a plugin of ABI 2.1 offers).
+struct PerCellMaterial final : Material {
+    std::shared_ptr<const Material> law;
+    explicit PerCellMaterial(std::shared_ptr<const Material> l) : law(std::move(l)) {}
+    Status stress(const StressPoint& p, Mat3& S, Tensor4* C) const noexcept override { return law->stress(p, S, C); }
+    double reference_density() const override { return law->reference_density(); }
+};
+struct PerCellViscosity final : Viscosity {
+    std::shared_ptr<const Viscosity> law;
+    explicit PerCellViscosity(std::shared_ptr<const Viscosity> l) : law(std::move(l)) {}
+    Status stress(const Mat3& r, Mat3& s, Tensor4* D) const noexcept override { return law->stress(r, s, D); }
+};
+
+/// Two interleaved regions (even and odd cells: a swollen cover and a body), Kelvin–Voigt in
+/// both; `per_cell` wraps the laws so that they lack the block interface.
+std::unique_ptr<System> two_region_system(Mesh mesh, bool per_cell) {
+    auto sys = std::make_unique<System>(std::move(mesh));
+    const std::shared_ptr<const Material> cover = std::make_shared<laws::SwellingSVK>(svk(2.5e3, 1.3, -0.8)),
+                                          body = std::make_shared<laws::SwellingSVK>(svk(5e3, 1.0, 0.0));
+    const std::shared_ptr<const Viscosity> eta = std::make_shared<laws::KelvinVoigt>(0.5);
+    for (int part = 0; part < 2; ++part) {
+        Region r;
+        r.name = part ? "body" : "cover";
+        for (int c = part; c < sys->mesh().num_cells(); c += 2) r.cells.push_back(c);
+        const auto& law = part ? body : cover;
+        r.material = per_cell ? std::make_shared<PerCellMaterial>(law) : law;
+        r.viscosity = per_cell ? std::make_shared<PerCellViscosity>(eta) : eta;
+        r.material_type = "swelling_svk";
+        r.viscosity_type = "kelvin_voigt";
+        r.density = 1000.0;
+        sys->add_region(std::move(r));
+    }
+    sys->finalize();
+    return sys;
+}
+
+/// Residual and tangent of both systems (and of the first with blocks forbidden) bit for bit.
+void assemblies_match(const std::function<Mesh()>& mesh) {
+    auto blocks = two_region_system(mesh(), false);
+    auto cells = two_region_system(mesh(), true);
+    REQUIRE(blocks->evaluates_in_blocks());
+    REQUIRE_FALSE(cells->evaluates_in_blocks());
+    std::mt19937 g(3);
+    std::uniform_real_distribution<double> d(-1, 1);
+    const int n = blocks->num_dofs();
+    Vector u(n), v(n), a(n);
+    for (int i = 0; i < n; ++i) u[i] = 0.02 * d(g), v[i] = d(g), a[i] = d(g);
+    for (double load : {1.0, 0.5, 0.0})
+        for (bool with_v : {true, false})
+            for (bool tangent : {true, false}) {
+                AssemblyRequest q;
+                q.u = &u, q.v = with_v ? &v : nullptr, q.a = &a, q.c_v = 7.0, q.c_a = 30.0, q.load = load;
+                Vector R1, R2, R3;
+                SparseMatrix J1 = blocks->pattern(), J2 = cells->pattern(), J3 = blocks->pattern();
+                REQUIRE(blocks->assemble(q, R1, tangent ? &J1 : nullptr).ok());
+                REQUIRE(cells->assemble(q, R2, tangent ? &J2 : nullptr).ok());
+                blocks->allow_block_evaluation(false);
+                REQUIRE_FALSE(blocks->evaluates_in_blocks());
+                REQUIRE(blocks->assemble(q, R3, tangent ? &J3 : nullptr).ok());
+                blocks->allow_block_evaluation(true);
+                INFO("load " << load << ", velocity " << with_v << ", tangent " << tangent);
+                CHECK(R1.norm() > 0);
+                CHECK((R1.array() == R2.array()).all());
+                CHECK((R1.array() == R3.array()).all());
+                if (tangent) {
+                    const Eigen::Map<const Vector> k1(J1.valuePtr(), J1.nonZeros()), k2(J2.valuePtr(), J2.nonZeros()),
+                        k3(J3.valuePtr(), J3.nonZeros());
+                    CHECK((k1.array() == k2.array()).all());
+                    CHECK((k1.array() == k3.array()).all());
+                }
+            }
+
+    // A refused state (one cell turned inside out): the same message from both paths.
+    Vector bad = u;
+    const auto& cell = blocks->mesh().cells[5];
+    const Vec3 x0 = blocks->mesh().nodes[cell[0]];
+    for (int i = 0; i < blocks->dim(); ++i)  // move node 0 far through the opposite side
+        bad[blocks->dofs().dof(cell[0], i)] =
+            3.0 * (blocks->mesh().nodes[cell[1]][i] - x0[i]) + 3.0 * (blocks->mesh().nodes[cell[2]][i] - x0[i]);
+    AssemblyRequest q;
+    q.u = &bad, q.v = &v;
+    Vector R1, R2;
+    const AssemblyStatus s1 = blocks->assemble(q, R1, nullptr), s2 = cells->assemble(q, R2, nullptr);
+    CHECK_FALSE(s1.ok());
+    CHECK(s1.status == s2.status);
+    CHECK(s1.where == s2.where);
+    CHECK(s1.where.find("material swelling_svk") != std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("swelling_svk: block evaluation equals stress() bit for bit", "[blocks][material]") {
+    for (auto law_kind : {laws::StiffnessLaw::linear, laws::StiffnessLaw::power}) {
+        const laws::SwellingSVK law(svk(2.5e3, 1.3, -0.8, law_kind));
+        for (double load : {1.0, 0.5, 0.0}) {
+            material_block_matches<2>(law, load);
+            material_block_matches<3>(law, load);
+        }
+    }
+    // An eigen_load outside [0, 1] is the caller's error: Status::failed, as stress() says.
+    const laws::SwellingSVK law(svk(2.5e3, 1.3, -0.8));
+    const double F[4] = {1.0, 0.0, 0.0, 1.0};
+    double S[3];
+    MaterialCells<2> in;
+    in.n = 1, in.eigen_load = 1.5, in.F = F;
+    CellStresses<2> out;
+    out.S = S;
+    Mat3 S3;
+    CHECK(law.stress(StressPoint{Mat3::Identity(), 1.5}, S3, nullptr) == Status::failed);
+    CHECK(law.stress_cells(in, out) == Status::failed);
+}
+
+TEST_CASE("kelvin_voigt: block evaluation equals stress() bit for bit", "[blocks][viscosity]") {
+    const laws::KelvinVoigt law(0.5);
+    viscosity_block_matches<2>(law);
+    viscosity_block_matches<3>(law);
+}
+
+TEST_CASE("assembly in blocks equals the assembly cell by cell, 2D", "[blocks][kernel]") {
+    assemblies_match([] { return testing::structured_rectangle(1.0, 0.5, 6, 4, 0.0, 0.2); });
+}
+
+TEST_CASE("assembly in blocks equals the assembly cell by cell, 3D", "[blocks][kernel][kernel3d]") {
+    assemblies_match([] { return testing::structured_box(1.0, 0.5, 0.5, 3, 2, 2, 0.2, 4); });
+}

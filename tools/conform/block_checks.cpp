@@ -1,0 +1,187 @@
+// Conformance checks of the optional block interfaces (vfsim/cell_block.hpp, ABI 2.2): a law's
+// block evaluation must give what its per-cell interface gives, since the kernel takes either
+// (the block path when every law of a model has it, the per-cell path otherwise).
+//
+// For a Material: one 2D block of the plane-strain states (their in-plane F) and one 3D block of
+// all states, at eigen_load 1 and 0.5, against stress() point by point: S in Voigt order and the
+// Voigt tangent D(p, q) = C(pair p, pair q), to 1e-12·M·max(1, |F|²) (the law may sum in
+// another order; the shipped laws agree bit for bit); and a block with one refused point (det F
+// < 0) returns Status::inadmissible. For a Viscosity: blocks of in-plane and 3D rates against
+// stress() to 1e-12·M_v·r0 (σ_v) and 1e-12·M_v (D); a NaN rate is refused.
+#include "conform/checks.hpp"
+
+namespace vfsim::conform {
+
+namespace {
+
+template <int Dim>
+constexpr std::array<std::array<int, 2>, 6> pairs() {
+    if constexpr (Dim == 2)
+        return {{{0, 0}, {1, 1}, {0, 1}}};
+    else
+        return {{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}};
+}
+
+/// Worst |block − per cell| / (M max(1, |F|²)) over the states (INFINITY on a status that differs).
+template <int Dim>
+double material_block_error(const Material& m, const MaterialBlock& b, const std::vector<Mat3>& Fs, double load,
+                            double M) {
+    constexpr int nv = voigt_size<Dim>();
+    constexpr auto pr = pairs<Dim>();
+    const int n = static_cast<int>(Fs.size());
+    std::vector<double> F(static_cast<size_t>(n) * Dim * Dim), S(static_cast<size_t>(n) * nv, NAN),
+        C(static_cast<size_t>(n) * nv * nv, NAN);
+    for (int k = 0; k < n; ++k)
+        for (int i = 0; i < Dim; ++i)
+            for (int J = 0; J < Dim; ++J) F[Dim * Dim * k + Dim * i + J] = Fs[k](i, J);
+    const int hs = std::max(m.history_size(), 0);
+    std::vector<double> h(static_cast<size_t>(n) * hs), h_new(h.size());
+    std::vector<int> offset(n);
+    for (int k = 0; k < n; ++k) {
+        offset[k] = hs * k;
+        if (hs) m.initial_history(h.data() + offset[k]);
+    }
+    MaterialCells<Dim> in;
+    in.n = n;
+    in.eigen_load = load;
+    in.F = F.data();
+    if (hs) in.history = h.data(), in.history_new = h_new.data(), in.history_offset = offset.data();
+    CellStresses<Dim> out;
+    out.S = S.data();
+    out.C = C.data();
+    if (b.stress_cells(in, out) != Status::ok) return INFINITY;
+    double worst = 0;
+    for (int k = 0; k < n; ++k) {
+        StressPoint p{Fs[k], load};
+        std::vector<double> hk(static_cast<size_t>(hs)), hk_new(hk.size());
+        if (hs) {
+            m.initial_history(hk.data());
+            p.history = hk.data(), p.history_new = hk_new.data();
+        }
+        Mat3 Sk;
+        Tensor4 Ck;
+        if (m.stress(p, Sk, &Ck) != Status::ok) return INFINITY;
+        const double scale = M * std::max(1.0, Fs[k].squaredNorm());
+        for (int p1 = 0; p1 < nv; ++p1) {
+            worst = std::max(worst, std::abs(S[nv * k + p1] - Sk(pr[p1][0], pr[p1][1])) / scale);
+            for (int q = 0; q < nv; ++q)
+                worst = std::max(worst, std::abs(C[nv * nv * k + nv * p1 + q] -
+                                                 Ck(3 * pr[p1][0] + pr[p1][1], 3 * pr[q][0] + pr[q][1])) /
+                                            scale);
+        }
+    }
+    return worst;
+}
+
+/// The block's status with point 1 of Fs reflected (det F < 0).
+template <int Dim>
+Status refused_block(const MaterialBlock& b, std::vector<Mat3> Fs) {
+    Fs[1].row(0) = -Fs[1].row(0);
+    const int n = static_cast<int>(Fs.size());
+    std::vector<double> F(static_cast<size_t>(n) * Dim * Dim), S(static_cast<size_t>(n) * voigt_size<Dim>());
+    for (int k = 0; k < n; ++k)
+        for (int i = 0; i < Dim; ++i)
+            for (int J = 0; J < Dim; ++J) F[Dim * Dim * k + Dim * i + J] = Fs[k](i, J);
+    MaterialCells<Dim> in;
+    in.n = n;
+    in.F = F.data();
+    CellStresses<Dim> out;
+    out.S = S.data();
+    return b.stress_cells(in, out);
+}
+
+/// Worst |block − per cell| of σ_v / (M r0) and of D / M over the rates.
+template <int Dim>
+double viscosity_block_error(const Viscosity& m, const ViscosityBlock& b, const std::vector<Mat3>& rates, double M,
+                             double r0) {
+    constexpr int nv = voigt_size<Dim>();
+    constexpr auto pr = pairs<Dim>();
+    const int n = static_cast<int>(rates.size());
+    std::vector<double> r(static_cast<size_t>(n) * nv), S(r.size(), NAN), D(static_cast<size_t>(n) * nv * nv, NAN);
+    for (int k = 0; k < n; ++k)
+        for (int p = 0; p < nv; ++p) r[nv * k + p] = rates[k](pr[p][0], pr[p][1]);
+    RateCells<Dim> in;
+    in.n = n;
+    in.rate = r.data();
+    CellStresses<Dim> out;
+    out.S = S.data();
+    out.C = D.data();
+    if (b.stress_cells(in, out) != Status::ok) return INFINITY;
+    double worst = 0;
+    for (int k = 0; k < n; ++k) {
+        Mat3 s;
+        Tensor4 Dk;
+        if (m.stress(rates[k], s, &Dk) != Status::ok) return INFINITY;
+        for (int p = 0; p < nv; ++p) {
+            worst = std::max(worst, std::abs(S[nv * k + p] - s(pr[p][0], pr[p][1])) / (M * r0));
+            for (int q = 0; q < nv; ++q)
+                worst = std::max(
+                    worst,
+                    std::abs(D[nv * nv * k + nv * p + q] - Dk(3 * pr[p][0] + pr[p][1], 3 * pr[q][0] + pr[q][1])) / M);
+        }
+    }
+    return worst;
+}
+
+}  // namespace
+
+void check_material_block(const Material& m, const std::vector<Mat3>& states, double M, std::vector<CheckResult>& out) {
+    const auto* b = dynamic_cast<const MaterialBlock*>(&m);
+    if (!b) {
+        out.push_back(
+            not_applicable("block = per cell (ABI 2.2 MaterialBlock)", "the law has only the per-cell interface"));
+        return;
+    }
+    // The plane-strain states (F_iz = F_zi = 0 and F_zz = 1 to round-off), embedded exactly.
+    std::vector<Mat3> plane;
+    for (Mat3 F : states)
+        if (std::abs(F(2, 2) - 1.0) < 1e-12 && F.row(2).head<2>().isZero(1e-12) && F.col(2).head<2>().isZero(1e-12)) {
+            F.row(2).setZero();
+            F.col(2).setZero();
+            F(2, 2) = 1.0;
+            plane.push_back(F);
+        }
+    double e2 = 0, e3 = 0;
+    for (double load : {1.0, 0.5}) {
+        e2 = std::max(e2, material_block_error<2>(m, *b, plane, load, M));
+        e3 = std::max(e3, material_block_error<3>(m, *b, states, load, M));
+    }
+    out.push_back(row("block = per cell, plane strain (S, C)", "max|d| <= 1e-12 M|F|^2",
+                      sci(e2) + " (" + std::to_string(plane.size()) + " states)", e2 <= 1e-12));
+    out.push_back(row("block = per cell, 3D (S, C)", "max|d| <= 1e-12 M|F|^2",
+                      sci(e3) + " (" + std::to_string(states.size()) + " states)", e3 <= 1e-12));
+    const Status s2 = refused_block<2>(*b, plane), s3 = refused_block<3>(*b, states);
+    out.push_back(row("block with a point J < 0 -> Status::inadmissible", "2D and 3D",
+                      std::string(status_name(s2)) + ", " + status_name(s3),
+                      s2 == Status::inadmissible && s3 == Status::inadmissible));
+}
+
+void check_viscosity_block(const Viscosity& m, const std::vector<Mat3>& rates, double M, double r0,
+                           std::vector<CheckResult>& out) {
+    const auto* b = dynamic_cast<const ViscosityBlock*>(&m);
+    if (!b) {
+        out.push_back(
+            not_applicable("block = per cell (ABI 2.2 ViscosityBlock)", "the law has only the per-cell interface"));
+        return;
+    }
+    std::vector<Mat3> plane;
+    for (const Mat3& r : rates)
+        if (r.row(2).isZero(0) && r.col(2).isZero(0)) plane.push_back(r);
+    const double e2 = viscosity_block_error<2>(m, *b, plane, M, r0), e3 = viscosity_block_error<3>(m, *b, rates, M, r0);
+    out.push_back(row("block = per cell, 2D (sigma_v, D)", "max|d| <= 1e-12 M_v r0, 1e-12 M_v",
+                      sci(e2) + " (" + std::to_string(plane.size()) + " rates)", e2 <= 1e-12));
+    out.push_back(row("block = per cell, 3D (sigma_v, D)", "max|d| <= 1e-12 M_v r0, 1e-12 M_v",
+                      sci(e3) + " (" + std::to_string(rates.size()) + " rates)", e3 <= 1e-12));
+    std::vector<double> r(3 * 4, 1.0), S(r.size());
+    r[4] = NAN;
+    RateCells<2> in;
+    in.n = 4;
+    in.rate = r.data();
+    CellStresses<2> o;
+    o.S = S.data();
+    const Status s = b->stress_cells(in, o);
+    out.push_back(
+        row("block with a NaN rate -> Status::inadmissible", "2D", status_name(s), s == Status::inadmissible));
+}
+
+}  // namespace vfsim::conform
