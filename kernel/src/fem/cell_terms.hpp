@@ -202,6 +202,41 @@ inline void from_voigt(const double* v, typename CellResponse<Dim>::MatD& M) {
     for (int p = 0; p < P1Elements<Dim>::voigt; ++p) M(pairs[p][0], pairs[p][1]) = M(pairs[p][1], pairs[p][0]) = v[p];
 }
 
+/// The residual alone in 2D from the slots of evaluated blocks (the most frequent assembly: every
+/// iteration with a reused Jacobian): add_cell's operations written out on the slot arrays, in
+/// the same order, so the values are the same bit for bit.
+inline void add_residuals_2d(const P1Elements<2>& el, const CellBlocks<2>& b, const std::vector<Region>& regions,
+                             const std::vector<int>& cell_region, bool with_v, Vector& R) {
+    double* r = R.data();
+    const int ncells = static_cast<int>(el.measure.size());
+    for (int c = 0; c < ncells; ++c) {
+        const int s = b.cell_slot[c];
+        const double* F = &b.F[4 * s];
+        const double* S = &b.S[3 * s];  // S_xx, S_yy, S_xy
+        // P = F S, P_iJ = F_i0 S_0J + F_i1 S_1J (first_piola<2>)
+        const double P00 = F[0] * S[0] + F[1] * S[2], P01 = F[0] * S[2] + F[1] * S[1];
+        const double P10 = F[2] * S[0] + F[3] * S[2], P11 = F[2] * S[2] + F[3] * S[1];
+        const auto& g = el.grad[c];
+        const double A = el.measure[c];
+        double f[6];
+        for (int a = 0; a < 3; ++a) {
+            const double gx = g[a].x(), gy = g[a].y();
+            f[2 * a] = A * (P00 * gx + P01 * gy);
+            f[2 * a + 1] = A * (P10 * gx + P11 * gy);
+        }
+        if (with_v && regions[cell_region[c]].viscosity) {
+            const double* V = &b.Sv[3 * s];
+            for (int a = 0; a < 3; ++a) {
+                const double gx = g[a].x(), gy = g[a].y();
+                f[2 * a] += A * (V[0] * gx + V[2] * gy);
+                f[2 * a + 1] += A * (V[2] * gx + V[1] * gy);
+            }
+        }
+        const auto& dof = el.cell_dof[c];
+        for (int p = 0; p < 6; ++p) r[dof[p]] += f[p];
+    }
+}
+
 /// The same terms with the laws evaluated in blocks (fem/cell_blocks.hpp); the cells are then
 /// added in mesh order from their slots. A law that refuses a state sends the whole assembly
 /// to assemble_per_cell, so the message names the cell exactly as before.
@@ -212,6 +247,11 @@ AssemblyStatus assemble(const P1Elements<Dim>& el, CellBlocks<Dim>& blocks, cons
     if (!blocks.enabled() ||
         !evaluate_blocks<Dim>(el, blocks, history.committed, history.trial, *q.u, q.v, q.load, K != nullptr))
         return assemble_per_cell<Dim>(el, regions, cell_region, cell_material, history, q, R, K);
+    if constexpr (Dim == 2)
+        if (!K) {
+            add_residuals_2d(el, blocks, regions, cell_region, q.v != nullptr, R);
+            return {};
+        }
     constexpr int nv = CellBlocks<Dim>::nv, nf = CellBlocks<Dim>::nf;
     using VoigtMap = Eigen::Map<const Eigen::Matrix<double, nv, nv, Eigen::RowMajor>>;
     CellResponse<Dim> x;
