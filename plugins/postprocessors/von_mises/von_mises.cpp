@@ -9,6 +9,8 @@
 
 #include <vfsim/error.hpp>
 
+#include "../common/stress.hpp"
+
 namespace vfsim::post {
 
 double von_mises(const Mat3& sigma) {
@@ -30,7 +32,7 @@ void VonMises::observe(const StepView& s, double*) {
     }
     if (!in_window(s)) return;
     for (int c = 0; c < s.num_cells(); ++c) {
-        vm_[c] = von_mises(s.elastic_cauchy_stress(c) + s.viscous_stress(c));
+        vm_[c] = von_mises(total_cauchy_stress(s, c));
         cell_sum_[c] += vm_[c];
     }
     region_sum_ += cells_.average(vm_);

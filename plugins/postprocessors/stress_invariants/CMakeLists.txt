@@ -1,0 +1,2 @@
+vfsim_add_plugin(vfsim_stress_invariants SOURCES plugin.cpp stress_invariants.cpp)
+vfsim_add_test(test_stress_invariants SOURCES test_stress_invariants.cpp stress_invariants.cpp)
