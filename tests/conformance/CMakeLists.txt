@@ -10,7 +10,8 @@ foreach(lib vfsim_linear_elastic vfsim_swelling_svk vfsim_swelling_neohookean vf
             vfsim_epithelium_membrane vfsim_bernoulli_separation vfsim_bernoulli_fixed_separation
             vfsim_cubic_penalty vfsim_collision vfsim_cover_volume vfsim_glottal_width vfsim_spl
             vfsim_viscous_dissipation vfsim_von_mises vfsim_incompressible_swelling vfsim_bernoulli_smooth_min
-            vfsim_bernoulli_flow_driven vfsim_rayleigh_damping vfsim_ap_tension)
+            vfsim_bernoulli_flow_driven vfsim_rayleigh_damping vfsim_ap_tension vfsim_stress_invariants
+            vfsim_flow_work)
   vfsim_add_conformance_test(${lib})
 endforeach()
 

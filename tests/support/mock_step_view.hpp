@@ -44,6 +44,7 @@ public:
     double width = 0;  ///< glottal width (m)
     double q = 0;      ///< flow rate (m²/s)
     std::vector<ContactFacet> facets;
+    double power = 0;  ///< pressure_power(): the couplings' pressure power on the body (W/m)
 
     int step() const override { return step_; }
     int total_steps() const override { return total_; }
@@ -72,6 +73,7 @@ public:
     double signal(int slot) const override { return slot == 0 ? (glottis ? width : NAN) : q; }
     int num_contact_facets(int) const override { return static_cast<int>(facets.size()); }
     ContactFacet contact_facet(int, int i) const override { return facets.at(i); }
+    double pressure_power() const override { return power; }
 };
 
 /// The run a mock view belongs to: it publishes glottal_width_m (slot 0) and flow_rate_m2_s

@@ -15,7 +15,8 @@
 // σ_v = 2η ε̇ with η = 0.5 Pa·s, ρ = 1000 kg/m³. Every signal the postprocessor asks for
 // exists (slot k: 1e-4 e(t) (1.2 + sin(ωt + 0.7k) + 0.3 sin 2ωt), positive, in its SI unit);
 // every contact block it names exists, on the 6 top facets, with nodal pressures
-// 1 kPa · e(t) · max(0, −sin(ωt + 0.3 i)).
+// 1 kPa · e(t) · max(0, −sin(ωt + 0.3 i)); the couplings' pressure power is that of a pressure
+// 1 kPa · e(t) (1 + ½ sin(ωt + 0.3 i)) on the same facets.
 //
 // Checks: setup on the run; column names non-empty and unique; scalar keys and field names
 // unique; the columns finite at every step, scalars finite or NaN (undefined), one value per
@@ -172,6 +173,21 @@ public:
         c.pressure_a = p_contact * envelope(t) * std::max(0.0, -std::sin(w * t + 0.3 * i));
         c.pressure_b = p_contact * envelope(t) * std::max(0.0, -std::sin(w * t + 0.3 * (i + 1)));
         return c;
+    }
+    /// A flow-like pressure 1 kPa · e(t) (1 + ½ sin(ωt + 0.3 i)) at the top nodes i, P1 on the
+    /// current top facets, its power −∫ p n·u̇ ds (n the outward normal, +y in the reference).
+    double pressure_power() const override {
+        const double w = 2 * M_PI * f_hz, t = time();
+        const auto p = [&](int i) { return p_contact * envelope(t) * (1 + 0.5 * std::sin(w * t + 0.3 * i)); };
+        double power = 0;
+        for (std::size_t i = 0; i < s_.top.size(); ++i) {
+            const int a = s_.top[i][0], b = s_.top[i][1];
+            const Vec3 d = (s_.X[b] + u_[b]) - (s_.X[a] + u_[a]);
+            const Vec3 ell(-d.y(), d.x(), 0.0);  // outward normal times the current length
+            const double pa = p(static_cast<int>(i)), pb = p(static_cast<int>(i) + 1);
+            power -= (2 * pa + pb) / 6.0 * ell.dot(v_[a]) + (pa + 2 * pb) / 6.0 * ell.dot(v_[b]);
+        }
+        return power;
     }
 
 private:

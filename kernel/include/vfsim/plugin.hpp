@@ -23,7 +23,8 @@
 // library loads unchanged (its couplings do not have it); a 2.1 library is refused by a 2.0
 // kernel, which lacks the interface's type info. Also in 2.1: CouplingSurface::dt (the run's Δt
 // at setup) and Results::output_folder() (a file of a postprocessor's own in the run folder),
-// both appended; the body-law kind (vfsim/body_law.hpp, `[[region]] body = {...}`).
+// both appended; the body-law kind (vfsim/body_law.hpp, `[[region]] body = {...}`);
+// StepView::pressure_power() (appended, non-pure: views built elsewhere keep compiling).
 #define VFSIM_ABI_MAJOR 2
 #define VFSIM_ABI_MINOR 1
 

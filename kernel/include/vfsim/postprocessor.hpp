@@ -9,6 +9,7 @@
 /// come from the region's own law objects through the view, so no postprocessor re-implements
 /// a constitutive law. Keys and column names carry their SI unit (`f0_hz`, `spl_db`, …).
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,12 @@ public:
     /// Facets of contact block `contact` (from RunSetup::contact()) with their nodal pressures.
     virtual int num_contact_facets(int contact) const = 0;
     virtual ContactFacet contact_facet(int contact, int i) const = 0;
+    /// Power of the couplings' surface pressures on the body at this level (a flow's load on
+    /// the fold): −Σ ∫_Γ p n·u̇ ds over the current surface with the level's nodal pressures
+    /// (the load the next step applies) and velocities; W per unit depth in 2D, W in 3D.
+    /// Zero without a coupling that loads a surface. Appended in ABI 2.1 (NaN by default for a
+    /// view that does not know it).
+    virtual double pressure_power() const { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
 /// What a postprocessor may ask of the run when it is set up.

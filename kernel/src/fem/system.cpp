@@ -192,6 +192,16 @@ Mat3 System::strain_rate(int c, const Vector& v) const {
     return mesh_.dim == 3 ? tet_.strain_rate(c, v) : tri_.strain_rate(c, v);
 }
 
+double System::pressure_power(const Vector& u, const Vector& v) const {
+    if (pressures_.empty()) return 0.0;
+    Vector R = Vector::Zero(num_dofs());
+    if (mesh_.dim == 3)
+        facets::pressures(tet_, facets_, mesh_, dofs_, pressures_, u, R, nullptr);
+    else
+        facets::pressures(tri_, facets_, mesh_, dofs_, pressures_, u, R, nullptr);
+    return -R.dot(v);  // the residual holds the load with a minus sign (R = internal − external)
+}
+
 template <int Dim>
 void System::finalize_elements(P1Elements<Dim>& el) {
     using El = P1Elements<Dim>;

@@ -184,6 +184,11 @@ public:
     Mat3 deformation_gradient(int c, const Vector& u) const;
     /// Small strain rate (1/s, 3×3; zero z row/column in 2D) of cell c for velocity v.
     Mat3 strain_rate(int c, const Vector& v) const;
+    /// Power of the follower pressures (the PressureTerms' nodal pressures as they stand) on
+    /// the body, −Σ ∫_Γ(u) p n·v ds over the current facets of displacement u, for velocity v:
+    /// the rate of work of the couplings' loads (W per unit depth in 2D, W in 3D). The same
+    /// P1 load as the residual's, so it is exactly the load vector dotted with v.
+    double pressure_power(const Vector& u, const Vector& v) const;
 
 private:
     void build_facets();

@@ -40,6 +40,7 @@ public:
     double signal(int slot) const override { return signals_.value(slot); }
     int num_contact_facets(int contact) const override;
     ContactFacet contact_facet(int contact, int i) const override;
+    double pressure_power() const override { return sys_.pressure_power(*u_, *v_); }
 
 private:
     const System& sys_;
