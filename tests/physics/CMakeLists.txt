@@ -14,3 +14,10 @@ foreach(part full_run newton_failure deck_params swelling_table)
 endforeach()
 # Start the long run first under ctest -j (COST orders the tests before any timing exists).
 set_tests_properties(physics_m5_full_run PROPERTIES COST 30)
+
+# flow_work_balance: the flow's work per cycle against the viscous dissipation on the unswollen
+# deck at three time steps, 0.3 s each (models spec §5 energy balance; about 30 s).
+add_test(NAME physics_flow_work_balance
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_flow_work.py
+          $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${VFSIM_PHYSICS_WORK_DIR}/flow_work)
+set_tests_properties(physics_flow_work_balance PROPERTIES LABELS physics TIMEOUT 600 COST 20)
