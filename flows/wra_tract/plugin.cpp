@@ -25,6 +25,11 @@ vfsim::ParamList wra_tract_params() {
     p.string("lips", "lip termination: rl (piston in a baffle, parallel R–L), closed (reflection +1), open (−1)")
         .fallback(std::string("rl"))
         .one_of({"rl", "closed", "open"});
+    p.real("lip_prewarp_hz", "Hz",
+           "R–L lips: pre-warp the bilinear transform to be exact at this frequency (< 1/(2 dt)); 0: the "
+           "reference's form, exact at 0 Hz")
+        .fallback(0.0)
+        .range(0.0, 1e9);
     p.real("distance", "m", "distance r of tract_p_radiated_pa on the lip axis").fallback(1.0).positive();
     return p;
 }
@@ -53,6 +58,7 @@ void register_all(vfsim::Registry& r) {
             p.loss = v.real("loss");
             const std::string& l = v.string("lips");
             p.lips = l == "closed" ? LipLoad::closed : (l == "open" ? LipLoad::open : LipLoad::rl);
+            p.lip_prewarp_hz = v.real("lip_prewarp_hz");
             p.distance = v.real("distance");
             return std::make_unique<WraTract>(p);
         },

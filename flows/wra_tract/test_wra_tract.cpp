@@ -111,12 +111,12 @@ struct PeakCheck {
 /// A uniform 4 cm² tube of n sections and length len, R–L lips, a unit impulse: the DFT of p_L
 /// against the spec §3.5 formula (Flanagan's continuous load) and against the same load through
 /// the bilinear transform (what the tube computes, so round-off).
-PeakCheck rl_transfer(int n, double len) {
+PeakCheck rl_transfer(int n, double len, double prewarp_hz = 0) {
     const double A = 4e-4, Z0 = rho * c / A, a = std::sqrt(A / pi), step = 2 * len / (n * c);
     const double R = 128.0 / (9 * pi * pi) * Z0, Lr = 8 * a / (3 * pi * c) * Z0;  // R′ (Pa·s/m³), L′ (Pa·s²/m³)
     TubeParameters p;
     p.area.assign(n, A);
-    p.sound_speed = c, p.rho = rho, p.dt = step, p.lips = LipLoad::rl;
+    p.sound_speed = c, p.rho = rho, p.dt = step, p.lips = LipLoad::rl, p.lip_prewarp_hz = prewarp_hz;
     WraTube t(p);
     // 2^18 steps: lossless walls leave only radiation damping, and the first resonance loses
     // ~1 % per round trip, so the spec's 2^14 steps would cut a still ringing response (leakage);
@@ -131,10 +131,12 @@ PeakCheck rl_transfer(int n, double len) {
         const cd G = (Zr - Z0) / (Zr + Z0);
         return Z0 * (1.0 + G) * std::exp(-I * w * len / c) / (1.0 - G * std::exp(-2.0 * I * w * len / c));
     };
+    // s → K_w(1 − z⁻¹)/(1 + z⁻¹): K_w = 2/Δt, or ω_w/tan(ω_wΔt/2) pre-warped at f_w
+    const double ww = 2 * pi * prewarp_hz, Kw = prewarp_hz > 0 ? ww / std::tan(ww * step / 2) : 2 / step;
     const auto discrete = [&](double w) {  // z = e^{iωΔt}, s′ = (1 − z⁻¹)/(1 + z⁻¹)
         const cd zi = std::exp(-I * w * step);
         const cd s = (1.0 - zi) / (1.0 + zi);
-        const double Rn = R / Z0, Ln = (2 / step) * Lr / Z0;
+        const double Rn = R / Z0, Ln = Kw * Lr / Z0;
         const cd zr = Rn * Ln * s / (Rn + Ln * s);
         const cd G = (zr - 1.0) / (zr + 1.0);
         return Z0 * (1.0 + G) * std::pow(zi, n / 2) / (1.0 - G * std::pow(zi, n));
@@ -174,6 +176,29 @@ TEST_CASE("R-L lip load: transfer impedance of the spec's tube (N = 44, 17.46 cm
         // below 3 kHz only at 43.2 kHz; at the decks' 80 kHz it holds below 4 kHz (next case).
         if (r.f[i] < 3000) CHECK(std::abs(r.rel_magnitude[i]) < 0.01);
     }
+}
+
+TEST_CASE("R-L lip load pre-warped at 1.75 kHz: the spec's tube at 43.2 kHz within 1 % below 4 kHz") {
+    // The spec §6 test itself: |FFT(p_L)| at its peaks below 4 kHz against the §3.5 transfer
+    // impedance (Flanagan's continuous load), at the spec's rate. The reference's bilinear form
+    // is exact at 0 Hz and 1.2 % low at the 4th peak (previous case); a first-order discrete
+    // load cannot be exact across the band, and pre-warping moves the exact point up: at
+    // 1.75 kHz (the frequency that balances the worst peaks of this tube) the four peaks are
+    // +0.86, +0.18, −0.33 and −0.90 %.
+    const PeakCheck r = rl_transfer(44, 0.1746, 1750);
+    INFO("max |FFT(p_L) − H_prewarped| / max|H|: " << r.worst_discrete);
+    CHECK(r.worst_discrete < 1e-10);  // the tube computes exactly the pre-warped load
+    REQUIRE(r.f.size() == 4);
+    for (size_t i = 0; i < r.f.size(); ++i) {
+        INFO("peak at " << r.f[i] << " Hz (continuous formula: " << r.f_continuous[i]
+                        << " Hz): |FFT(p_L)|/|H| − 1 = " << r.rel_magnitude[i]);
+        CHECK(std::abs(r.f[i] - r.f_continuous[i]) <= 1e-3 * r.f[i]);
+        CHECK(std::abs(r.rel_magnitude[i]) < 0.01);
+    }
+    // pre-warping at the Nyquist frequency or above is refused
+    TubeParameters p = uniform(4e-4, LipLoad::rl);
+    p.lip_prewarp_hz = 0.5 / dt;
+    CHECK_THROWS_AS(WraTube(p), vfsim::Error);
 }
 
 TEST_CASE("R-L lip load: transfer impedance at the decks' rate (N = 80, 17.15 cm, 80 kHz) within 1 % below 4 kHz") {
@@ -328,6 +353,25 @@ TEST_CASE("the tract coupling: p_g = depth·Z0·q + P_b of the level before, dis
         for (int k = 0; k < 6; ++k) same = same && std::memcmp(&rest[n][k], &ref[200 + n][k], sizeof(double)) == 0;
     CHECK(same);
     CHECK_THROWS_AS(again.load_state(saved.substr(0, saved.size() - 8)), vfsim::Error);
+}
+
+TEST_CASE("the tract's time-step check (before setup) blames length, with the numbers") {
+    TractParameters p;
+    p.length = 0.1746;
+    const WraTract tract(p);
+    const vfsim::TimeStepRefusal bad = tract.check_time_step(1.25e-5);
+    CHECK(bad.key == "length");
+    CHECK(bad.reason.find("N = 81.4") != std::string::npos);
+    CHECK(bad.reason.find("length = 0.1715 m (N = 80)") != std::string::npos);
+    p.length = 0.1715;
+    CHECK(WraTract(p).check_time_step(1.25e-5).reason.empty());
+    p.lip_prewarp_hz = 40e3;  // the Nyquist frequency of dt = 1.25e-5 s
+    CHECK(WraTract(p).check_time_step(1.25e-5).key == "lip_prewarp_hz");
+    p.lip_prewarp_hz = 1750;
+    CHECK(WraTract(p).check_time_step(1.25e-5).reason.empty());
+    // the kernel finds the interface on a Coupling
+    const vfsim::Coupling& c = tract;
+    CHECK(dynamic_cast<const vfsim::TimeStepCheck*>(&c) != nullptr);
 }
 
 TEST_CASE("the tract refuses the paper's dt with the spec's 17.46 cm tube at setup") {

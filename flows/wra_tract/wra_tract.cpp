@@ -54,21 +54,42 @@ void read_area_table(const std::string& file, const std::string& key, std::vecto
                     " rows; an area table needs at least 2 (x_m, area_m2)");
 }
 
-int section_count(double length, double sound_speed, double dt) {
+std::string section_count_refusal(double length, double sound_speed, double dt) {
     const double n_real = 2 * length / (sound_speed * dt);
     const double n = std::round(n_real);
     const bool even = std::fmod(n, 2.0) == 0;
-    if (std::abs(n_real - n) <= 1e-9 * n && n >= 2 && even && n < 1e6) return static_cast<int>(n);
+    if (std::abs(n_real - n) <= 1e-9 * n && n >= 2 && even && n < 1e6) return {};
     // nearest even section counts and the lengths that would give them exactly
     const double lo = std::max(2.0, 2 * std::floor(n_real / 2)), hi = lo + 2;
     std::ostringstream s;
     s.precision(10);
-    s << "wra_tract: the tract needs N = 2 length/(sound_speed · dt) sections, an even integer (a wave crosses one "
+    s << "the tract needs N = 2 length/(sound_speed · dt) sections, an even integer (a wave crosses one "
          "section in dt/2); length = "
       << length << " m, sound_speed = " << sound_speed << " m/s and [time] dt = " << dt << " s give N = " << n_real
       << ". Use e.g. length = " << lo * sound_speed * dt / 2 << " m (N = " << lo
       << ") or length = " << hi * sound_speed * dt / 2 << " m (N = " << hi << "), or change sound_speed or dt";
-    throw Error(s.str());
+    return s.str();
+}
+
+int section_count(double length, double sound_speed, double dt) {
+    const std::string why = section_count_refusal(length, sound_speed, dt);
+    if (!why.empty()) throw Error("wra_tract: " + why);
+    return static_cast<int>(std::round(2 * length / (sound_speed * dt)));
+}
+
+TimeStepRefusal WraTract::check_time_step(double dt) const noexcept {
+    try {
+        if (par_.lips == LipLoad::rl && !(par_.lip_prewarp_hz < 0.5 / dt)) {
+            std::ostringstream s;
+            s.precision(10);
+            s << "the pre-warping frequency " << par_.lip_prewarp_hz << " Hz must be below the Nyquist frequency "
+              << 0.5 / dt << " Hz of [time] dt = " << dt << " s";
+            return {"lip_prewarp_hz", s.str()};
+        }
+        return {"length", section_count_refusal(par_.length, par_.sound_speed, dt)};
+    } catch (...) {  // only std::bad_alloc of the message
+        return {"length", "the section count could not be checked"};
+    }
 }
 
 WraTract::WraTract(TractParameters p) : par_(std::move(p)) {
@@ -83,6 +104,8 @@ WraTract::WraTract(TractParameters p) : par_(std::move(p)) {
     positive(par_.area_m2, "area_m2", "m^2");
     positive(par_.distance, "distance", "m");
     if (!(par_.loss > 0 && par_.loss <= 1)) why << "loss = " << par_.loss << " must be in (0, 1]. ";
+    if (!(par_.lip_prewarp_hz >= 0) || !std::isfinite(par_.lip_prewarp_hz))
+        why << "lip_prewarp_hz = " << par_.lip_prewarp_hz << " Hz must be finite and >= 0. ";
     if (par_.area == AreaFunction::table && par_.table_x.size() < 2) why << "the area table has < 2 rows. ";
     if (!why.str().empty()) throw Error("wra_tract: " + why.str());
 }
@@ -114,6 +137,7 @@ void WraTract::setup(const CouplingSurface& s, Results& r) {
     tp.dt = s.dt;
     tp.loss = par_.loss;
     tp.lips = par_.lips;
+    tp.lip_prewarp_hz = par_.lip_prewarp_hz;
     tube_.emplace(tp);
     trial_ = tube_;
     dt_ = s.dt;

@@ -49,7 +49,8 @@ struct TractParameters {
     std::vector<double> table_x, table_area;  ///< table: distance from the glottis (m), area (m²)
     double loss = 1;                          ///< γ per section traversal
     LipLoad lips = LipLoad::rl;
-    double distance = 1.0;  ///< r of the radiated pressure (m)
+    double lip_prewarp_hz = 0;  ///< pre-warping frequency of the R–L lips (Hz; 0: the reference's bilinear form)
+    double distance = 1.0;      ///< r of the radiated pressure (m)
 };
 
 /// Reads an area table: CSV lines "x_m,area_m2" (distance from the glottis in m, area in m²),
@@ -58,12 +59,19 @@ struct TractParameters {
 void read_area_table(const std::string& file, const std::string& key, std::vector<double>& x,
                      std::vector<double>& area);
 
+/// Why N = 2L/(cΔt) is not an even integer (with the numbers and two lengths that work), or
+/// "" when it is.
+std::string section_count_refusal(double length, double sound_speed, double dt);
 /// N = 2L/(cΔt) as an even integer, or vfsim::Error with the numbers.
 int section_count(double length, double sound_speed, double dt);
 
-class WraTract final : public Coupling {
+class WraTract final : public Coupling, public TimeStepCheck {
 public:
     explicit WraTract(TractParameters p);
+
+    /// The section count for the run's Δt (the kernel asks while it builds the model, so
+    /// `vfsim check` refuses an impossible length at its deck line); blames `length`.
+    TimeStepRefusal check_time_step(double dt) const noexcept override;
 
     SignalList signals() const override;
     SignalList constants() const override;

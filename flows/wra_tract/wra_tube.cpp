@@ -24,6 +24,9 @@ WraTube::WraTube(const TubeParameters& p) : area_(p.area), gamma_(p.loss), lips_
     if (!(p.rho > 0) || !std::isfinite(p.rho)) why << "rho = " << p.rho << " kg/m^3 must be finite and > 0. ";
     if (!(p.dt > 0) || !std::isfinite(p.dt)) why << "dt = " << p.dt << " s must be finite and > 0. ";
     if (!(p.loss > 0 && p.loss <= 1)) why << "loss = " << p.loss << " must be in (0, 1]. ";
+    if (!(p.lip_prewarp_hz >= 0) || (p.dt > 0 && !(p.lip_prewarp_hz < 0.5 / p.dt)))
+        why << "lip_prewarp_hz = " << p.lip_prewarp_hz << " Hz must be in [0, 1/(2 dt)) = [0, " << 0.5 / p.dt
+            << ") Hz. ";
     if (!why.str().empty()) throw Error("wra_tract: " + why.str());
     m_ = n_ / 2;
     z_.resize(n_);
@@ -33,7 +36,9 @@ WraTube::WraTube(const TubeParameters& p) : area_(p.area), gamma_(p.loss), lips_
     const double pi = std::numbers::pi;
     const double a = std::sqrt(area_[n_ - 1] / pi);  // piston radius (m)
     rr_ = 128.0 / (9.0 * pi * pi);
-    lam_ = (2.0 / p.dt) * 8.0 * a / (3.0 * pi * p.sound_speed);
+    const double w = 2 * pi * p.lip_prewarp_hz;
+    const double K = p.lip_prewarp_hz > 0 ? w / std::tan(w * p.dt / 2) : 2.0 / p.dt;  // s ≈ K(1−z⁻¹)/(1+z⁻¹)
+    lam_ = K * 8.0 * a / (3.0 * pi * p.sound_speed);
     d_ = rr_ + lam_ + rr_ * lam_;
     length_ = n_ * p.sound_speed * p.dt / 2;
     fin_.assign(m_ + 1, 0.0), bin_.assign(m_ + 1, 0.0), fout_.assign(m_ + 1, 0.0), bout_.assign(m_ + 1, 0.0);

@@ -14,9 +14,13 @@
 ///     f_out_0 = Z_0 U_g + γ_0 b_in_0,   p_g = Z_0 U_g + 2γ_0 b_in_0           (Pa)
 /// Lips (E_M), `LipLoad::rl`: Flanagan's piston in a baffle, a parallel R–L load of
 /// R = ℛZ_{N−1}, L = 8a/(3πc)·Z_{N−1}, a = √(A_{N−1}/π), ℛ = 128/(9π²), discretised by the
-/// bilinear transform s → (2/Δt)(1−z⁻¹)/(1+z⁻¹) (spec §3.3 step 5). With φ = γ_{N−1} f_in_M
-/// and φ' its previous value (attenuated too: the spec's recommended form, so p_L = φ + b_out_M
-/// holds exactly for every γ), Λ = (2/Δt)·8a/(3πc), D = ℛ + Λ + ℛΛ:
+/// bilinear transform s → K(1−z⁻¹)/(1+z⁻¹) with the reference's K = 2/Δt (spec §3.3 step 5),
+/// or pre-warped at a frequency f_w: K = ω_w / tan(ω_w Δt/2), ω_w = 2πf_w, which makes the
+/// discrete load exact at f_w instead of at 0 (the bilinear transform maps the analog frequency
+/// (2/Δt)tan(ωΔt/2) to ω, so the lip inductance is seen too large by tan(x)/x, x = ωΔt/2:
+/// 2.3 % at 3.3 kHz at 43.2 kHz). With φ = γ_{N−1} f_in_M and φ' its previous value
+/// (attenuated too: the spec's recommended form, so p_L = φ + b_out_M holds exactly for every
+/// γ), Λ = K·8a/(3πc), D = ℛ + Λ + ℛΛ:
 ///     b_out_M = [(ℛΛ−ℛ−Λ)φ + (Λ−ℛ−ℛΛ)φ' + (Λ−ℛ+ℛΛ) b_out_M'] / D
 ///     p_L     = [(Λ−ℛ+ℛΛ) p_L' + 2ℛΛ(φ − φ')] / D                              (Pa)
 /// `LipLoad::closed` reflects +1 (p_L = 2φ), `LipLoad::open` −1 (p_L = 0, ℛ = 0).
@@ -38,6 +42,9 @@ struct TubeParameters {
     double dt = 0;             ///< Δt (s) = 2L/(Nc); L = N c Δt / 2
     double loss = 1;           ///< γ, the same for every section, (0, 1]
     LipLoad lips = LipLoad::rl;
+    /// f_w (Hz) of the R–L lips' pre-warped bilinear transform, in (0, 1/(2Δt)); 0: the
+    /// reference's K = 2/Δt (exact at 0 Hz).
+    double lip_prewarp_hz = 0;
 };
 
 class WraTube {

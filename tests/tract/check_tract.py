@@ -8,7 +8,9 @@
    and summary.json's sound_frames/sound_rate_hz agree; the radiated pressure is not zero;
    the tract's p_g follows p_g = depth·Z0·q at the first level of the pulse (no backward wave yet).
 2. An impossible section count (--set flow.1.length=0.1746): refused, the message names the
-   block, the key, the numbers (N = 81.4…) and a length that works.
+   block, the key, the numbers (N = 81.4…) and a length that works. The same length in a deck
+   file: `vfsim check` refuses it naming the file and the key's line (and [time] dt's), and the
+   run refuses it at that line before the static solve (no timeseries.csv).
 3. area = "table" from a CSV next to a copy of the deck (a relative path): a uniform table gives
    byte for byte the timeseries of area = "uniform" with the same area.
 4. m5_swelling_tract.toml, 0.02 s: completes; the flow's p_sup is the tract's p_g at the same
@@ -112,6 +114,29 @@ def main():
     with open(os.path.join(tdir, "uniform.csv"), "w") as f:
         f.write("# a uniform tube\nx_m,area_m2\n0.0,3e-4\n0.1715,3e-4\n")
     deck = os.path.join(tdir, "deck.toml")
+
+    # `vfsim check` refuses an impossible section count at the key's line, with the numbers
+    bad_deck = os.path.join(tdir, "impossible.toml")
+    lines = text.splitlines(keepends=True)
+    length_line = next(i for i, l in enumerate(lines) if l.startswith("length = 0.1715")) + 1
+    dt_line = next(i for i, l in enumerate(lines) if l.startswith("dt = ")) + 1
+    lines[length_line - 1] = "length = 0.1746          # m: N = 81.4 at dt = 1.25e-5 s\n"
+    with open(bad_deck, "w") as f:
+        f.write("".join(lines))
+    p = subprocess.run([VFSIM, "check", bad_deck], capture_output=True, text=True, timeout=300)
+    msg = p.stdout + p.stderr
+    check(p.returncode != 0, f"vfsim check refuses length = 0.1746 m at dt = 1.25e-5 s (exit {p.returncode})")
+    check(f"impossible.toml:{length_line}:" in msg and "[[flow]] #2 (wra_tract): length:" in msg
+          and re.search(r"N = 81\.4", msg) and "length = 0.1715 m (N = 80)" in msg
+          and f"[time] dt (" in msg and f"impossible.toml:{dt_line}:" in msg,
+          f"check names the file, the key's line {length_line}, the numbers and [time] dt's line {dt_line}: "
+          f"{msg.strip()[-500:]}")
+    out = os.path.join(SCRATCH, "impossible_run")
+    p = run(bad_deck, out)
+    check(p.returncode != 0 and f"impossible.toml:{length_line}:" in p.stderr,
+          f"the run refuses it at the same line (exit {p.returncode})")
+    check(not os.path.isfile(os.path.join(out, "timeseries.csv")),
+          "before the static solve: no timeseries.csv is started")
     a, b = os.path.join(SCRATCH, "table"), os.path.join(SCRATCH, "uniform")
     pa = run(deck, a, ['flow.1.area="table"', 'flow.1.area_file="uniform.csv"', "time.t_end=0.01"])
     pb = run(deck, b, ['flow.1.area="uniform"', "flow.1.area_m2=3e-4", "time.t_end=0.01"])

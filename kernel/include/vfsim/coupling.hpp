@@ -147,4 +147,23 @@ public:
     virtual Status pressure_derivative(const CouplingStep& in, std::vector<PressureSensitivity>& out) noexcept = 0;
 };
 
+/// What TimeStepCheck::check_time_step() finds wrong: nothing (empty reason), or the reason
+/// with the numbers and the fix, and the parameter key of the coupling's block it blames.
+struct TimeStepRefusal {
+    std::string key;     ///< e.g. "length"; empty: the block as a whole
+    std::string reason;  ///< empty: the time step is fine
+};
+
+/// Optional (plugin ABI 2.1): a coupling whose discretisation is tied to the run's time step
+/// (a wave-reflection duct, whose section count is 2L/(cΔt)) derives from this interface too,
+/// so that the kernel checks the combination while it builds the model: `vfsim check` and the
+/// run (before the static solve) refuse it with the key's file and line. Found with
+/// dynamic_cast, as PressureDerivative is.
+class TimeStepCheck {
+public:
+    virtual ~TimeStepCheck();
+    /// Whether the coupling can run with the nominal time step dt (s); never throws.
+    virtual TimeStepRefusal check_time_step(double dt) const noexcept = 0;
+};
+
 }  // namespace vfsim

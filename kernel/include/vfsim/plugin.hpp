@@ -24,7 +24,8 @@
 // kernel, which lacks the interface's type info. Also in 2.1: CouplingSurface::dt (the run's Δt
 // at setup) and Results::output_folder() (a file of a postprocessor's own in the run folder),
 // both appended; the body-law kind (vfsim/body_law.hpp, `[[region]] body = {...}`);
-// StepView::pressure_power() (appended, non-pure: views built elsewhere keep compiling).
+// StepView::pressure_power() (appended, non-pure: views built elsewhere keep compiling); the
+// optional TimeStepCheck interface of a coupling (coupling.hpp), found with dynamic_cast.
 #define VFSIM_ABI_MAJOR 2
 #define VFSIM_ABI_MINOR 1
 

@@ -20,6 +20,7 @@ Viscosity::~Viscosity() = default;
 SurfaceLaw::~SurfaceLaw() = default;
 Coupling::~Coupling() = default;
 PressureDerivative::~PressureDerivative() = default;
+TimeStepCheck::~TimeStepCheck() = default;
 Contact::~Contact() = default;
 StepView::~StepView() = default;
 RunSetup::~RunSetup() = default;

@@ -87,6 +87,7 @@ private:
     void read_surfaces();
     void read_tractions();
     void read_couplings();
+    void check_coupling_time_step(const toml::table& t, const Coupling& c, const std::string& context);
     void read_contacts();
     void read_postprocessors();
     void check_time_grid() const;
@@ -456,6 +457,22 @@ std::string ModelReader::facets_key(toml::table& t, const std::string& ctx) cons
     return *n->value<std::string>();
 }
 
+/// A coupling tied to the time step (TimeStepCheck) is asked about [time] dt now, so that
+/// `vfsim check` and the run refuse it before the static solve, at the key it blames.
+void ModelReader::check_coupling_time_step(const toml::table& t, const Coupling& c, const std::string& context) {
+    const auto* tc = dynamic_cast<const TimeStepCheck*>(&c);
+    if (!tc || !m_.settings.dynamic) return;
+    const TimeStepRefusal r = tc->check_time_step(m_.settings.dt);
+    if (r.reason.empty()) return;
+    const toml::node* key = r.key.empty() ? nullptr : t.get(r.key);
+    std::string dt_at = "[time] dt";
+    if (const toml::table* time = root_.get_as<toml::table>("time"))
+        if (const toml::node* dt = time->get("dt")) dt_at += " (" + deck_.where(*dt) + ")";
+    throw Error(deck_.where(key ? *key : static_cast<const toml::node&>(t)) + ": " + context + ": " +
+                (r.key.empty() ? "" : (key ? r.key : r.key + " (default)") + ": ") + r.reason + "; the time step is " +
+                dt_at);
+}
+
 void ModelReader::read_couplings() {
     auto flows = tables_at(deck_, root_, "flow");
     System& sys = *m_.system;
@@ -466,6 +483,7 @@ void ModelReader::read_couplings() {
         CouplingBlock b;
         b.context = ctx + " (" + e.name + ")";
         b.law = make_plugin<Coupling>(deck_, reg_, t, ctx, deck_section("flow").own_keys());
+        check_coupling_time_step(t, *b.law, ctx + " (" + e.name + ")");
         ParamValues v = deck_.validate(t, deck_section("flow").params, ctx, plugin_keys(e));
         b.group = v.string("facets");
         if (b.group.empty() && b.law->loads_surface())
