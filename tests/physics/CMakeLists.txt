@@ -21,3 +21,10 @@ add_test(NAME physics_flow_work_balance
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_flow_work.py
           $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${VFSIM_PHYSICS_WORK_DIR}/flow_work)
 set_tests_properties(physics_flow_work_balance PROPERTIES LABELS physics TIMEOUT 600 COST 20)
+
+# ap_tension_f0: inputs/decks/m5_ap_tension.toml raises f0 with the fibre prestress (3 runs of
+# 0.2 s, about 30 s).
+add_test(NAME physics_ap_tension_f0
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_ap_tension.py
+          $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${VFSIM_PHYSICS_WORK_DIR}/ap_tension)
+set_tests_properties(physics_ap_tension_f0 PROPERTIES LABELS physics TIMEOUT 600 COST 15)
