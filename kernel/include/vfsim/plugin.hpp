@@ -25,7 +25,9 @@
 // at setup) and Results::output_folder() (a file of a postprocessor's own in the run folder),
 // both appended; the body-law kind (vfsim/body_law.hpp, `[[region]] body = {...}`).
 // ABI 2.2: the optional block interfaces MaterialBlock and ViscosityBlock (cell_block.hpp): a
-// law evaluates a block of cells per call. A 2.1 library loads unchanged (its laws are
+// law evaluates a block of cells per call. StepView::pressure_power() (appended, non-pure:
+// views built elsewhere keep compiling) and the optional TimeStepCheck interface of a coupling
+// (coupling.hpp), found with dynamic_cast. A 2.1 library loads unchanged (its laws are
 // evaluated cell by cell, as before); a 2.2 library is refused by a 2.1 kernel.
 #define VFSIM_ABI_MAJOR 2
 #define VFSIM_ABI_MINOR 2

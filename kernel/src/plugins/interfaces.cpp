@@ -23,6 +23,7 @@ ViscosityBlock::~ViscosityBlock() = default;
 SurfaceLaw::~SurfaceLaw() = default;
 Coupling::~Coupling() = default;
 PressureDerivative::~PressureDerivative() = default;
+TimeStepCheck::~TimeStepCheck() = default;
 Contact::~Contact() = default;
 StepView::~StepView() = default;
 RunSetup::~RunSetup() = default;
