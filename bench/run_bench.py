@@ -1,15 +1,26 @@
 #!/usr/bin/env python3
-"""Time per step of the default deck on the three M5 meshes, with the breakdown by phase.
+"""Time per step of the default deck on the three M5 meshes, with the breakdown by phase and
+the ratio to the floor kernel.
 
 usage: bench/run_bench.py [--vfsim build/bin/vfsim] [--vs OTHER_VFSIM [--vs-deck DECK]] [--t-end 0.05]
-                          [--jacobian exact|reuse] [--repeat 3]
+                          [--jacobian exact|reuse] [--repeat 3] [--cases m5,reference,3d]
+                          [--set KEY=VALUE ...] [--vs-set KEY=VALUE ...] [--floor build/bench/bench_floor_kernel]
 
 For each mesh (clscale 1.0, 0.5, 0.25) it runs inputs/decks/m5_swelling.toml for t_end
 seconds of phonation (Δt = 1.25e-5 s, so 0.05 s = 4000 steps), `repeat` times, and prints the
 median of: ms per step, Newton iterations per step, Jacobian factorisations, the shares of
 wall time in assembly, factorisation, solve, flow and output/postprocessing, and the peak
 resident memory (from /usr/bin/time -v). The reference implementation's 22.3 ms per step
-(physics-spec, issue notes) is quoted as a ratio.
+(physics-spec, issue notes) is quoted as a ratio. Case `reference` is the validation deck
+(tests/validation/reference_nu045.toml: the reference code's 296-node mesh, Δt = 5e-5 s) for
+t_end (0.1 s = 2000 steps), `3d` the 3D deck on its coarse mesh (t_end/10). The ms per step leave
+the static solve out (timing.json static_s).
+
+Floor: bench_floor_kernel (bench/floor_kernel.cpp) times a lean kernel on the case's mesh; with
+a build's own counts per step (it solves, f factorisations) its floor is
+    floor = (it + 1)·residual + f·(residual+J − residual + refactor) + it·solve
+and the table shows it and the ratio ms per step / floor. Flow and postprocessing are not in
+the floor (they are in vfsim's time).
 """
 import argparse
 import json
@@ -33,12 +44,47 @@ def unknowns(mesh):
 
 
 DEFAULT_DECK = os.path.join(ROOT, "inputs", "decks", "m5_swelling.toml")
+REFERENCE_DECK = os.path.join(ROOT, "tests", "validation", "reference_nu045.toml")
+DECK_3D = os.path.join(ROOT, "inputs", "decks", "m5_3d_swelling.toml")
 
 
-def run_once(vfsim, mesh, t_end, jacobian, out, deck=DEFAULT_DECK):
-    cmd = ["/usr/bin/time", "-v", vfsim, "run", deck,
-           "-o", out, "-q", "--set", f"mesh.file=\"../m5/{mesh}\"", "--set", f"time.t_end={t_end}",
+def case_list(names, t_end):
+    """(label, deck, --set list, t_end) of each case."""
+    out = []
+    for name in names:
+        if name == "m5":
+            out += [(mesh, DEFAULT_DECK, [f"mesh.file=\"../m5/{mesh}\""], t_end) for mesh in MESHES]
+        elif name == "reference":
+            out.append(("reference (296 nodes, dt 5e-5)", REFERENCE_DECK, [], 2 * t_end))
+        elif name == "3d":
+            out.append(("3D m5_ga3_3d_nz15_cl0.75.msh", DECK_3D, [], t_end / 10))
+        else:
+            sys.exit(f"unknown case '{name}' (m5, reference, 3d)")
+    return out
+
+
+def floor_figures(floor, deck, sets):
+    cmd = [floor, deck, "--json"] + [x for kv in sets for x in ("--set", kv)]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"floor kernel failed ({p.returncode}):\n{p.stdout}{p.stderr}")
+    return json.loads(p.stdout.strip().splitlines()[-1])
+
+
+def floor_ms_per_step(f, iterations, factorisations_per_step):
+    """The floor kernel's ms per step for the given solves and factorisations per step."""
+    us = ((iterations + 1) * f["residual_us"] + iterations * f["solve_us"]
+          + factorisations_per_step * (f["residual_jacobian_us"] - f["residual_us"] + f["refactor_us"]))
+    return 1e-3 * us
+
+
+STATIC_S = {}  # (build, deck, sets) → static solve seconds of a build without timing.json static_s
+
+
+def run_once(vfsim, sets, t_end, jacobian, out, deck=DEFAULT_DECK):
+    cmd = ["/usr/bin/time", "-v", vfsim, "run", deck, "-o", out, "-q", "--set", f"time.t_end={t_end}",
            "--set", f"newton.jacobian=\"{jacobian}\"", "--set", "output.fields_every=0"]
+    cmd += [x for kv in sets for x in ("--set", kv)]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit(f"benchmark run failed ({p.returncode}):\n{p.stderr}")
@@ -47,12 +93,20 @@ def run_once(vfsim, mesh, t_end, jacobian, out, deck=DEFAULT_DECK):
         s = json.load(f)
     with open(os.path.join(out, "timing.json")) as f:
         t = json.load(f)
-    wall = t["wall_time_s"]
+    if "static_s" not in t and t_end > 0:  # an older build: time its static solve alone (t_end = 0)
+        key = (vfsim, deck, tuple(sets))
+        if key not in STATIC_S:
+            STATIC_S[key] = run_once(vfsim, sets, 0.0, jacobian, out + "-static", deck)["wall_s"]
+        t["static_s"] = STATIC_S[key]
+    wall = t["wall_time_s"] - t.get("static_s", 0.0)  # the time steps only
+    if t_end == 0:
+        return {"wall_s": t["wall_time_s"]}
     steps = s["steps"]
     return {
         "ms_per_step": 1e3 * wall / steps,
         "iterations": s["newton_iterations_per_step_mean"],
         "factorisations": s.get("jacobian_factorisations", float("nan")),
+        "factorisations_per_step": s.get("jacobian_factorisations", float("nan")) / steps,
         "assembly": t["assembly_s"] / wall,
         "factor": t["factorisation_s"] / wall,
         "solve": t["solve_s"] / wall,
@@ -62,10 +116,12 @@ def run_once(vfsim, mesh, t_end, jacobian, out, deck=DEFAULT_DECK):
     }
 
 
-def print_row(label, mesh, med):
-    print(f"| {label}{mesh} | {unknowns(mesh)} | {med['ms_per_step']:.3f} | "
-          f"{REFERENCE_MS_PER_STEP / med['ms_per_step']:.0f}x faster | {med['iterations']:.2f} | "
-          f"{med['factorisations']:.0f} | {100 * med['assembly']:.0f} % | {100 * med['factor']:.0f} % | "
+def print_row(label, case, n, med, floor):
+    fl = floor_ms_per_step(floor, med["iterations"], med["factorisations_per_step"]) if floor else float("nan")
+    print(f"| {label}{case} | {n} | {med['ms_per_step']:.3f} | "
+          f"{REFERENCE_MS_PER_STEP / med['ms_per_step']:.0f}x faster | {fl:.3f} | {med['ms_per_step'] / fl:.2f} | "
+          f"{med['iterations']:.2f} | {med['factorisations_per_step']:.3f} | "
+          f"{100 * med['assembly']:.0f} % | {100 * med['factor']:.0f} % | "
           f"{100 * med['solve']:.0f} % | {100 * med['flow']:.1f} % | {100 * med['output']:.0f} % | "
           f"{med['rss_mb']:.1f} |")
 
@@ -75,32 +131,47 @@ def main():
     ap.add_argument("--vfsim", default=os.path.join(ROOT, "build", "bin", "vfsim"))
     ap.add_argument("--vs", metavar="OTHER_VFSIM", help="a second build (e.g. of an older commit), run in turn "
                     "with --vfsim, run for run, and compared by the ratio of the medians")
-    ap.add_argument("--vs-deck", metavar="DECK", help="the deck the --vs build runs (an older build may need the "
-                    "deck of its own commit); default: this tree's inputs/decks/m5_swelling.toml")
+    ap.add_argument("--vs-deck", metavar="DECK", help="the deck the --vs build runs on the m5 cases (an older build "
+                    "may need the deck of its own commit); default: this tree's inputs/decks/m5_swelling.toml")
     ap.add_argument("--t-end", type=float, default=0.05)
     ap.add_argument("--jacobian", default="reuse", choices=["exact", "reuse"])
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--cases", default="m5", help="comma-separated: m5 (the three 2D meshes), reference, 3d")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="deck override for --vfsim")
+    ap.add_argument("--vs-set", action="append", default=[], metavar="KEY=VALUE", help="deck override for --vs")
+    ap.add_argument("--floor", default=os.path.join(ROOT, "build", "bench", "bench_floor_kernel"),
+                    help="the floor kernel; 'none' leaves the floor columns empty")
     a = ap.parse_args()
-    builds = [("", a.vfsim, DEFAULT_DECK)] + ([("vs: ", a.vs, a.vs_deck or DEFAULT_DECK)] if a.vs else [])
-    print(f"default deck, dt = 1.25e-5 s, t_end = {a.t_end} s, newton.jacobian = {a.jacobian}, "
-          f"median of {a.repeat} runs" + (f"; rows 'vs:' are {a.vs}, rows without are {a.vfsim}" if a.vs else ""))
-    print("| mesh | unknowns | ms/step | vs reference 22.3 ms | Newton it/step | factorisations | "
-          "assembly | factor | solve | flow | output | peak RSS MB |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    builds = [("", a.vfsim, None, a.set)] + ([("vs: ", a.vs, a.vs_deck, a.vs_set)] if a.vs else [])
+    print(f"dt = 1.25e-5 s (m5), 5e-5 s (reference, 3d), t_end = {a.t_end} s (reference 2x, 3d /10), "
+          f"newton.jacobian = {a.jacobian}, median of {a.repeat} runs; ms per time step without the static solve"
+          + (f"; rows 'vs:' are {a.vs} {' '.join(a.vs_set)}, rows without are {a.vfsim} {' '.join(a.set)}"
+             if a.vs else ""))
+    print("| case | unknowns | ms/step | vs reference 22.3 ms | floor ms/step | vfsim/floor | Newton it/step | "
+          "factorisations/step | assembly | factor | solve | flow | output | peak RSS MB |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     ratios = []
     with tempfile.TemporaryDirectory() as tmp:
-        for mesh in MESHES:
-            runs = {label: [] for label, _, _ in builds}
+        for ci, (case, deck, sets, t_end) in enumerate(case_list(a.cases.split(","), a.t_end)):
+            floor = None if a.floor == "none" else floor_figures(a.floor, deck, sets)
+            n = floor["unknowns"] if floor else (unknowns(case) if case in MESHES else "?")
+            runs = {label: [] for label, _, _, _ in builds}
             for k in range(a.repeat):  # alternate the builds so a drift of the machine hits both
-                for label, exe, deck in builds:
-                    runs[label].append(run_once(exe, mesh, a.t_end, a.jacobian, os.path.join(tmp, f"{mesh}-{k}"), deck))
+                for label, exe, own_deck, extra in builds:
+                    d = own_deck if (own_deck and deck == DEFAULT_DECK) else deck
+                    runs[label].append(run_once(exe, sets + extra, t_end, a.jacobian,
+                                                os.path.join(tmp, f"{ci}-{k}"), d))
             med = {label: {key: statistics.median(r[key] for r in rs) for key in rs[0]} for label, rs in runs.items()}
-            for label, _, _ in builds:
-                print_row(label, mesh, med[label])
+            for label, _, _, _ in builds:
+                print_row(label, case, n, med[label], floor)
+            if floor:
+                print(f"|  floor kernel: residual {floor['residual_us']:.1f} us, residual+J "
+                      f"{floor['residual_jacobian_us']:.1f} us, solve {floor['solve_us']:.1f} us, refactor "
+                      f"{floor['refactor_us']:.1f} us (same R, J as vfsim to {max(floor['check_residual'], floor['check_jacobian']):.0e}) |")
             if a.vs:
-                ratios.append((mesh, med["vs: "]["ms_per_step"] / med[""]["ms_per_step"]))
-    for mesh, r in ratios:
-        print(f"{mesh}: the --vs build takes {r:.2f}x the time per step of --vfsim")
+                ratios.append((case, med["vs: "]["ms_per_step"] / med[""]["ms_per_step"]))
+    for case, r in ratios:
+        print(f"{case}: the --vs build takes {r:.2f}x the time per step of --vfsim")
 
 
 if __name__ == "__main__":

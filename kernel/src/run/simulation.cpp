@@ -165,9 +165,12 @@ bool RunSession::static_phase(Vector& u) {
     NewtonSettings static_newton = m_.settings.newton;
     static_newton.reuse_jacobian = m_.settings.static_reuse;  // [static] jacobian
     NewtonCache static_cache;
+    const auto t_static = Clock::now();
     StaticResult st = solve_static(
         sys_, u, m_.settings.load_steps, J_, solver_, static_newton,
         [] { return InterruptGuard::signal_received() != 0; }, &static_cache);
+    // The benchmark's ms per time step leave the static solve out (it dominates short 3D runs).
+    timing_.set("static_s", std::chrono::duration<double>(Clock::now() - t_static).count());
     for (const auto& r : st.levels) static_iterations_ += r.iterations;
     summary_.set("static_load_steps", m_.settings.load_steps);
     summary_.set("static_newton_iterations", static_iterations_);
