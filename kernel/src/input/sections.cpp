@@ -52,6 +52,12 @@ ParamList newton_keys() {
     p.real("refresh_ratio", "1", "with jacobian = \"reuse\": refresh when an iteration reduces ‖R‖ by less")
         .fallback(0.03)
         .range(0.0, 1.0, /*hi_open=*/true, /*lo_open=*/true);
+    // Opt-in: the default keeps the reuse-mode runs (the validation deck's) bitwise as before.
+    p.string("secant",
+             "with jacobian = \"reuse\": none, or broyden = rank-one secant corrections of the reused "
+             "factorisation within each solve (fewer iterations)")
+        .fallback(std::string("none"))
+        .one_of({"none", "broyden"});
     // Measured in bench/solvers_3d.cpp: METIS fills the 3D tangent less than AMD; in 2D they
     // are alike and AMD keeps the 2D validation runs bitwise as before.
     p.string("ordering", "fill-reducing ordering of the sparse LU: auto = METIS on a 3D mesh, AMD in 2D")

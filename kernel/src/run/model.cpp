@@ -210,6 +210,7 @@ void ModelReader::read_settings() {
     s.newton.divergence_window = static_cast<int>(v.integer("divergence_window"));
     s.newton.reuse_jacobian = v.string("jacobian") == "reuse";
     s.newton.refresh_ratio = v.real("refresh_ratio");
+    s.newton.broyden = v.string("secant") == "broyden";
     const std::string ordering = v.string("ordering");
     s.ordering =
         ordering == "metis" || (ordering == "auto" && m_.system->dim() == 3) ? LuOrdering::metis : LuOrdering::amd;

@@ -27,6 +27,14 @@ struct NewtonSettings {
     /// The convergence test is the same, so the converged answer is too.
     bool reuse_jacobian = false;
     double refresh_ratio = 0.03;  ///< measured on the default deck: 0.02–0.05 within 8 % of the best
+    /// With reuse_jacobian: correct the reused factorisation J₀ within each solve by Broyden's
+    /// ("good") rank-one secant updates, B_{k+1} = B_k + (y_k − B_k s_k) s_kᵀ/(s_kᵀs_k), applied
+    /// to J₀⁻¹ in Sherman–Morrison product form from the steps s_k and residuals alone (no extra
+    /// solve). The history starts afresh with every solve and every factorisation; the refresh
+    /// rule and the fallback are those of modified Newton, so the converged answer meets the same
+    /// test. Off by default: the reuse-mode results stay bitwise as before.
+    bool broyden = false;
+    int broyden_memory = 8;  ///< at most this many pairs; then the history starts again on J₀
 };
 
 /// State kept between solves when the Jacobian is reused: whether the solver holds a valid
@@ -38,7 +46,10 @@ struct NewtonCache {
     long fallbacks = 0;       ///< solves that modified Newton failed and plain Newton redid
     // Wall-clock seconds spent so far, for the benchmark's breakdown.
     double assembly_s = 0, factor_s = 0, solve_s = 0;
-    Eigen::VectorXd residual, previous, initial;  ///< workspace, kept to avoid allocating per solve
+    Eigen::VectorXd residual, previous, initial;          ///< workspace, kept to avoid allocating per solve
+    std::vector<Eigen::VectorXd> secant_steps, secant_p;  ///< Broyden: pairs (s_j, p_j) on J₀
+    Eigen::VectorXd secant_last;                          ///< the last secant step s_k
+    int secant_count = 0;                                 ///< pairs in use (the vectors stay allocated)
 };
 
 struct NewtonRecord {
