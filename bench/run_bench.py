@@ -14,7 +14,8 @@ resident memory (from /usr/bin/time -v). The reference implementation's 22.3 ms 
 (physics-spec, issue notes) is quoted as a ratio. Case `reference` is the validation deck
 (tests/validation/reference_nu045.toml: the reference code's 296-node mesh, Δt = 5e-5 s) for
 t_end (0.1 s = 2000 steps), `3d` the 3D deck on its coarse mesh (t_end/10). The ms per step leave
-the static solve out (timing.json static_s).
+the static solve out: timing.json static_s, or with --vs (and for builds without static_s)
+the wall time of one t_end = 0 run of each build, so that both builds are measured alike.
 
 Floor: bench_floor_kernel (bench/floor_kernel.cpp) times a lean kernel on the case's mesh; with
 a build's own counts per step (it solves, f factorisations) its floor is
@@ -79,6 +80,7 @@ def floor_ms_per_step(f, iterations, factorisations_per_step):
 
 
 STATIC_S = {}  # (build, deck, sets) → static solve seconds of a build without timing.json static_s
+SAME_STATIC_ESTIMATE = False  # set with --vs: every build's static time from a t_end = 0 run
 
 
 def run_once(vfsim, sets, t_end, jacobian, out, deck=DEFAULT_DECK):
@@ -93,7 +95,9 @@ def run_once(vfsim, sets, t_end, jacobian, out, deck=DEFAULT_DECK):
         s = json.load(f)
     with open(os.path.join(out, "timing.json")) as f:
         t = json.load(f)
-    if "static_s" not in t and t_end > 0:  # an older build: time its static solve alone (t_end = 0)
+    if ("static_s" not in t or SAME_STATIC_ESTIMATE) and t_end > 0:
+        # An older build (or any build when two are compared, so both are measured alike): its
+        # static solve timed alone, by a run with t_end = 0.
         key = (vfsim, deck, tuple(sets))
         if key not in STATIC_S:
             STATIC_S[key] = run_once(vfsim, sets, 0.0, jacobian, out + "-static", deck)["wall_s"]
@@ -142,6 +146,8 @@ def main():
     ap.add_argument("--floor", default=os.path.join(ROOT, "build", "bench", "bench_floor_kernel"),
                     help="the floor kernel; 'none' leaves the floor columns empty")
     a = ap.parse_args()
+    global SAME_STATIC_ESTIMATE
+    SAME_STATIC_ESTIMATE = bool(a.vs)
     builds = [("", a.vfsim, None, a.set)] + ([("vs: ", a.vs, a.vs_deck, a.vs_set)] if a.vs else [])
     print(f"dt = 1.25e-5 s (m5), 5e-5 s (reference, 3d), t_end = {a.t_end} s (reference 2x, 3d /10), "
           f"newton.jacobian = {a.jacobian}, median of {a.repeat} runs; ms per time step without the static solve"
