@@ -6,7 +6,7 @@
 ///     ParamList p;
 ///     p.real("E", "Pa", "Young's modulus E").positive();
 ///     p.real("nu", "1", "Poisson ratio ν").range(-1.0, 0.5, /*upper_open=*/true);
-///     p.real("v", "1", "swelling ratio v = V/V0 of the cover").fallback(1.0).positive();
+///     p.real("alpha", "1/K", "thermal expansion coefficient").fallback(0.0);
 ///
 /// and reads validated values from a ParamValues in its factory.
 #include <cstdint>

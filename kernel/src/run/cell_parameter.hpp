@@ -12,7 +12,7 @@
 //   rule "values": x_c = the earlier run's cell field as it is (e.g. a field another study
 //       step computed, on every cell of the region).
 //   rule "file": x_c = the value of cell c in a text file of one number per mesh cell (a field
-//       a driver computed, e.g. the swelling of a growth step); read exactly, so a field
+//       a driver computed, e.g. one step of a study); read exactly, so a field
 //       written with 17 significant digits enters the run bit for bit.
 //
 // The earlier run is a vfsim run folder: its summary.json says "completed", its averages.vtu
