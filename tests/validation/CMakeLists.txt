@@ -16,6 +16,14 @@ foreach(case v1.00_m0.00 v1.30_m-0.80)
             $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${VFSIM_VALIDATION_WORK_DIR}
             --part transient --case ${case})
   set_tests_properties(validation_reference_transient_${case} PROPERTIES TIMEOUT 300 COST 10)
+  # The same with the reference code's own Newton test ([newton] convergence = "reference"):
+  # 3.0 instead of 5.4 solves per step, the same reference tolerances (about 5 s).
+  add_test(NAME validation_reference_convergence_${case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reference.py
+            $<TARGET_FILE:vfsim> ${CMAKE_SOURCE_DIR} ${VFSIM_VALIDATION_WORK_DIR}
+            --part transient --case ${case} --convergence reference)
+  set_tests_properties(validation_reference_convergence_${case} PROPERTIES TIMEOUT 300 COST 5
+    LABELS validation SKIP_RETURN_CODE 77)
 endforeach()
 
 # The deck as shipped (reused Jacobian) on a case beyond the reference's, v = 1.3, m' = -1.6,

@@ -15,6 +15,11 @@ WORK_DIR     one output folder per case is (re)created here: <case> for the stat
                         --v and --m-slope (default 1.3, -1.6): both complete, and the results
                         agree within the reference tolerances
 --case       only this case of cases.json (default: all)
+--convergence reference
+             transient: run with [newton] convergence = "reference" (the reference code's own
+             Newton test, physics-spec §5.3) instead of the deck's; the reference tolerances
+             gate as always, and the distance to kernel1_baseline.json (recorded with the
+             default test) is printed for information, not gated
 --record-baseline FILE
              write every numeric summary.json value (and the static surface) of the runs into
              FILE (merged with what it holds), instead of the checks against it
@@ -111,8 +116,9 @@ def numeric(summary: dict) -> dict:
     return {k: v for k, v in summary.items() if isinstance(v, (int, float)) and not isinstance(v, bool)}
 
 
-def against_baseline(table: Table, args, key: str, values: dict) -> None:
-    """Record `values` under `key`, or compare them with the recorded ones (1e-10 relative)."""
+def against_baseline(table: Table, args, key: str, values: dict, gate: bool = True) -> None:
+    """Record `values` under `key`, or compare them with the recorded ones (1e-10 relative;
+    with gate False the worst deviation is printed only)."""
     path = args.record_baseline or baseline_file(args.source_dir)
     if args.record_baseline:
         data = post.read_json(path) if os.path.exists(path) else {}
@@ -127,6 +133,8 @@ def against_baseline(table: Table, args, key: str, values: dict) -> None:
         return
     worst_key, worst = "", 0.0
     for k, ref in base.items():
+        if not gate and ("newton" in k or "factoris" in k):
+            continue  # a different Newton test: its own iteration counts
         ours = values.get(k)
         if ours is None:
             table.fail(f"baseline {k}", "missing from this run")
@@ -142,8 +150,9 @@ def against_baseline(table: Table, args, key: str, values: dict) -> None:
             if rel > worst:
                 worst_key, worst = k, rel
     table.rows.append((f"baseline: {len(base)} values vs 69aab3f", "", f"worst {worst:.2e} ({worst_key or '-'})",
-                       "", f"{BASELINE_REL:g} rel", "yes", worst <= BASELINE_REL))
-    if worst > BASELINE_REL:
+                       "", f"{BASELINE_REL:g} rel" if gate else "-", "yes" if gate else "info",
+                       worst <= BASELINE_REL if gate else "-"))
+    if gate and worst > BASELINE_REL:
         table.ok = False
 
 
@@ -232,12 +241,15 @@ def series_report(name: str, ref: dict, ours: dict) -> None:
 
 def check_transient(name: str, case: dict, args, shared: str) -> bool:
     deck = reference_deck(args.source_dir)
-    out = os.path.join(args.work_dir, name + "_transient")
-    proc, wall = post.run_vfsim(args.vfsim, deck, out, case_sets(case, shared, deck))
+    reference_test = args.convergence == "reference"
+    out = os.path.join(args.work_dir, name + ("_transient_refconv" if reference_test else "_transient"))
+    sets = case_sets(case, shared, deck) + (['newton.convergence="reference"'] if reference_test else [])
+    proc, wall = post.run_vfsim(args.vfsim, deck, out, sets)
     dt = case["dt_s"]
     steps_expected = round(case["t_end_s"] / dt)
     table = Table()
     print(f"== {name}: transient run (v = {case['v']}, m' = {case['m_slope']}, "
+          f"newton.convergence = {args.convergence or 'as the deck'}, "
           f"Δt = {dt:g} s, {steps_expected} steps), {wall:.1f} s, output {out}")
     if proc.returncode != post.EXIT_OK:
         table.fail("vfsim run", f"exit {proc.returncode}")
@@ -246,7 +258,7 @@ def check_transient(name: str, case: dict, args, shared: str) -> bool:
         return False
     summary = post.read_json(os.path.join(out, "summary.json"))
     ours = post.read_csv_columns(os.path.join(out, "timeseries.csv"))
-    against_baseline(table, args, f"{name}/transient", numeric(summary))
+    against_baseline(table, args, f"{name}/transient", numeric(summary), gate=not reference_test)
     ref = post.read_csv_columns(os.path.join(shared, "reference", f"{name}_series.csv"))
     n = len(ref["t_s"])
     if summary.get("status") != "completed" or summary.get("steps") != steps_expected:
@@ -332,6 +344,8 @@ def main() -> int:
     ap.add_argument("--v", type=float, default=1.3, help="reuse-vs-exact: swelling ratio v")
     ap.add_argument("--m-slope", type=float, default=-1.6, help="reuse-vs-exact: m_slope")
     ap.add_argument("--case", help="only this case of cases.json")
+    ap.add_argument("--convergence", choices=("reference",),
+                    help="transient: [newton] convergence = \"reference\" (baseline not gated)")
     ap.add_argument("--record-baseline", metavar="FILE", help="record the runs' values into FILE")
     args = ap.parse_args()
 

@@ -1,5 +1,8 @@
 #include "drivers/newmark.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <vfsim/error.hpp>
 
 namespace vfsim {
@@ -14,21 +17,42 @@ void Newmark::update_rates(const Vector& u, double dt) {
     a_ = (1.0 / (b * dt * dt)) * (u - un_ - dt * vn_) - (1.0 / (2 * b) - 1.0) * an_;
 }
 
+double reference_threshold(const Vector& v, const Vector& a, double dt, double gamma, double beta, double abs_tol,
+                           double rel_tol, double force_unit) {
+    double rows = 0;  // ‖[rate rows]‖² in SI, summed without temporaries
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+        const double rv = (gamma / beta) * v[i] + dt * (gamma / (2 * beta) - 1) * a[i];
+        const double ra = v[i] / (beta * dt) + a[i] / (2 * beta);
+        rows += rv * rv + ra * ra;
+    }
+    return std::max(abs_tol, rel_tol * force_unit * 100.0 * std::sqrt(rows));
+}
+
 NewtonRecord Newmark::step(const DynamicAssemble& assemble, DynamicState& s, double dt, SparseMatrix& J,
                            KluSolver& solver, const NewtonSettings& settings, NewtonCache* cache) {
     un_ = s.u, vn_ = s.v, an_ = s.a;
     const double c_v = gamma_ / (beta_ * dt), c_a = 1.0 / (beta_ * dt * dt);
-    // Newton starts from the Taylor predictor u + Δt v + Δt²/2 a (the Newmark update with the
-    // acceleration unchanged), not from u: its residual is O(Δt³) smaller, which saves about
-    // 0.7 iterations per step on the default deck (5.50 → 4.85 with the reused Jacobian).
+    // The reference code's test is an absolute threshold for this step: its relative part is
+    // relative to its own start vector, not to vfsim's R₀ at the predictor.
+    NewtonSettings reference;
+    if (reference_force_unit_ > 0) {
+        reference = settings;
+        reference.abs_tol =
+            reference_threshold(s.v, s.a, dt, gamma_, beta_, settings.abs_tol, settings.rel_tol, reference_force_unit_);
+        reference.rel_tol = 0;
+    }
+    const NewtonSettings& test = reference_force_unit_ > 0 ? reference : settings;
     auto solve = [&] {
         return newton_solve(
             [&](const Vector& u, Vector& R, SparseMatrix* Jp) {
                 update_rates(u, dt);
                 return assemble(u, v_, a_, c_v, c_a, R, Jp);
             },
-            x_, J, solver, settings, cache);
+            x_, J, solver, test, cache);
     };
+    // Newton starts from the Taylor predictor u + Δt v + Δt²/2 a (the Newmark update with the
+    // acceleration unchanged), not from u: its residual is O(Δt³) smaller, which saves about
+    // 0.7 iterations per step on the default deck (5.50 → 4.85 with the reused Jacobian).
     x_ = s.u + dt * s.v + (0.5 * dt * dt) * s.a;
     NewtonRecord rec = solve();
     // A predictor outside the admissible states (a cell inverted by the extrapolation) is no

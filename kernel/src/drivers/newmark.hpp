@@ -23,9 +23,26 @@ struct DynamicState {
 using DynamicAssemble = std::function<std::string(const Vector& u, const Vector& v, const Vector& a, double c_v,
                                                   double c_a, Vector& R, SparseMatrix* J)>;
 
+/// The reference code's stop threshold for one step (N/m in 2D, N in 3D), physics-spec §5.3 and
+/// Appendix A item 11. Its Newton vector stacks [R_u; u̇; ü] in CGS units and starts from
+/// (uⁿ, u̇ⁿ, üⁿ), where the two rate rows are
+///     u̇ⁿ − u̇_N(uⁿ) = (γ/β) u̇ⁿ + Δt (γ/(2β) − 1) üⁿ,   üⁿ − ü_N(uⁿ) = u̇ⁿ/(βΔt) + üⁿ/(2β)
+/// (2u̇ⁿ and 2üⁿ + 4u̇ⁿ/Δt for γ = ½, β = ¼) and vanish after the first iteration. It stops when
+/// ‖R_u‖ ≤ max(1e-8, 1e-10 ‖r₀‖) in its units, which in SI is
+///     ‖R‖ ≤ max(abs_tol, rel_tol · force_unit · ‖r₀‖_CGS),   ‖r₀‖_CGS = 100 ‖[rate rows]‖ (cm, not m)
+/// with force_unit = 1e-3 N/m per dyn/cm (2D, per unit depth) or 1e-5 N per dyn (3D). The rows
+/// R_u(uⁿ) of r₀ are left out: they are the nodal masses (≈ 1e-3 g/cm per node on the M5 meshes)
+/// times the acceleration row, a share of ‖r₀‖ below 1e-5. v, a: velocity (m/s) and acceleration
+/// (m/s²) of level n; dt in s.
+double reference_threshold(const Vector& v, const Vector& a, double dt, double gamma, double beta, double abs_tol,
+                           double rel_tol, double force_unit);
+
 class Newmark {
 public:
     Newmark(double gamma, double beta);
+    /// Judge every step's convergence by reference_threshold() instead of the Newton settings'
+    /// own test (‖R‖ ≤ abs_tol or rel_tol ‖R₀‖): [newton] convergence = "reference".
+    void use_reference_convergence(double force_unit) { reference_force_unit_ = force_unit; }
     /// Advance `s` by dt. On failure `s` is left at the old level and the record says why.
     NewtonRecord step(const DynamicAssemble& assemble, DynamicState& s, double dt, SparseMatrix& J, KluSolver& solver,
                       const NewtonSettings& settings, NewtonCache* cache = nullptr);
@@ -35,6 +52,7 @@ public:
 private:
     void update_rates(const Vector& u, double dt);  // fills v_, a_ from u and the old level
     double gamma_, beta_;
+    double reference_force_unit_ = 0;  ///< > 0: the reference code's convergence test
     Vector un_, vn_, an_, v_, a_, x_;
 };
 

@@ -44,6 +44,14 @@ ParamList newton_keys() {
     ParamList p;
     p.real("abs_tol", "N/m", "converged when ‖R‖ ≤ abs_tol (residual per unit depth)").fallback(1e-11).positive();
     p.real("rel_tol", "1", "converged when ‖R‖ ≤ rel_tol ‖R₀‖").fallback(1e-10).positive();
+    // physics-spec §5.3: the reference code stacks the Newmark rate rows into its Newton vector,
+    // so its relative test is relative to a large start residual; "reference" reproduces it.
+    p.string("convergence",
+             "time steps: residual = ‖R‖ ≤ abs_tol or ‖R‖ ≤ rel_tol ‖R₀‖ (R₀ at the predictor); reference = "
+             "the reference code's test ‖R‖ ≤ max(abs_tol, rel_tol·‖r₀‖) with r₀ its start vector in CGS, "
+             "Newmark rate rows included (looser: 3.0 instead of 5.4 solves per step on the validation deck)")
+        .fallback(std::string("residual"))
+        .one_of({"residual", "reference"});
     p.integer("max_iterations", "1", "iteration limit per solve").fallback(std::int64_t{50}).range(1, int_max);
     p.integer("divergence_window", "1", "fail when ‖R_k‖ > ‖R_{k−window}‖").fallback(std::int64_t{4}).range(1, int_max);
     p.string("jacobian", "time steps: a fresh exact Jacobian every iteration, or reuse the last factorisation")

@@ -212,6 +212,7 @@ void ModelReader::read_settings() {
     s.newton.reuse_jacobian = v.string("jacobian") == "reuse";
     s.newton.refresh_ratio = v.real("refresh_ratio");
     s.newton.broyden = v.string("secant") == "broyden";
+    s.reference_convergence = v.string("convergence") == "reference";
     const std::string ordering = v.string("ordering");
     s.ordering =
         ordering == "metis" || (ordering == "auto" && m_.system->dim() == 3) ? LuOrdering::metis : LuOrdering::amd;

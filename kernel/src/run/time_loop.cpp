@@ -22,6 +22,8 @@ TimeLoop::TimeLoop(Model& m, SparseMatrix& J, KluSolver& solver, NewtonCache& ca
       cache_(cache),
       newmark_(m.settings.gamma, m.settings.beta),
       solve_h_(m.settings.dt) {
+    // The reference code's residual is in dyn/cm (2D, per unit depth) or dyn (3D).
+    if (m.settings.reference_convergence) newmark_.use_reference_convergence(m.system->dim() == 3 ? 1e-5 : 1e-3);
     request_.load = 1.0;  // full eigenstrain and dead loads
     assemble_ = [this](const Vector& u, const Vector& v, const Vector& a, double c_v, double c_a, Vector& R,
                        SparseMatrix* Jp) {
