@@ -371,6 +371,11 @@ def build_cases():
                                              "[newmark]\ngamma = 0.6\nbeta = 0.2\n\n[[dirichlet]]"),
              EXIT_INPUT, [r"{line:[newmark]}: \[newmark\] beta = 0\.2 is below gamma/2 = 0\.3: the scheme is then "
                           r"only conditionally stable"], mesh=strip, command="check"))
+    add(Case("the contact correction without a reused Jacobian", edit(strip_deck, "[[dirichlet]]",
+             "[newton]\njacobian = \"exact\"\ncontact_update = \"woodbury\"\n\n[[dirichlet]]"),
+             EXIT_INPUT, [r'{at:"woodbury"}: ' r"\[newton\] contact_update = \"woodbury\" corrects a reused "
+                          r"factorisation: it needs jacobian = \"reuse\" and secant = \"none\""], mesh=strip,
+             command="check"))
     add(Case("contact plane below the fold (contact_offset > half_gap)", edit(m5_deck, "r_sep = 1.2\n",
              "r_sep = 1.2\ncontact_offset = 4e-4\n"), EXIT_INPUT,
              [r"\[flow\] \(bernoulli_separation\).*contact_offset = 0\.0004 m is larger than half_gap = 0\.0003 m: "

@@ -18,7 +18,8 @@ SCRATCH_DIR  emptied and refilled with one output folder per case
                 one (jacobian = "exact" and "reuse").
 --part restart  the default deck over 0.15 s (12000 steps), --checkpoint-every 500:
                 SIGTERM (exact Jacobian) and SIGINT (reused Jacobian) after the first
-                checkpoint → exit 4, the resume message, committed partial results; the
+                checkpoint, SIGTERM (reused Jacobian with contact_update = "woodbury") after
+                step 6000, in contact → exit 4, the resume message, committed partial results; the
                 printed resume command, killed again with SIGKILL and restarted once more,
                 ends with summary.json and timeseries.csv bitwise equal
                 to an uninterrupted run's. Restarts with a changed deck, a changed mesh or no
@@ -333,7 +334,14 @@ def interrupted_cleanly(rc: int, err: str, out_dir: str, name: str) -> Optional[
 
 def part_restart() -> None:
     # The default deck reuses the Jacobian, so the exact mode has to ask for it.
-    sets_of = {"exact": SHORT + ["newton.jacobian=exact"], "reuse": SHORT + ["newton.jacobian=reuse"]}
+    # "woodbury": the reused Jacobian with the contact correction (its slopes travel in the
+    # checkpoint) and the reference Newton test; interrupted in the closed phases (contact from
+    # step 4712 on), where the correction has state: with the default refresh ratio its
+    # factorisations are at the impacts, so the slopes at J₀ are not zero there.
+    sets_of = {"exact": SHORT + ["newton.jacobian=exact"], "reuse": SHORT + ["newton.jacobian=reuse"],
+               "woodbury": SHORT + ["newton.jacobian=reuse", 'newton.contact_update="woodbury"',
+                                    'newton.convergence="reference"']}
+    first_signal_after = {"exact": (0, 1.0), "reuse": (0, 1.0), "woodbury": (6000, 0.0)}
     refs = {}
     for mode, sets in sets_of.items():
         print(f"== reference: the default deck over 0.15 s, jacobian = {mode}, uninterrupted, no checkpoints")
@@ -342,13 +350,14 @@ def part_restart() -> None:
         check(proc.returncode == EXIT_OK and summary(refs[mode]).get("steps") == SHORT_STEPS,
               f"reference ({mode}) completes {SHORT_STEPS} steps")
 
-    for mode, sig in (("exact", signal.SIGTERM), ("reuse", signal.SIGINT)):
+    for mode, sig in (("exact", signal.SIGTERM), ("reuse", signal.SIGINT), ("woodbury", signal.SIGTERM)):
         name = signal.Signals(sig).name
         print(f"== (b/c) {name}, jacobian = {mode}: interrupt, resume, SIGKILL, resume again")
         work = out(f"interrupt_{mode}")
         rc, err = interrupt(command(deck(DEFAULT_DECK), work, sets_of[mode], ["--checkpoint-every",
                                                                                str(CHECKPOINT_EVERY)]),
-                            work, sig, after_step=0, min_seconds=1.0)
+                            work, sig, after_step=first_signal_after[mode][0],
+                            min_seconds=first_signal_after[mode][1])
         resume = interrupted_cleanly(rc, err, work, name)
         if resume is None:
             continue

@@ -70,6 +70,7 @@ Checkpoint sample() {
     c.signals = {0.1 + 0.2, std::numeric_limits<double>::quiet_NaN(), -0.0};
     c.newton_cache.factorised = true, c.newton_cache.refresh = false, c.newton_cache.factorisations = 99;
     c.klu.pivot_values = {1.0, 2.0, 3.0}, c.klu.last_values = {4.0, 5.0, 6.0}, c.klu.full = 2, c.klu.refactor = 97;
+    c.contact_slopes = {0.0, 3.0e10, 1.25e-7};
     c.newton_iterations_total = 2468, c.cut_steps = 3;
     c.series_bytes = 1000, c.series_rows = 12, c.series_hash = 77;
     c.fields = {{0, 0.0, "fields/step_000000.vtu"}, {400, 400 * 1.25e-5, "fields/step_000400.vtu"}};
@@ -107,6 +108,7 @@ TEST_CASE("a checkpoint reads back bit for bit") {
     CHECK(r.klu.last_values == c.klu.last_values);
     CHECK(r.klu.full == 2);
     CHECK(r.klu.refactor == 97);
+    CHECK(r.contact_slopes == c.contact_slopes);
     CHECK(r.newton_iterations_total == 2468);
     CHECK(r.cut_steps == 3);
     CHECK(r.series_bytes == 1000);

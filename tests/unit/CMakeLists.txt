@@ -8,6 +8,8 @@ vfsim_add_test(test_reader_limits SOURCES test_reader_limits.cpp LIBS vfsim_kern
 vfsim_add_test(test_lu_ordering SOURCES test_lu_ordering.cpp LIBS vfsim_kernel_internal)
 vfsim_add_test(test_newton_broyden SOURCES test_newton_broyden.cpp LIBS vfsim_kernel_internal)
 vfsim_add_test(test_reference_convergence SOURCES test_reference_convergence.cpp LIBS vfsim_kernel_internal)
+vfsim_add_test(test_contact_update SOURCES test_contact_update.cpp
+  ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp LIBS vfsim_kernel_internal)
 vfsim_add_test(test_kernel_analytic SOURCES test_kernel_analytic.cpp
   ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp LIBS vfsim_kernel_internal)
 vfsim_add_test(test_system_jacobian SOURCES test_system_jacobian.cpp

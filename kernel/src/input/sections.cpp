@@ -52,6 +52,11 @@ ParamList newton_keys() {
              "Newmark rate rows included (looser: 3.0 instead of 5.4 solves per step on the validation deck)")
         .fallback(std::string("residual"))
         .one_of({"residual", "reference"});
+    p.string("contact_update",
+             "with jacobian = \"reuse\": none, or woodbury = the contact stiffness of every iterate added to the "
+             "reused factorisation as a low-rank (Woodbury) correction (fewer refactorisations in closed phases)")
+        .fallback(std::string("none"))
+        .one_of({"none", "woodbury"});
     p.integer("max_iterations", "1", "iteration limit per solve").fallback(std::int64_t{50}).range(1, int_max);
     p.integer("divergence_window", "1", "fail when ‖R_k‖ > ‖R_{k−window}‖").fallback(std::int64_t{4}).range(1, int_max);
     p.string("jacobian", "time steps: a fresh exact Jacobian every iteration, or reuse the last factorisation")

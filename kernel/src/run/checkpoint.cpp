@@ -111,6 +111,7 @@ std::string encode_checkpoint(const Checkpoint& c) {
     w.pod(static_cast<std::int64_t>(c.newton_cache.fallbacks));
     w.doubles(c.klu.pivot_values), w.doubles(c.klu.last_values);
     w.pod(static_cast<std::int64_t>(c.klu.full)), w.pod(static_cast<std::int64_t>(c.klu.refactor));
+    w.doubles(c.contact_slopes);
     w.pod(c.newton_iterations_total), w.pod(c.cut_steps);
     w.pod(c.series_bytes), w.pod(c.series_rows), w.pod(c.series_hash);
     w.pod(static_cast<std::uint64_t>(c.fields.size()));
@@ -185,6 +186,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::filesystem::pa
     c.newton_cache.fallbacks = static_cast<long>(r.pod<std::int64_t>());
     c.klu.pivot_values = r.doubles(), c.klu.last_values = r.doubles();
     c.klu.full = static_cast<int>(r.pod<std::int64_t>()), c.klu.refactor = static_cast<int>(r.pod<std::int64_t>());
+    c.contact_slopes = r.doubles();
     c.newton_iterations_total = r.pod<std::int64_t>(), c.cut_steps = r.pod<std::int64_t>();
     c.series_bytes = r.pod<std::uint64_t>(), c.series_rows = r.pod<std::uint64_t>();
     c.series_hash = r.pod<std::uint64_t>();

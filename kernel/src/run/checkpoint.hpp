@@ -38,7 +38,8 @@
 namespace vfsim {
 
 struct Checkpoint {
-    static constexpr std::uint32_t format_version = 3;  // 2: couplings and signals (ABI 2); 3: Newton fallbacks
+    // 2: couplings and signals (ABI 2); 3: Newton fallbacks; 4: the contact correction's slopes
+    static constexpr std::uint32_t format_version = 4;
 
     std::uint64_t deck_hash = 0, mesh_hash = 0;
     std::int64_t checkpoint_every = 0;  ///< the interval of the run that wrote it (0: none)
@@ -53,6 +54,7 @@ struct Checkpoint {
 
     NewtonCache newton_cache;
     KluSnapshot klu;
+    std::vector<double> contact_slopes;  ///< Pa/m, TimeLoop::contact_update_state() (empty: none)
 
     std::int64_t newton_iterations_total = 0;
     std::int64_t cut_steps = 0;

@@ -213,6 +213,13 @@ void ModelReader::read_settings() {
     s.newton.refresh_ratio = v.real("refresh_ratio");
     s.newton.broyden = v.string("secant") == "broyden";
     s.reference_convergence = v.string("convergence") == "reference";
+    s.contact_update = v.string("contact_update") == "woodbury";
+    if (s.contact_update && (s.newton.broyden || !s.newton.reuse_jacobian)) {
+        const toml::node* nt = root_["newton"].as_table() ? root_["newton"].as_table()->get("contact_update") : nullptr;
+        throw Error((nt ? deck_.where(*nt) : deck_.file().string()) +
+                    ": [newton] contact_update = \"woodbury\" corrects a reused factorisation: it needs "
+                    "jacobian = \"reuse\" and secant = \"none\"");
+    }
     const std::string ordering = v.string("ordering");
     s.ordering =
         ordering == "metis" || (ordering == "auto" && m_.system->dim() == 3) ? LuOrdering::metis : LuOrdering::amd;

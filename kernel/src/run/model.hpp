@@ -27,6 +27,7 @@ struct RunSettings {
     int steps = 0;  ///< round(t_end / dt)
     double gamma = 0, beta = 0;
     NewtonSettings newton;
+    bool contact_update = false;            ///< [newton] contact_update = "woodbury" (fem/contact_update.hpp)
     bool reference_convergence = false;     ///< [newton] convergence = "reference" (Newmark::use_reference_convergence)
     LuOrdering ordering = LuOrdering::amd;  ///< [newton] ordering, `auto` resolved by the mesh's dimension
     int load_steps = 0;

@@ -251,6 +251,7 @@ void RunSession::restore(DynamicState& s, TimeLoop& loop) {
     sys_.set_history(ck.history);
     cache_ = ck.newton_cache;
     solver_.restore(J_, ck.klu);
+    loop.set_contact_update_state(ck.contact_slopes);
     loop.total_iterations = static_cast<long>(ck.newton_iterations_total);
     loop.cut_steps = static_cast<long>(ck.cut_steps);
     for (size_t i = 0; i < m_.post.size(); ++i) m_.post[i]->load_state(ck.post_states[i]);
@@ -275,6 +276,7 @@ void RunSession::write_checkpoint(const DynamicState& s, const TimeLoop& loop) {
     ck.history = sys_.history();
     ck.newton_cache = cache_;
     ck.klu = solver_.snapshot();
+    ck.contact_slopes = loop.contact_update_state();
     ck.newton_iterations_total = loop.total_iterations;
     ck.cut_steps = loop.cut_steps;
     ck.series_bytes = series.bytes(), ck.series_rows = series.rows(), ck.series_hash = series.digest();

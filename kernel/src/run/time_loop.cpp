@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <vfsim/error.hpp>
+
 #include "run/deck_tables.hpp"
 
 namespace vfsim {
@@ -21,7 +23,12 @@ TimeLoop::TimeLoop(Model& m, SparseMatrix& J, KluSolver& solver, NewtonCache& ca
       solver_(solver),
       cache_(cache),
       newmark_(m.settings.gamma, m.settings.beta),
+      newton_(m.settings.newton),
       solve_h_(m.settings.dt) {
+    if (m.settings.contact_update && !m.system->contacts().empty()) {
+        contact_update_ = std::make_unique<ContactUpdate>(*m.system);
+        newton_.correction = contact_update_.get();
+    }
     // The reference code's residual is in dyn/cm (2D, per unit depth) or dyn (3D).
     if (m.settings.reference_convergence) newmark_.use_reference_convergence(m.system->dim() == 3 ? 1e-5 : 1e-3);
     request_.load = 1.0;  // full eigenstrain and dead loads
@@ -41,12 +48,25 @@ NewtonRecord TimeLoop::solve(DynamicState& s, double h) {
         cache_.refresh = true;
         solve_h_ = h;
     }
-    NewtonRecord r = newmark_.step(assemble_, s, h, J_, solver_, m_.settings.newton, &cache_);
+    NewtonRecord r = newmark_.step(assemble_, s, h, J_, solver_, newton_, &cache_);
     step_iterations_ += r.iterations;
     total_iterations += r.iterations;
     if (!r.converged) cache_.refresh = true;
     if (r.converged) m_.system->commit_history();  // the materials' history at the solved level
     return r;
+}
+
+std::vector<double> TimeLoop::contact_update_state() const {
+    return contact_update_ ? contact_update_->slopes_at_factorisation() : std::vector<double>{};
+}
+
+void TimeLoop::set_contact_update_state(const std::vector<double>& slopes) {
+    if (contact_update_)
+        contact_update_->set_slopes_at_factorisation(slopes);
+    else if (!slopes.empty())
+        throw Error(
+            "the checkpoint holds contact slopes of [newton] contact_update = \"woodbury\", which this deck "
+            "does not use");
 }
 
 bool TimeLoop::advance_halves(DynamicState& s, double h, int depth) {

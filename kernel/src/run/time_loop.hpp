@@ -8,9 +8,12 @@
 // again from their committed state, so a cut step never advances a coupling's state twice.
 // (A coupling failure after a step that Newton already needed cuts for ends the run: the
 // couplings are redone once, at half steps, not recursively.)
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "drivers/newmark.hpp"
+#include "fem/contact_update.hpp"
 #include "run/model.hpp"
 #include "solve/klu_solver.hpp"
 #include "solve/newton.hpp"
@@ -40,6 +43,11 @@ public:
     long cut_steps = 0;
     double coupling_s = 0;  ///< wall time spent evaluating the couplings (s)
 
+    /// [newton] contact_update = "woodbury": the correction's state for a checkpoint (empty
+    /// without it) and its restore.
+    std::vector<double> contact_update_state() const;
+    void set_contact_update_state(const std::vector<double>& slopes);
+
 private:
     NewtonRecord solve(DynamicState& s, double h);
     /// The step as 2^depth sub-steps of h; false with failed_ set when one fails at max depth.
@@ -54,6 +62,8 @@ private:
     KluSolver& solver_;
     NewtonCache& cache_;
     Newmark newmark_;
+    std::unique_ptr<ContactUpdate> contact_update_;
+    NewtonSettings newton_;  ///< the deck's, with the contact correction when there is one
     AssemblyRequest request_;
     DynamicAssemble assemble_;
     double solve_h_;                 ///< Δt of the last solve: another h refreshes a reused Jacobian

@@ -104,10 +104,12 @@ NewtonRecord iterate(const NewtonAssemble& assemble, Eigen::VectorXd& x,
                 rec.failure = "the Jacobian is singular";
                 return rec;
             }
+            if (reuse && s.correction) s.correction->factorised();
         }
         if (reuse) x_prev = x;
         t0 = clock::now();
         solver.solve(R);
+        if (reuse && !fresh && s.correction) s.correction->correct(solver, R);
         c.solve_s += seconds_since(t0);
         if (broyden) {
             if (fresh) c.secant_count = 0, secant_pair = false;  // a new J₀: no updates on it yet

@@ -17,6 +17,17 @@
 
 namespace vfsim {
 
+/// A known change of the Jacobian since its last factorisation J₀, applied to the answer of the
+/// reused factorisation (modified Newton): factorised() is called right after J₀ is factorised
+/// (the state it was assembled at is J₀'s); correct() turns d = J₀⁻¹R into (J₀ + ΔJ)⁻¹R, where
+/// ΔJ is the change at the state of the last residual assembly. Never throws.
+class JacobianCorrection {
+public:
+    virtual ~JacobianCorrection() = default;
+    virtual void factorised() noexcept = 0;
+    virtual void correct(KluSolver& solver, Eigen::VectorXd& d) noexcept = 0;
+};
+
 struct NewtonSettings {
     double abs_tol = 1e-11;  ///< N/m (= 1e-8 dyn/cm)
     double rel_tol = 1e-10;
@@ -35,6 +46,8 @@ struct NewtonSettings {
     /// test. Off by default: the reuse-mode results stay bitwise as before.
     bool broyden = false;
     int broyden_memory = 8;  ///< at most this many pairs; then the history starts again on J₀
+    /// With reuse_jacobian (not with broyden): corrects every reused solve (nullptr: none).
+    JacobianCorrection* correction = nullptr;
 };
 
 /// State kept between solves when the Jacobian is reused: whether the solver holds a valid
