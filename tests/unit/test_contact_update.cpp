@@ -24,7 +24,18 @@ struct CubicContact final : Contact {
     }
 };
 
-/// The check on a system with one contact term on `face`, states lifting that face by lift0, lift1.
+/// One linear-elastic region over the whole mesh (geometrically nonlinear: SVK).
+void add_solid(System& sys) {
+    Region r;
+    r.name = "solid";
+    r.cells = sys.mesh().cells_of("solid");
+    r.material = std::make_shared<laws::LinearElastic>(1e3, 0.4, 1000.0);
+    r.density = 1000.0;
+    sys.add_region(std::move(r));
+}
+
+/// The check on a system whose one contact term is on `face` (plane at `plane`), between two states
+/// that lift that face by 0.01 and 0.012 (each node ±100 %), so the contact set changes.
 void check_correction(System& sys, const std::string& face, int dim, double plane, unsigned seed) {
     const int nd = sys.num_dofs();
     const DofMap& dofs = sys.dofs();
@@ -93,12 +104,7 @@ void check_correction(System& sys, const std::string& face, int dim, double plan
 
 TEST_CASE("the Woodbury contact correction solves with the current contact stiffness (2D)", "[kernel][contact]") {
     System sys(testing::structured_rectangle(1.0, 0.5, 6, 3, 0.0, 0.2));
-    Region r;
-    r.name = "solid";
-    r.cells = sys.mesh().cells_of("solid");
-    r.material = std::make_shared<laws::LinearElastic>(1e3, 0.4, 1000.0);
-    r.density = 1000.0;
-    sys.add_region(std::move(r));
+    add_solid(sys);
     sys.constrain(sys.mesh().nodes_of("bottom", 1), {true, true});
     ContactTerm c;
     c.name = "top";
@@ -112,12 +118,7 @@ TEST_CASE("the Woodbury contact correction solves with the current contact stiff
 TEST_CASE("the Woodbury contact correction solves with the current contact stiffness (3D, tilted plane)",
           "[kernel][contact][kernel3d]") {
     System sys(testing::structured_box(1.0, 0.5, 0.5, 3, 2, 2, 0.2, 4));
-    Region r;
-    r.name = "solid";
-    r.cells = sys.mesh().cells_of("solid");
-    r.material = std::make_shared<laws::LinearElastic>(1e3, 0.4, 1000.0);
-    r.density = 1000.0;
-    sys.add_region(std::move(r));
+    add_solid(sys);
     sys.constrain(sys.mesh().nodes_of("y0", 2), {true, true, true});
     ContactTerm c;
     c.name = "y1";
