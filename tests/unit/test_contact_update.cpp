@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "../../materials/linear_elastic/linear_elastic.hpp"
+#include "../support/cubic_contact.hpp"
 #include "../support/structured_mesh.hpp"
 #include "../support/tet_mesh.hpp"
 #include "fem/contact_update.hpp"
@@ -16,13 +17,6 @@
 using namespace vfsim;
 
 namespace {
-
-struct CubicContact final : Contact {
-    void pressure(double d, double& p, double& dp) const noexcept override {
-        p = d > 0 ? 1e9 * d * d * d : 0.0;
-        dp = d > 0 ? 3e9 * d * d : 0.0;
-    }
-};
 
 /// One linear-elastic region over the whole mesh (geometrically nonlinear: SVK).
 void add_solid(System& sys) {
@@ -109,7 +103,7 @@ TEST_CASE("the Woodbury contact correction solves with the current contact stiff
     ContactTerm c;
     c.name = "top";
     c.facets = sys.facet_group("top");
-    c.law = std::make_shared<CubicContact>();
+    c.law = std::make_shared<testing::CubicContact>();
     sys.add_contact(std::move(c));
     sys.finalize();
     check_correction(sys, "top", 2, 0.5, 7);
@@ -123,7 +117,7 @@ TEST_CASE("the Woodbury contact correction solves with the current contact stiff
     ContactTerm c;
     c.name = "y1";
     c.facets = sys.facet_group("y1");
-    c.law = std::make_shared<CubicContact>();
+    c.law = std::make_shared<testing::CubicContact>();
     c.normal = Vec3(0.3, 0.9, -0.2).normalized();
     sys.add_contact(std::move(c));
     sys.finalize();

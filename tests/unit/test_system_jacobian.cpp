@@ -5,6 +5,7 @@
 #include <random>
 
 #include "../../materials/linear_elastic/linear_elastic.hpp"
+#include "../support/cubic_contact.hpp"
 #include "../support/fd_jacobian.hpp"
 #include "../support/structured_mesh.hpp"
 #include "../support/tet_mesh.hpp"
@@ -14,13 +15,7 @@ using namespace vfsim;
 
 namespace {
 
-// Test laws: a cubic penalty, a linear viscosity and a membrane-like bar.
-struct TestContact final : Contact {
-    void pressure(double d, double& p, double& dp) const noexcept override {
-        p = d > 0 ? 1e9 * d * d * d : 0.0;
-        dp = d > 0 ? 3e9 * d * d : 0.0;
-    }
-};
+// Test laws: a linear viscosity and a membrane-like bar (the contact law is testing::CubicContact).
 struct TestViscosity final : Viscosity {
     Status stress(const Mat3& e, Mat3& s, Tensor4* D) const noexcept override {
         s = 3.0 * e;
@@ -98,7 +93,7 @@ TEST_CASE("assembled Jacobian matches central differences of the residual", "[ke
     ContactTerm c;
     c.name = "top";
     c.facets = sys->facet_group("top");
-    c.law = std::make_shared<TestContact>();
+    c.law = std::make_shared<testing::CubicContact>();
     c.plane = 0.5;  // the undeformed top: lifted nodes penetrate
     sys->add_contact(std::move(c));
     sys->finalize();
@@ -163,7 +158,7 @@ TEST_CASE("assembled Jacobian on a tetrahedron mesh matches central differences"
     ContactTerm c;
     c.name = "y1";
     c.facets = sys->facet_group("y1");
-    c.law = std::make_shared<TestContact>();
+    c.law = std::make_shared<testing::CubicContact>();
     c.normal = Vec3(0.3, 0.9, -0.2).normalized();
     sys->add_contact(std::move(c));
     sys->finalize();

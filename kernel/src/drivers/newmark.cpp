@@ -34,14 +34,12 @@ NewtonRecord Newmark::step(const DynamicAssemble& assemble, DynamicState& s, dou
     const double c_v = gamma_ / (beta_ * dt), c_a = 1.0 / (beta_ * dt * dt);
     // The reference code's test is an absolute threshold for this step: its relative part is
     // relative to its own start vector, not to vfsim's R₀ at the predictor.
-    NewtonSettings reference;
+    NewtonSettings test = settings;
     if (reference_force_unit_ > 0) {
-        reference = settings;
-        reference.abs_tol =
+        test.abs_tol =
             reference_threshold(s.v, s.a, dt, gamma_, beta_, settings.abs_tol, settings.rel_tol, reference_force_unit_);
-        reference.rel_tol = 0;
+        test.rel_tol = 0;
     }
-    const NewtonSettings& test = reference_force_unit_ > 0 ? reference : settings;
     auto solve = [&] {
         return newton_solve(
             [&](const Vector& u, Vector& R, SparseMatrix* Jp) {

@@ -31,8 +31,9 @@ using DynamicAssemble = std::function<std::string(const Vector& u, const Vector&
 /// ‖R_u‖ ≤ max(1e-8, 1e-10 ‖r₀‖) in its units, which in SI is
 ///     ‖R‖ ≤ max(abs_tol, rel_tol · force_unit · ‖r₀‖_CGS),   ‖r₀‖_CGS = 100 ‖[rate rows]‖ (cm, not m)
 /// with force_unit = 1e-3 N/m per dyn/cm (2D, per unit depth) or 1e-5 N per dyn (3D). The rows
-/// R_u(uⁿ) of r₀ are left out: they are the nodal masses (≈ 1e-3 g/cm per node on the M5 meshes)
-/// times the acceleration row, a share of ‖r₀‖ below 1e-5. v, a: velocity (m/s) and acceleration
+/// R_u(uⁿ) of r₀ are left out: they are the nodal masses times the acceleration row, which for a
+/// density of 1000 kg/m³ and mm-sized cells (≈ 1e-3 g/cm per node) is an estimated share of ‖r₀‖
+/// below 1e-5. v, a: velocity (m/s) and acceleration
 /// (m/s²) of level n; dt in s.
 double reference_threshold(const Vector& v, const Vector& a, double dt, double gamma, double beta, double abs_tol,
                            double rel_tol, double force_unit);

@@ -54,7 +54,7 @@ ParamList newton_keys() {
         .one_of({"residual", "reference"});
     p.string("contact_update",
              "with jacobian = \"reuse\": none, or woodbury = the contact stiffness of every iterate added to the "
-             "reused factorisation as a low-rank (Woodbury) correction (fewer refactorisations in closed phases)")
+             "reused factorisation as a low-rank (Woodbury) correction (fewer refactorisations while in contact)")
         .fallback(std::string("none"))
         .one_of({"none", "woodbury"});
     p.integer("max_iterations", "1", "iteration limit per solve").fallback(std::int64_t{50}).range(1, int_max);

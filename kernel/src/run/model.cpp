@@ -93,6 +93,8 @@ private:
     void check_time_grid() const;
     void resolve_names();
     std::string facets_key(toml::table& t, const std::string& ctx) const;
+    /// "file:line:col" of [newton] `key`, or the deck file when the deck does not set it.
+    std::string newton_key_where(const char* key);
     void check_moves(const toml::table& t, const std::vector<int>& facets, const std::string& ctx,
                      const std::string& what) const;
     void check_built();
@@ -149,14 +151,18 @@ void ModelReader::check_built() {
     const double scale = residual_scale(sys);
     const double tol = m_.settings.newton.abs_tol;
     if (std::isfinite(scale) && !(tol < 1e-6 * scale)) {
-        const toml::node* nt = root_["newton"].as_table() ? root_["newton"].as_table()->get("abs_tol") : nullptr;
-        throw Error((nt ? deck_.where(*nt) : deck_.file().string()) + ": [newton] abs_tol = " + fmt(tol) +
+        throw Error(newton_key_where("abs_tol") + ": [newton] abs_tol = " + fmt(tol) +
                     " N/m is not small against this model's force scale " + fmt(scale) +
                     " N/m (largest stiffness × mesh extent): the solve would stop without solving. Check [mesh] "
                     "scale (m per mesh unit) and the materials' moduli, or set abs_tol ≤ " +
                     fmt(1e-10 * scale));
     }
     check_timeseries_columns(m_, deck_.file().string());
+}
+
+std::string ModelReader::newton_key_where(const char* key) {
+    const toml::node* n = root_["newton"].as_table() ? root_["newton"].as_table()->get(key) : nullptr;
+    return n ? deck_.where(*n) : deck_.file().string();
 }
 
 void ModelReader::check_sections() const {
@@ -215,8 +221,7 @@ void ModelReader::read_settings() {
     s.reference_convergence = v.string("convergence") == "reference";
     s.contact_update = v.string("contact_update") == "woodbury";
     if (s.contact_update && (s.newton.broyden || !s.newton.reuse_jacobian)) {
-        const toml::node* nt = root_["newton"].as_table() ? root_["newton"].as_table()->get("contact_update") : nullptr;
-        throw Error((nt ? deck_.where(*nt) : deck_.file().string()) +
+        throw Error(newton_key_where("contact_update") +
                     ": [newton] contact_update = \"woodbury\" corrects a reused factorisation: it needs "
                     "jacobian = \"reuse\" and secant = \"none\"");
     }
