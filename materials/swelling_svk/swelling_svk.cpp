@@ -116,7 +116,8 @@ Status SwellingSVK::stress(const StressPoint& p, Mat3& S, Tensor4* C) const noex
 // Plane strain, in-plane block F = [[f00, f01], [f10, f11]]: FᵀF has (FᵀF)_zz = 1 and no z
 // shears, so E_zz = 0, Ē_zz = ½(a − 1), and tr Ē = Ē_xx + (Ē_yy + Ē_zz), summed as Eigen's
 // 3×3 trace sums it; det F = f00 f11 − f01 f10 as the 3×3 cofactor expansion gives it.
-Status SwellingSVK::stress_cells(const MaterialCells<2>& in, CellStresses<2>& out) const noexcept {
+template <bool WithZZ>
+Status SwellingSVK::plane_strain(const MaterialCells<2>& in, CellStresses<2>& out, double* S_zz) const noexcept {
     const double l = in.eigen_load;
     if (!std::isfinite(l)) return in.n > 0 ? Status::inadmissible : Status::ok;
     const bool in_range = l >= 0.0 && l <= 1.0;
@@ -139,12 +140,21 @@ Status SwellingSVK::stress_cells(const MaterialCells<2>& in, CellStresses<2>& ou
         S[0] = c_v * (ltr + tm * B00);
         S[1] = c_v * (ltr + tm * B11);
         S[2] = c_v * (tm * B01);
+        if constexpr (WithZZ) S_zz[k] = c_v * (ltr + tm * B22);
     }
     if (out.C && in.n > 0) {
         voigt_tangent<2>(c_v * a, lambda_, mu_, out.C);
         for (int k = 1; k < in.n; ++k) std::copy(out.C, out.C + 9, out.C + 9 * k);
     }
     return Status::ok;
+}
+
+Status SwellingSVK::stress_cells(const MaterialCells<2>& in, CellStresses<2>& out) const noexcept {
+    return plane_strain<false>(in, out, nullptr);
+}
+
+Status SwellingSVK::stress_cells_zz(const MaterialCells<2>& in, CellStresses<2>& out, double* S_zz) const noexcept {
+    return plane_strain<true>(in, out, S_zz);
 }
 
 Status SwellingSVK::stress_cells(const MaterialCells<3>& in, CellStresses<3>& out) const noexcept {

@@ -25,7 +25,8 @@
 /// block of F in 2D (F_zz = 1): E_iz = 0 and Ē_zz = ½(v^(−2/3) − 1), so S and C of the in-plane
 /// components need no 3×3 algebra; the values are those of stress() bit for bit (the same
 /// operations in the same order; the dropped terms are exact zeros). C is the same for every
-/// point of a block (it depends on ℓ only) and is computed once per call.
+/// point of a block (it depends on ℓ only) and is computed once per call. The plane-strain
+/// block with S_zz (ABI 2.3, PlaneStrainBlock) is the same loop, writing S_zz as well.
 ///
 /// Checks: at F = I₃ the stress is the uniform pressure S = c_v(3λ + 2μ)·½(v^(−2/3) − 1) I₃
 /// (compressive for v > 1); F = v^(1/3) I₃ is stress free (impossible in plane strain).
@@ -60,7 +61,7 @@ struct SwellingSVKParameters {
     StiffnessLaw stiffness_law = StiffnessLaw::linear;
 };
 
-class SwellingSVK final : public Material, public MaterialBlock {
+class SwellingSVK final : public Material, public MaterialBlock, public PlaneStrainBlock {
 public:
     /// Throws vfsim::Error for parameters without a physical meaning: E ≤ 0, ν ∉ (−1, ½),
     /// v ≤ 0, c_v ≤ 0 at full swelling (linear law with m̄′(v − 1) ≤ −1) or a current density
@@ -70,6 +71,8 @@ public:
     Status stress(const StressPoint& p, Mat3& S, Tensor4* C) const noexcept override;
     Status stress_cells(const MaterialCells<2>& in, CellStresses<2>& out) const noexcept override;
     Status stress_cells(const MaterialCells<3>& in, CellStresses<3>& out) const noexcept override;
+    /// The plane-strain block and S_zz = c_v [λ tr(Ē) + 2μ Ē_zz] (Pa) per point (ABI 2.3).
+    Status stress_cells_zz(const MaterialCells<2>& in, CellStresses<2>& out, double* S_zz) const noexcept override;
     double reference_density() const override { return rho_; }
     double current_density() const override { return rho_ + (v_ - 1) * rho_v_; }
 
@@ -79,6 +82,9 @@ public:
 private:
     /// Metric factor a = v_eff^(−2/3) and stiffness factor c_v (1) at eigen_load ℓ.
     void factors(double eigen_load, double& a, double& c_v) const;
+    /// The plane-strain block; S_zz per point as well with WithZZ.
+    template <bool WithZZ>
+    Status plane_strain(const MaterialCells<2>& in, CellStresses<2>& out, double* S_zz) const noexcept;
     double lambda_, mu_, rho_, rho_v_, v_, m_slope_;
     StiffnessLaw law_;
     double metric_full_;     ///< v^(−2/3) at ℓ = 1

@@ -57,6 +57,16 @@ add_test(NAME conform_fails_broken_block_shear
           --expect-fail "block = per cell, plane strain" $<TARGET_FILE:vfsim_broken_block_shear>)
 set_tests_properties(conform_fails_broken_block_shear PROPERTIES LABELS conformance TIMEOUT 120)
 
+# A material whose plane-strain block with S_zz (ABI 2.3) uses the small-strain rule
+# S_zz = ν (S_xx + S_yy), which the swelling eigenstrain breaks (the shipped swelling_svk law
+# compiled in, so every other check passes).
+vfsim_add_plugin(vfsim_broken_plane_strain_zz SOURCES broken/broken_plane_strain_zz.cpp
+  ${CMAKE_SOURCE_DIR}/materials/swelling_svk/swelling_svk.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
+add_test(NAME conform_fails_broken_plane_strain_zz
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
+          --expect-fail "plane-strain block S_zz = per cell S_zz" $<TARGET_FILE:vfsim_broken_plane_strain_zz>)
+set_tests_properties(conform_fails_broken_plane_strain_zz PROPERTIES LABELS conformance TIMEOUT 120)
+
 # A flow whose pressures are right but whose pressure derivative holds q fixed (the
 # bernoulli_separation law compiled in, so every other flow check passes).
 vfsim_add_plugin(vfsim_broken_flow_derivative SOURCES broken/broken_flow_derivative.cpp

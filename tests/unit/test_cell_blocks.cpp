@@ -15,6 +15,9 @@
 #include "../support/structured_mesh.hpp"
 #include "../support/tet_mesh.hpp"
 #include "fem/system.hpp"
+#include "run/contacts.hpp"
+#include "run/signal_bus.hpp"
+#include "run/step_view.hpp"
 
 using namespace vfsim;
 
@@ -96,6 +99,21 @@ void material_block_matches(const laws::SwellingSVK& law, double load) {
         }
     }
     CHECK(differ == 0);
+    if constexpr (Dim == 2) {  // the plane-strain block with S_zz (ABI 2.3): the same S and C, and S_zz
+        std::vector<double> Sz(S.size()), Cz(C.size()), zz(n);
+        CellStresses<2> outz;
+        outz.S = Sz.data(), outz.C = Cz.data();
+        REQUIRE(law.stress_cells_zz(in, outz, zz.data()) == Status::ok);
+        CHECK(Sz == S);
+        CHECK(Cz == C);
+        int differ_zz = 0;
+        for (int k = 0; k < n; ++k) {
+            Mat3 Sk;
+            REQUIRE(law.stress(StressPoint{Fs[k], load}, Sk, nullptr) == Status::ok);
+            differ_zz += zz[k] != Sk(2, 2);
+        }
+        CHECK(differ_zz == 0);
+    }
     // A refused point: the status stress() gives it.
     F[Dim * Dim * 7] = NAN;
     CHECK(law.stress_cells(in, out) == Status::inadmissible);
@@ -231,7 +249,47 @@ void assemblies_match(const std::function<Mesh()>& mesh) {
     CHECK(s1.where.find("material swelling_svk") != std::string::npos);
 }
 
+/// The step view's stresses (evaluated per level in blocks: the plane-strain block with S_zz in
+/// 2D, the 3D block in 3D) against the per-cell laws' σ_el = F S Fᵀ / det F, σ_v and ε̇, and a
+/// new level is evaluated again.
+void step_view_matches(const std::function<Mesh()>& mesh) {
+    auto blocks = two_region_system(mesh(), false);
+    auto cells = two_region_system(mesh(), true);
+    SignalBus bus("signals");
+    ContactBlocks contacts;
+    SystemStepView vb(*blocks, bus, contacts, 10, 1e-5), vc(*cells, bus, contacts, 10, 1e-5);
+    std::mt19937 g(5);
+    std::uniform_real_distribution<double> d(-1, 1);
+    const int n = blocks->num_dofs();
+    for (int level = 0; level < 2; ++level) {
+        Vector u(n), v(n);
+        for (int i = 0; i < n; ++i) u[i] = 0.02 * d(g), v[i] = d(g);
+        vb.set_level(level, 0.0, u, v), vc.set_level(level, 0.0, u, v);
+        double worst = 0, scale = 0;
+        for (int c = 0; c < blocks->mesh().num_cells(); ++c) {
+            const Mat3 se = vb.elastic_cauchy_stress(c), sv = vb.viscous_stress(c), r = vb.strain_rate(c);
+            scale = std::max(scale, vc.elastic_cauchy_stress(c).norm());
+            worst = std::max(worst, (se - vc.elastic_cauchy_stress(c)).norm());
+            CHECK((sv.array() == vc.viscous_stress(c).array()).all());
+            CHECK((r.array() == vc.strain_rate(c).array()).all());
+            CHECK(std::abs(se(2, 2)) > 0);  // σ_zz of the swollen plane-strain state is not zero
+        }
+        INFO("level " << level << ": max |σ_el,blocks − σ_el,per cell| " << worst << " Pa of " << scale);
+        CHECK(scale > 10.0);
+        CHECK(worst <= 1e-12 * scale);
+    }
+}
+
 }  // namespace
+
+TEST_CASE("step view: stresses in blocks equal the laws cell by cell", "[blocks][kernel]") {
+    SECTION("2D") {
+        step_view_matches([] { return testing::structured_rectangle(1.0, 0.5, 6, 4, 0.0, 0.2); });
+    }
+    SECTION("3D") {
+        step_view_matches([] { return testing::structured_box(1.0, 0.5, 0.5, 3, 2, 2, 0.2, 4); });
+    }
+}
 
 TEST_CASE("swelling_svk: block evaluation equals stress() bit for bit", "[blocks][material]") {
     for (auto law_kind : {laws::StiffnessLaw::linear, laws::StiffnessLaw::power}) {

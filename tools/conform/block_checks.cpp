@@ -6,8 +6,9 @@
 // all states, at eigen_load 1 and 0.5, against stress() point by point: S in Voigt order and the
 // Voigt tangent D(p, q) = C(pair p, pair q), to 1e-12·M·max(1, |F|²) (the law may sum in
 // another order; the shipped laws agree bit for bit); and a block with one refused point (det F
-// < 0) returns Status::inadmissible. For a Viscosity: blocks of in-plane and 3D rates against
-// stress() to 1e-12·M_v·r0 (σ_v) and 1e-12·M_v (D); a NaN rate is refused.
+// < 0) returns Status::inadmissible. A law with the plane-strain block with S_zz (ABI 2.3): S_zz
+// against stress() to the same bound, S and D identical to its stress_cells. For a Viscosity: blocks of in-plane and 3D
+// rates against stress() to 1e-12·M_v·r0 (σ_v) and 1e-12·M_v (D); a NaN rate is refused.
 #include "conform/checks.hpp"
 
 namespace vfsim::conform {
@@ -22,6 +23,44 @@ constexpr std::array<std::array<int, 2>, 6> pairs() {
         return {{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}};
 }
 
+/// A material block's input: the states' F (in-plane blocks in 2D) and fresh histories.
+template <int Dim>
+struct BlockStates {
+    std::vector<double> F, h, h_new;
+    std::vector<int> offset;
+    MaterialCells<Dim> in;
+    BlockStates(const Material& m, const std::vector<Mat3>& Fs, double load) {
+        const int n = static_cast<int>(Fs.size());
+        F.resize(static_cast<size_t>(n) * Dim * Dim);
+        for (int k = 0; k < n; ++k)
+            for (int i = 0; i < Dim; ++i)
+                for (int J = 0; J < Dim; ++J) F[Dim * Dim * k + Dim * i + J] = Fs[k](i, J);
+        const int hs = std::max(m.history_size(), 0);
+        h.resize(static_cast<size_t>(n) * hs), h_new.resize(h.size()), offset.resize(n);
+        for (int k = 0; k < n; ++k) {
+            offset[k] = hs * k;
+            if (hs) m.initial_history(h.data() + offset[k]);
+        }
+        in.n = n;
+        in.eigen_load = load;
+        in.F = F.data();
+        if (hs) in.history = h.data(), in.history_new = h_new.data(), in.history_offset = offset.data();
+    }
+    BlockStates(const BlockStates&) = delete;  // `in` points into the vectors
+};
+
+/// stress() of point k with a fresh history; false if it refuses the state.
+bool point_stress(const Material& m, const Mat3& F, double load, Mat3& S, Tensor4* C) {
+    StressPoint p{F, load};
+    const int hs = std::max(m.history_size(), 0);
+    std::vector<double> h(static_cast<size_t>(hs)), h_new(h.size());
+    if (hs) {
+        m.initial_history(h.data());
+        p.history = h.data(), p.history_new = h_new.data();
+    }
+    return m.stress(p, S, C) == Status::ok;
+}
+
 /// Worst |block − per cell| / (M max(1, |F|²)) over the states (INFINITY on a status that differs).
 template <int Dim>
 double material_block_error(const Material& m, const MaterialBlock& b, const std::vector<Mat3>& Fs, double load,
@@ -29,38 +68,17 @@ double material_block_error(const Material& m, const MaterialBlock& b, const std
     constexpr int nv = voigt_size<Dim>();
     constexpr auto pr = pairs<Dim>();
     const int n = static_cast<int>(Fs.size());
-    std::vector<double> F(static_cast<size_t>(n) * Dim * Dim), S(static_cast<size_t>(n) * nv, NAN),
-        C(static_cast<size_t>(n) * nv * nv, NAN);
-    for (int k = 0; k < n; ++k)
-        for (int i = 0; i < Dim; ++i)
-            for (int J = 0; J < Dim; ++J) F[Dim * Dim * k + Dim * i + J] = Fs[k](i, J);
-    const int hs = std::max(m.history_size(), 0);
-    std::vector<double> h(static_cast<size_t>(n) * hs), h_new(h.size());
-    std::vector<int> offset(n);
-    for (int k = 0; k < n; ++k) {
-        offset[k] = hs * k;
-        if (hs) m.initial_history(h.data() + offset[k]);
-    }
-    MaterialCells<Dim> in;
-    in.n = n;
-    in.eigen_load = load;
-    in.F = F.data();
-    if (hs) in.history = h.data(), in.history_new = h_new.data(), in.history_offset = offset.data();
+    BlockStates<Dim> st(m, Fs, load);
+    std::vector<double> S(static_cast<size_t>(n) * nv, NAN), C(static_cast<size_t>(n) * nv * nv, NAN);
     CellStresses<Dim> out;
     out.S = S.data();
     out.C = C.data();
-    if (b.stress_cells(in, out) != Status::ok) return INFINITY;
+    if (b.stress_cells(st.in, out) != Status::ok) return INFINITY;
     double worst = 0;
     for (int k = 0; k < n; ++k) {
-        StressPoint p{Fs[k], load};
-        std::vector<double> hk(static_cast<size_t>(hs)), hk_new(hk.size());
-        if (hs) {
-            m.initial_history(hk.data());
-            p.history = hk.data(), p.history_new = hk_new.data();
-        }
         Mat3 Sk;
         Tensor4 Ck;
-        if (m.stress(p, Sk, &Ck) != Status::ok) return INFINITY;
+        if (!point_stress(m, Fs[k], load, Sk, &Ck)) return INFINITY;
         const double scale = M * std::max(1.0, Fs[k].squaredNorm());
         for (int p1 = 0; p1 < nv; ++p1) {
             worst = std::max(worst, std::abs(S[nv * k + p1] - Sk(pr[p1][0], pr[p1][1])) / scale);
@@ -71,6 +89,30 @@ double material_block_error(const Material& m, const MaterialBlock& b, const std
         }
     }
     return worst;
+}
+
+/// The plane-strain block with S_zz (ABI 2.3): worst |S_zz − stress() S_zz| / (M max(1, |F|²))
+/// and worst |S, C − MaterialBlock::stress_cells| (absolute: the two must agree exactly);
+/// INFINITY on a status that differs.
+std::pair<double, double> plane_strain_zz_error(const Material& m, const MaterialBlock& b, const PlaneStrainBlock& z,
+                                                const std::vector<Mat3>& Fs, double load, double M) {
+    const size_t n = Fs.size();
+    BlockStates<2> st(m, Fs, load);
+    std::vector<double> S(3 * n, NAN), C(9 * n, NAN), Sz(3 * n, NAN), Cz(9 * n, NAN), zz(n, NAN);
+    CellStresses<2> out, outz;
+    out.S = S.data(), out.C = C.data(), outz.S = Sz.data(), outz.C = Cz.data();
+    if (b.stress_cells(st.in, out) != Status::ok) return {INFINITY, INFINITY};
+    BlockStates<2> stz(m, Fs, load);
+    if (z.stress_cells_zz(stz.in, outz, zz.data()) != Status::ok) return {INFINITY, INFINITY};
+    double worst_zz = 0, worst_same = 0;
+    for (size_t k = 0; k < n; ++k) {
+        Mat3 Sk;
+        if (!point_stress(m, Fs[k], load, Sk, nullptr)) return {INFINITY, INFINITY};
+        worst_zz = std::max(worst_zz, std::abs(zz[k] - Sk(2, 2)) / (M * std::max(1.0, Fs[k].squaredNorm())));
+    }
+    for (size_t i = 0; i < S.size(); ++i) worst_same = std::max(worst_same, std::abs(S[i] - Sz[i]));
+    for (size_t i = 0; i < C.size(); ++i) worst_same = std::max(worst_same, std::abs(C[i] - Cz[i]));
+    return {worst_zz, worst_same};
 }
 
 /// The block's status with point 1 of Fs reflected (det F < 0).
@@ -154,6 +196,20 @@ void check_material_block(const Material& m, const std::vector<Mat3>& states, do
     out.push_back(row("block with a point J < 0 -> Status::inadmissible", "2D and 3D",
                       std::string(status_name(s2)) + ", " + status_name(s3),
                       s2 == Status::inadmissible && s3 == Status::inadmissible));
+    const auto* z = dynamic_cast<const PlaneStrainBlock*>(&m);
+    if (!z) {
+        out.push_back(not_applicable("plane-strain block S_zz = per cell (ABI 2.3 PlaneStrainBlock)",
+                                     "the law has no plane-strain block with S_zz"));
+        return;
+    }
+    double ez = 0, es = 0;
+    for (double load : {1.0, 0.5}) {
+        const auto [zz, same] = plane_strain_zz_error(m, *b, *z, plane, load, M);
+        ez = std::max(ez, zz), es = std::max(es, same);
+    }
+    out.push_back(row("plane-strain block S_zz = per cell S_zz", "max|d| <= 1e-12 M|F|^2",
+                      sci(ez) + " (" + std::to_string(plane.size()) + " states)", ez <= 1e-12));
+    out.push_back(row("plane-strain block with S_zz: S, C = stress_cells", "max|d| = 0", sci(es), es == 0));
 }
 
 void check_viscosity_block(const Viscosity& m, const std::vector<Mat3>& rates, double M, double r0,

@@ -1,6 +1,6 @@
 #pragma once
 /// @file cell_block.hpp
-/// Optional (plugin ABI 2.2): evaluation of a region's elastic or viscous law on a block of
+/// Optional (plugin ABI 2.2; PlaneStrainBlock 2.3): evaluation of a region's elastic or viscous law on a block of
 /// cells in one call, on contiguous arrays, with the space dimension a compile-time constant.
 ///
 /// A Material or Viscosity may also derive from MaterialBlock or ViscosityBlock. The kernel
@@ -87,6 +87,23 @@ public:
     /// the status rules of MaterialBlock::stress_cells.
     virtual Status stress_cells(const RateCells<2>& in, CellStresses<2>& out) const noexcept = 0;
     virtual Status stress_cells(const RateCells<3>& in, CellStresses<3>& out) const noexcept = 0;
+};
+
+/// Optional companion of a MaterialBlock (ABI 2.3): the plane-strain block with the
+/// out-of-plane stress as well. The 2D solve does not use S_zz, but the postprocessing does
+/// (σ_zz = S_zz / det F in StepView::elastic_cauchy_stress, e.g. for von Mises), and without
+/// this interface the kernel evaluates it through the law's 3D block, with 3×3 algebra.
+///
+///     class MyLaw final : public vfsim::Material, public vfsim::MaterialBlock,
+///                         public vfsim::PlaneStrainBlock { ... };
+///
+/// Contract: S and the tangent exactly as MaterialBlock::stress_cells(MaterialCells<2>) returns
+/// them, and S_zz[k] (Pa) what stress() returns as S(2, 2) at point k's plane-strain state;
+/// `vfsim conform` checks both. The status rules of MaterialBlock::stress_cells.
+class PlaneStrainBlock {
+public:
+    virtual ~PlaneStrainBlock();
+    virtual Status stress_cells_zz(const MaterialCells<2>& in, CellStresses<2>& out, double* S_zz) const noexcept = 0;
 };
 
 }  // namespace vfsim

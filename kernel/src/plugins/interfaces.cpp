@@ -19,6 +19,7 @@ Error::~Error() = default;
 Material::~Material() = default;
 Viscosity::~Viscosity() = default;
 MaterialBlock::~MaterialBlock() = default;
+PlaneStrainBlock::~PlaneStrainBlock() = default;
 ViscosityBlock::~ViscosityBlock() = default;
 SurfaceLaw::~SurfaceLaw() = default;
 Coupling::~Coupling() = default;

@@ -1,6 +1,9 @@
 #include "run/step_view.hpp"
 
 #include <cmath>
+#include <map>
+
+#include <vfsim/cell_block.hpp>
 
 namespace vfsim {
 
@@ -10,6 +13,7 @@ SystemStepView::SystemStepView(const System& sys, const SignalBus& signals, cons
 
 void SystemStepView::set_level(int step, double t, const Vector& u, const Vector& v) {
     step_ = step, t_ = t, u_ = &u, v_ = &v;
+    elastic_ready_ = viscous_ready_ = false;
 }
 
 CellNodes SystemStepView::cell_nodes(int c) const {
@@ -21,25 +25,180 @@ CellNodes SystemStepView::cell_nodes(int c) const {
 
 const std::string& SystemStepView::cell_region(int c) const { return sys_.regions()[sys_.cell_region()[c]].name; }
 
+namespace {
+
+/// (I, J) of the 3D Voigt components of vfsim/cell_block.hpp: xx, yy, zz, xy, yz, xz.
+constexpr int kVoigt3[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
+
+Mat3 from_voigt(const double* v) {
+    Mat3 t;
+    for (int p = 0; p < 6; ++p) t(kVoigt3[p][0], kVoigt3[p][1]) = t(kVoigt3[p][1], kVoigt3[p][0]) = v[p];
+    return t;
+}
+
+}  // namespace
+
 Mat3 SystemStepView::elastic_cauchy_stress(int c) const {
-    StressPoint p;
-    p.F = sys_.deformation_gradient(c, *u_);
-    if (const int h = sys_.history_offset(c); h >= 0) {  // the committed history of the level
-        if (history_scratch_.size() != sys_.history().size()) history_scratch_.resize(sys_.history().size());
-        p.history = sys_.history().data() + h;
-        p.history_new = history_scratch_.data() + h;
-    }
-    Mat3 S;
-    if (sys_.material(c).stress(p, S, nullptr) != Status::ok) return Mat3::Constant(NAN);
-    return p.F * S * p.F.transpose() / p.F.determinant();
+    if (!elastic_ready_) evaluate_elastic();
+    return sigma_el_[c];
 }
 
 Mat3 SystemStepView::viscous_stress(int c) const {
-    const Region& r = sys_.regions()[sys_.cell_region()[c]];
-    Mat3 sv = Mat3::Zero();
-    if (r.viscosity && r.viscosity->stress(sys_.strain_rate(c, *v_), sv, nullptr) != Status::ok)
-        return Mat3::Constant(NAN);
-    return sv;
+    if (!viscous_ready_) evaluate_viscous();
+    return sigma_v_[c];
+}
+
+Mat3 SystemStepView::strain_rate(int c) const {
+    if (!viscous_ready_) evaluate_viscous();
+    return rate_[c];
+}
+
+void SystemStepView::group_cells() const {
+    if (!material_groups_.empty() || num_cells() == 0) return;
+    // Groups in order of first appearance, so the evaluation order does not depend on addresses.
+    std::map<const Material*, size_t> mi;
+    std::map<const Viscosity*, size_t> vi;
+    for (int c = 0; c < num_cells(); ++c) {
+        const Material* m = &sys_.material(c);
+        auto [im, fresh_m] = mi.emplace(m, material_groups_.size());
+        if (fresh_m) material_groups_.push_back({m, {}});
+        material_groups_[im->second].second.push_back(c);
+        const Viscosity* v = sys_.regions()[sys_.cell_region()[c]].viscosity.get();
+        if (!v) continue;
+        auto [iv, fresh_v] = vi.emplace(v, viscosity_groups_.size());
+        if (fresh_v) viscosity_groups_.push_back({v, {}});
+        viscosity_groups_[iv->second].second.push_back(c);
+    }
+}
+
+// The history arguments of a block of `cells` with committed values at the level (the law
+// writes its new values to the scratch, which is discarded).
+void SystemStepView::block_history(const std::vector<int>& cells, const double*& h, double*& h_new,
+                                   const int*& offset) const {
+    block_history_.resize(cells.size());
+    for (size_t k = 0; k < cells.size(); ++k) block_history_[k] = sys_.history_offset(cells[k]);
+    h = sys_.history().data(), h_new = history_scratch_.data(), offset = block_history_.data();
+}
+
+// 2D, a law with the plane-strain block and S_zz: the in-plane block of F and 2×2 algebra,
+// σ = F S Fᵀ / det F in the plane and σ_zz = S_zz / det F (F_zz = 1, no z shears). False if
+// the block refuses a state (the caller then evaluates the cells one by one).
+bool SystemStepView::plane_strain_elastic(const PlaneStrainBlock& block, bool history,
+                                          const std::vector<int>& cells) const {
+    const size_t n = cells.size();
+    block_in_.resize(4 * n);
+    block_out_.resize(4 * n);
+    for (size_t k = 0; k < n; ++k) {
+        const Mat3 F = sys_.deformation_gradient(cells[k], *u_);
+        block_in_[4 * k] = F(0, 0), block_in_[4 * k + 1] = F(0, 1);
+        block_in_[4 * k + 2] = F(1, 0), block_in_[4 * k + 3] = F(1, 1);
+    }
+    MaterialCells<2> in;
+    in.n = static_cast<int>(n), in.F = block_in_.data();
+    if (history) block_history(cells, in.history, in.history_new, in.history_offset);
+    CellStresses<2> out;
+    out.S = block_out_.data();
+    double* const S_zz = block_out_.data() + 3 * n;
+    if (block.stress_cells_zz(in, out, S_zz) != Status::ok) return false;
+    for (size_t k = 0; k < n; ++k) {
+        const double *f = &block_in_[4 * k], *S = &block_out_[3 * k];
+        const double J = f[0] * f[3] - f[1] * f[2];
+        const double a00 = f[0] * S[0] + f[1] * S[2], a01 = f[0] * S[2] + f[1] * S[1];  // F S
+        const double a10 = f[2] * S[0] + f[3] * S[2], a11 = f[2] * S[2] + f[3] * S[1];
+        Mat3& sigma = sigma_el_[cells[k]];
+        sigma.setZero();
+        sigma(0, 0) = (a00 * f[0] + a01 * f[1]) / J;
+        sigma(1, 1) = (a10 * f[2] + a11 * f[3]) / J;
+        sigma(0, 1) = sigma(1, 0) = (a00 * f[2] + a01 * f[3]) / J;
+        sigma(2, 2) = S_zz[k] / J;
+    }
+    return true;
+}
+
+// σ_el = F S Fᵀ / det F of every cell, at the committed history of the level. A group whose
+// block call refuses a state is evaluated cell by cell, so only the refused cells are NaN.
+void SystemStepView::evaluate_elastic() const {
+    group_cells();
+    sigma_el_.resize(static_cast<size_t>(num_cells()));
+    if (history_scratch_.size() != sys_.history().size()) history_scratch_.resize(sys_.history().size());
+    for (const auto& [law, cells] : material_groups_) {
+        const bool history = law->history_size() > 0;
+        if (dim() == 2)
+            if (const auto* ps = dynamic_cast<const PlaneStrainBlock*>(law))
+                if (plane_strain_elastic(*ps, history, cells)) continue;
+        const int n = static_cast<int>(cells.size());
+        block_in_.resize(9 * static_cast<size_t>(n));
+        block_out_.resize(6 * static_cast<size_t>(n));
+        for (int k = 0; k < n; ++k) {
+            const Mat3 F = sys_.deformation_gradient(cells[k], *u_);
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) block_in_[9 * k + 3 * i + j] = F(i, j);
+        }
+        bool block_ok = false;
+        if (const auto* block = dynamic_cast<const MaterialBlock*>(law)) {
+            MaterialCells<3> in;
+            in.n = n, in.F = block_in_.data();
+            if (history) block_history(cells, in.history, in.history_new, in.history_offset);
+            CellStresses<3> out;
+            out.S = block_out_.data();
+            block_ok = block->stress_cells(in, out) == Status::ok;
+        }
+        for (int k = 0; k < n; ++k) {
+            const int c = cells[k];
+            const Mat3 F = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&block_in_[9 * k]);
+            Mat3 S;
+            if (block_ok) {
+                S = from_voigt(&block_out_[6 * k]);
+            } else {
+                StressPoint p;
+                p.F = F;
+                if (history) {
+                    const int h = sys_.history_offset(c);
+                    p.history = sys_.history().data() + h;
+                    p.history_new = history_scratch_.data() + h;
+                }
+                if (law->stress(p, S, nullptr) != Status::ok) {
+                    sigma_el_[c] = Mat3::Constant(NAN);
+                    continue;
+                }
+            }
+            sigma_el_[c] = F * S * F.transpose() / F.determinant();
+        }
+    }
+    elastic_ready_ = true;
+}
+
+// ε̇ and σ_v of every cell (σ_v = 0 in a region without a viscous law).
+void SystemStepView::evaluate_viscous() const {
+    group_cells();
+    const int nc = num_cells();
+    rate_.resize(static_cast<size_t>(nc));
+    sigma_v_.assign(static_cast<size_t>(nc), Mat3::Zero());
+    for (int c = 0; c < nc; ++c) rate_[c] = sys_.strain_rate(c, *v_);
+    for (const auto& [law, cells] : viscosity_groups_) {
+        const int n = static_cast<int>(cells.size());
+        bool block_ok = false;
+        if (const auto* block = dynamic_cast<const ViscosityBlock*>(law)) {
+            block_in_.resize(6 * static_cast<size_t>(n));
+            block_out_.resize(6 * static_cast<size_t>(n));
+            for (int k = 0; k < n; ++k)
+                for (int p = 0; p < 6; ++p) block_in_[6 * k + p] = rate_[cells[k]](kVoigt3[p][0], kVoigt3[p][1]);
+            RateCells<3> in;
+            in.n = n, in.rate = block_in_.data();
+            CellStresses<3> out;
+            out.S = block_out_.data();
+            block_ok = block->stress_cells(in, out) == Status::ok;
+        }
+        for (int k = 0; k < n; ++k) {
+            const int c = cells[k];
+            if (block_ok) {
+                sigma_v_[c] = from_voigt(&block_out_[6 * k]);
+            } else if (law->stress(rate_[c], sigma_v_[c], nullptr) != Status::ok) {
+                sigma_v_[c] = Mat3::Constant(NAN);
+            }
+        }
+    }
+    viscous_ready_ = true;
 }
 
 double SystemStepView::density(int c) const { return sys_.density(c); }

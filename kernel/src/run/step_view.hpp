@@ -2,8 +2,17 @@
 // The kernel's StepView: one time level of a run, evaluated through the System's own law
 // objects (so stresses in postprocessing are exactly those of the solve), with the signals of
 // the level and the contact blocks' nodal pressures.
+//
+// The cell stresses of a level are evaluated once, for every cell, at the first request after
+// set_level(), and then read from a per-level store: von Mises, the viscous dissipation and the
+// stress invariants all need σ_v and ε̇ of every cell, so they share one evaluation. Laws with
+// the block interface (vfsim/cell_block.hpp) are called once per group of cells with the 3D
+// layout (a plane-strain F has F_zz = 1), which returns S_zz as stress() does, or in 2D once
+// per group with the plane-strain block and S_zz (PlaneStrainBlock) where the law has it.
+#include <utility>
 #include <vector>
 
+#include <vfsim/cell_block.hpp>
 #include <vfsim/postprocessor.hpp>
 
 #include "fem/system.hpp"
@@ -35,7 +44,7 @@ public:
     Mat3 deformation_gradient(int c) const override { return sys_.deformation_gradient(c, *u_); }
     Mat3 elastic_cauchy_stress(int c) const override;
     Mat3 viscous_stress(int c) const override;
-    Mat3 strain_rate(int c) const override { return sys_.strain_rate(c, *v_); }
+    Mat3 strain_rate(int c) const override;
     double density(int c) const override;
     double signal(int slot) const override { return signals_.value(slot); }
     int num_contact_facets(int contact) const override;
@@ -53,6 +62,19 @@ private:
     const Vector* u_ = nullptr;
     const Vector* v_ = nullptr;
     mutable std::vector<double> history_scratch_;  ///< where a law with history writes (discarded)
+
+    // Per-level store of the cell stresses (Pa) and strain rates (1/s), filled on demand.
+    void evaluate_elastic() const;
+    void evaluate_viscous() const;
+    void group_cells() const;
+    bool plane_strain_elastic(const PlaneStrainBlock& block, bool history, const std::vector<int>& cells) const;
+    void block_history(const std::vector<int>& cells, const double*& h, double*& h_new, const int*& offset) const;
+    mutable bool elastic_ready_ = false, viscous_ready_ = false;
+    mutable std::vector<Mat3> sigma_el_, sigma_v_, rate_;
+    mutable std::vector<std::pair<const Material*, std::vector<int>>> material_groups_;
+    mutable std::vector<std::pair<const Viscosity*, std::vector<int>>> viscosity_groups_;
+    mutable std::vector<double> block_in_, block_out_;  ///< flat block arrays (grow only)
+    mutable std::vector<int> block_history_;
 };
 
 }  // namespace vfsim
