@@ -62,7 +62,7 @@ struct FloorKernel {
     std::vector<std::array<int, nd * nd>> nz;    ///< scatter of the cell block (constrained rows → nnz)
     std::vector<FloorLaw> law;                   ///< per cell
     std::vector<int> constrained;
-    SparseMatrix mass;
+    SparseMatrix mass;         ///< M without the zeros of the Jacobian's pattern (for M a)
     std::vector<double> base;  ///< c_a M + c_v C_visc with identity Dirichlet rows, + trash slot
 
     void build(const System& sys, const std::vector<FloorLaw>& region_law, double c_v, double c_a) {
@@ -70,7 +70,8 @@ struct FloorKernel {
         n = sys.num_dofs();
         const SparseMatrix& P = sys.pattern();
         nnz = static_cast<int>(P.nonZeros());
-        mass = sys.mass();
+        mass = sys.mass().pruned(0.0);       // M a on M's own nonzeros (vfsim's System does the same)
+        const SparseMatrix& M = sys.mass();  // on the Jacobian's pattern, for base
         area.resize(nc), grad.resize(nc), dof.resize(nc), rdof.resize(nc), nz.resize(nc), law.resize(nc);
         const auto& fixed = sys.constrained();
         for (int d = 0; d < n; ++d)
@@ -95,7 +96,7 @@ struct FloorKernel {
         }
         // The constant part of J: c_a M + c_v C_visc (C_visc = Σ A B0ᵀ D_v B0), Dirichlet rows identity.
         base.assign(nnz + 1, 0.0);
-        for (int k = 0; k < nnz; ++k) base[k] = c_a * mass.valuePtr()[k];
+        for (int k = 0; k < nnz; ++k) base[k] = c_a * M.valuePtr()[k];
         for (int c = 0; c < nc; ++c) {
             Eigen::Matrix<double, nv, nd> B0 = Eigen::Matrix<double, nv, nd>::Zero();
             for (int a = 0; a < nn; ++a) {

@@ -229,6 +229,9 @@ private:
     cells::CellBlocks<3> tet_blocks_;             ///< the same in 3D
     bool allow_blocks_ = true;
     SparseMatrix pattern_, mass_;
+    /// M on its own nonzeros only (the Jacobian's pattern also couples the directions, which
+    /// M does not: half its entries are zeros in 2D, two thirds in 3D), for the product M a.
+    SparseMatrix mass_product_;
     /// Body laws' constant matrices K_b = Σ k M₁ and C_b = Σ c M₁ (empty without body laws).
     SparseMatrix body_stiffness_, body_damping_;
     bool has_body_ = false;
