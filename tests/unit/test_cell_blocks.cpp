@@ -173,12 +173,48 @@ struct PerCellViscosity final : Viscosity {
     Status stress(const Mat3& r, Mat3& s, Tensor4* D) const noexcept override { return law->stress(r, s, D); }
 };
 
+/// swelling_svk behind the interfaces of ABI 2.2 (MaterialBlock, no PlaneStrainBlock), or of
+/// ABI 2.3 (both); counting the calls of each block entry point.
+struct Block22Material : Material, MaterialBlock {
+    std::shared_ptr<const laws::SwellingSVK> law;
+    mutable int calls2 = 0, calls3 = 0;
+    explicit Block22Material(std::shared_ptr<const laws::SwellingSVK> l) : law(std::move(l)) {}
+    Status stress(const StressPoint& p, Mat3& S, Tensor4* C) const noexcept override { return law->stress(p, S, C); }
+    Status stress_cells(const MaterialCells<2>& in, CellStresses<2>& out) const noexcept override {
+        ++calls2;
+        return law->stress_cells(in, out);
+    }
+    Status stress_cells(const MaterialCells<3>& in, CellStresses<3>& out) const noexcept override {
+        ++calls3;
+        return law->stress_cells(in, out);
+    }
+    double reference_density() const override { return law->reference_density(); }
+};
+struct Block23Material final : Block22Material, PlaneStrainBlock {
+    mutable int calls_zz = 0;
+    using Block22Material::Block22Material;
+    Status stress_cells_zz(const MaterialCells<2>& in, CellStresses<2>& out, double* S_zz) const noexcept override {
+        ++calls_zz;
+        return law->stress_cells_zz(in, out, S_zz);
+    }
+};
+
+/// How the test systems offer their elastic laws.
+enum class Offer { blocks, per_cell, abi22, abi23 };
+
 /// Two interleaved regions (even and odd cells: a swollen cover and a body), Kelvin–Voigt in
-/// both; `per_cell` wraps the laws so that they lack the block interface.
-std::unique_ptr<System> two_region_system(Mesh mesh, bool per_cell) {
+/// both, with the elastic laws offered as `offer` says (per_cell: the viscosity too).
+std::unique_ptr<System> two_region_system(Mesh mesh, Offer offer) {
+    const bool per_cell = offer == Offer::per_cell;
     auto sys = std::make_unique<System>(std::move(mesh));
-    const std::shared_ptr<const Material> cover = std::make_shared<laws::SwellingSVK>(svk(2.5e3, 1.3, -0.8)),
-                                          body = std::make_shared<laws::SwellingSVK>(svk(5e3, 1.0, 0.0));
+    const auto cover_law = std::make_shared<laws::SwellingSVK>(svk(2.5e3, 1.3, -0.8)),
+               body_law = std::make_shared<laws::SwellingSVK>(svk(5e3, 1.0, 0.0));
+    auto offered = [&](std::shared_ptr<const laws::SwellingSVK> l) -> std::shared_ptr<const Material> {
+        if (offer == Offer::abi22) return std::make_shared<Block22Material>(std::move(l));
+        if (offer == Offer::abi23) return std::make_shared<Block23Material>(std::move(l));
+        return l;
+    };
+    const std::shared_ptr<const Material> cover = offered(cover_law), body = offered(body_law);
     const std::shared_ptr<const Viscosity> eta = std::make_shared<laws::KelvinVoigt>(0.5);
     for (int part = 0; part < 2; ++part) {
         Region r;
@@ -194,6 +230,10 @@ std::unique_ptr<System> two_region_system(Mesh mesh, bool per_cell) {
     }
     sys->finalize();
     return sys;
+}
+
+std::unique_ptr<System> two_region_system(Mesh mesh, bool per_cell) {
+    return two_region_system(std::move(mesh), per_cell ? Offer::per_cell : Offer::blocks);
 }
 
 /// Residual and tangent of both systems (and of the first with blocks forbidden) bit for bit.
@@ -249,19 +289,22 @@ void assemblies_match(const std::function<Mesh()>& mesh) {
     CHECK(s1.where.find("material swelling_svk") != std::string::npos);
 }
 
-/// The step view's stresses (evaluated per level in blocks: the plane-strain block with S_zz in
-/// 2D, the 3D block in 3D) against the per-cell laws' σ_el = F S Fᵀ / det F, σ_v and ε̇, and a
-/// new level is evaluated again.
-void step_view_matches(const std::function<Mesh()>& mesh) {
-    auto blocks = two_region_system(mesh(), false);
-    auto cells = two_region_system(mesh(), true);
+/// The step view's stresses (evaluated per level in blocks: in 2D the plane-strain block with
+/// S_zz of a 2.3 law, the 3D block of a 2.2 law; in 3D the 3D block) against the per-cell laws'
+/// σ_el = F S Fᵀ / det F, σ_v and ε̇; each level is evaluated once, through the path expected.
+void step_view_matches(const std::function<Mesh()>& mesh, Offer offer) {
+    auto blocks = two_region_system(mesh(), offer);
+    auto cells = two_region_system(mesh(), Offer::per_cell);
     SignalBus bus("signals");
     ContactBlocks contacts;
     SystemStepView vb(*blocks, bus, contacts, 10, 1e-5), vc(*cells, bus, contacts, 10, 1e-5);
+    const auto& law = dynamic_cast<const Block22Material&>(blocks->material(0));
+    const auto* law23 = dynamic_cast<const Block23Material*>(&law);
+    const bool plane = blocks->dim() == 2;
     std::mt19937 g(5);
     std::uniform_real_distribution<double> d(-1, 1);
     const int n = blocks->num_dofs();
-    for (int level = 0; level < 2; ++level) {
+    for (int level = 1; level <= 2; ++level) {
         Vector u(n), v(n);
         for (int i = 0; i < n; ++i) u[i] = 0.02 * d(g), v[i] = d(g);
         vb.set_level(level, 0.0, u, v), vc.set_level(level, 0.0, u, v);
@@ -277,18 +320,22 @@ void step_view_matches(const std::function<Mesh()>& mesh) {
         INFO("level " << level << ": max |σ_el,blocks − σ_el,per cell| " << worst << " Pa of " << scale);
         CHECK(scale > 10.0);
         CHECK(worst <= 1e-12 * scale);
+        // One block call per level for this law's cells, through the expected entry point.
+        const bool zz_path = plane && law23;
+        CHECK((law23 ? law23->calls_zz : 0) == (zz_path ? level : 0));
+        CHECK(law.calls3 == (zz_path ? 0 : level));
+        CHECK(law.calls2 == 0);
     }
 }
 
 }  // namespace
 
 TEST_CASE("step view: stresses in blocks equal the laws cell by cell", "[blocks][kernel]") {
-    SECTION("2D") {
-        step_view_matches([] { return testing::structured_rectangle(1.0, 0.5, 6, 4, 0.0, 0.2); });
-    }
-    SECTION("3D") {
-        step_view_matches([] { return testing::structured_box(1.0, 0.5, 0.5, 3, 2, 2, 0.2, 4); });
-    }
+    auto rectangle = [] { return testing::structured_rectangle(1.0, 0.5, 6, 4, 0.0, 0.2); };
+    auto box = [] { return testing::structured_box(1.0, 0.5, 0.5, 3, 2, 2, 0.2, 4); };
+    SECTION("2D, ABI 2.3 law (plane-strain block with S_zz)") { step_view_matches(rectangle, Offer::abi23); }
+    SECTION("2D, ABI 2.2 law (3D block)") { step_view_matches(rectangle, Offer::abi22); }
+    SECTION("3D, ABI 2.3 law (3D block)") { step_view_matches(box, Offer::abi23); }
 }
 
 TEST_CASE("swelling_svk: block evaluation equals stress() bit for bit", "[blocks][material]") {

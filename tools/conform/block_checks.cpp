@@ -7,7 +7,9 @@
 // Voigt tangent D(p, q) = C(pair p, pair q), to 1e-12·M·max(1, |F|²) (the law may sum in
 // another order; the shipped laws agree bit for bit); and a block with one refused point (det F
 // < 0) returns Status::inadmissible. A law with the plane-strain block with S_zz (ABI 2.3): S_zz
-// against stress() to the same bound, S and D identical to its stress_cells. For a Viscosity: blocks of in-plane and 3D
+// against stress() and stress()'s S_xz = S_yz = 0 to the same bound, S and D identical to its
+// stress_cells (with and without a tangent), the same refusal; and it must be a MaterialBlock.
+// A NaN difference counts as a failure. For a Viscosity: blocks of in-plane and 3D
 // rates against stress() to 1e-12·M_v·r0 (σ_v) and 1e-12·M_v (D); a NaN rate is refused.
 #include "conform/checks.hpp"
 
@@ -22,6 +24,10 @@ constexpr std::array<std::array<int, 2>, 6> pairs() {
     else
         return {{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}};
 }
+
+/// max(worst, d) where a NaN d counts as the worst possible (a block that leaves an output
+/// unwritten, or writes NaN, must not pass as agreeing).
+double worse(double worst, double d) { return d <= worst ? worst : (std::isnan(d) ? INFINITY : d); }
 
 /// A material block's input: the states' F (in-plane blocks in 2D) and fresh histories.
 template <int Dim>
@@ -81,38 +87,56 @@ double material_block_error(const Material& m, const MaterialBlock& b, const std
         if (!point_stress(m, Fs[k], load, Sk, &Ck)) return INFINITY;
         const double scale = M * std::max(1.0, Fs[k].squaredNorm());
         for (int p1 = 0; p1 < nv; ++p1) {
-            worst = std::max(worst, std::abs(S[nv * k + p1] - Sk(pr[p1][0], pr[p1][1])) / scale);
+            worst = worse(worst, std::abs(S[nv * k + p1] - Sk(pr[p1][0], pr[p1][1])) / scale);
             for (int q = 0; q < nv; ++q)
-                worst = std::max(worst, std::abs(C[nv * nv * k + nv * p1 + q] -
-                                                 Ck(3 * pr[p1][0] + pr[p1][1], 3 * pr[q][0] + pr[q][1])) /
-                                            scale);
+                worst = worse(worst, std::abs(C[nv * nv * k + nv * p1 + q] -
+                                              Ck(3 * pr[p1][0] + pr[p1][1], 3 * pr[q][0] + pr[q][1])) /
+                                         scale);
         }
     }
     return worst;
 }
 
-/// The plane-strain block with S_zz (ABI 2.3): worst |S_zz − stress() S_zz| / (M max(1, |F|²))
-/// and worst |S, C − MaterialBlock::stress_cells| (absolute: the two must agree exactly);
-/// INFINITY on a status that differs.
+/// The plane-strain block with S_zz (ABI 2.3) at the states: worst |S_zz − stress() S_zz| and
+/// |stress() S_xz|, |S_yz| (the kernel takes them as zero), over M max(1, |F|²); and worst
+/// |S, C − MaterialBlock::stress_cells| and |S, S_zz with a tangent − without| (absolute: they
+/// must agree exactly). INFINITY on a status that differs.
 std::pair<double, double> plane_strain_zz_error(const Material& m, const MaterialBlock& b, const PlaneStrainBlock& z,
                                                 const std::vector<Mat3>& Fs, double load, double M) {
     const size_t n = Fs.size();
-    BlockStates<2> st(m, Fs, load);
-    std::vector<double> S(3 * n, NAN), C(9 * n, NAN), Sz(3 * n, NAN), Cz(9 * n, NAN), zz(n, NAN);
-    CellStresses<2> out, outz;
-    out.S = S.data(), out.C = C.data(), outz.S = Sz.data(), outz.C = Cz.data();
-    if (b.stress_cells(st.in, out) != Status::ok) return {INFINITY, INFINITY};
-    BlockStates<2> stz(m, Fs, load);
-    if (z.stress_cells_zz(stz.in, outz, zz.data()) != Status::ok) return {INFINITY, INFINITY};
+    std::vector<double> S(3 * n, NAN), C(9 * n, NAN), Sz(3 * n, NAN), Cz(9 * n, NAN), zz(n, NAN), S0(3 * n, NAN),
+        zz0(n, NAN);
+    CellStresses<2> out, outz, out0;
+    out.S = S.data(), out.C = C.data(), outz.S = Sz.data(), outz.C = Cz.data(), out0.S = S0.data();
+    BlockStates<2> st(m, Fs, load), stz(m, Fs, load), st0(m, Fs, load);
+    if (b.stress_cells(st.in, out) != Status::ok || z.stress_cells_zz(stz.in, outz, zz.data()) != Status::ok ||
+        z.stress_cells_zz(st0.in, out0, zz0.data()) != Status::ok)
+        return {INFINITY, INFINITY};
     double worst_zz = 0, worst_same = 0;
     for (size_t k = 0; k < n; ++k) {
         Mat3 Sk;
         if (!point_stress(m, Fs[k], load, Sk, nullptr)) return {INFINITY, INFINITY};
-        worst_zz = std::max(worst_zz, std::abs(zz[k] - Sk(2, 2)) / (M * std::max(1.0, Fs[k].squaredNorm())));
+        const double scale = M * std::max(1.0, Fs[k].squaredNorm());
+        worst_zz = worse(worst_zz, std::abs(zz[k] - Sk(2, 2)) / scale);
+        worst_zz = worse(worst_zz, std::max(std::abs(Sk(0, 2)), std::abs(Sk(1, 2))) / scale);
+        worst_same = worse(worst_same, std::abs(zz0[k] - zz[k]));
     }
-    for (size_t i = 0; i < S.size(); ++i) worst_same = std::max(worst_same, std::abs(S[i] - Sz[i]));
-    for (size_t i = 0; i < C.size(); ++i) worst_same = std::max(worst_same, std::abs(C[i] - Cz[i]));
+    for (size_t i = 0; i < S.size(); ++i) {
+        worst_same = worse(worst_same, std::abs(S[i] - Sz[i]));
+        worst_same = worse(worst_same, std::abs(S0[i] - Sz[i]));
+    }
+    for (size_t i = 0; i < C.size(); ++i) worst_same = worse(worst_same, std::abs(C[i] - Cz[i]));
     return {worst_zz, worst_same};
+}
+
+/// stress_cells_zz's status with point 1 of Fs reflected (det F < 0).
+Status refused_plane_strain_zz(const Material& m, const PlaneStrainBlock& z, std::vector<Mat3> Fs) {
+    Fs[1].row(0) = -Fs[1].row(0);
+    BlockStates<2> st(m, Fs, 1.0);
+    std::vector<double> S(3 * Fs.size()), zz(Fs.size());
+    CellStresses<2> out;
+    out.S = S.data();
+    return z.stress_cells_zz(st.in, out, zz.data());
 }
 
 /// The block's status with point 1 of Fs reflected (det F < 0).
@@ -155,9 +179,9 @@ double viscosity_block_error(const Viscosity& m, const ViscosityBlock& b, const 
         Tensor4 Dk;
         if (m.stress(rates[k], s, &Dk) != Status::ok) return INFINITY;
         for (int p = 0; p < nv; ++p) {
-            worst = std::max(worst, std::abs(S[nv * k + p] - s(pr[p][0], pr[p][1])) / (M * r0));
+            worst = worse(worst, std::abs(S[nv * k + p] - s(pr[p][0], pr[p][1])) / (M * r0));
             for (int q = 0; q < nv; ++q)
-                worst = std::max(
+                worst = worse(
                     worst,
                     std::abs(D[nv * nv * k + nv * p + q] - Dk(3 * pr[p][0] + pr[p][1], 3 * pr[q][0] + pr[q][1])) / M);
         }
@@ -169,7 +193,11 @@ double viscosity_block_error(const Viscosity& m, const ViscosityBlock& b, const 
 
 void check_material_block(const Material& m, const std::vector<Mat3>& states, double M, std::vector<CheckResult>& out) {
     const auto* b = dynamic_cast<const MaterialBlock*>(&m);
+    const auto* z = dynamic_cast<const PlaneStrainBlock*>(&m);
     if (!b) {
+        if (z)  // the kernel ignores it then: a plugin author meant it to be used
+            out.push_back(row("PlaneStrainBlock comes with MaterialBlock", "both or neither",
+                              "PlaneStrainBlock without MaterialBlock (never used)", false));
         out.push_back(
             not_applicable("block = per cell (ABI 2.2 MaterialBlock)", "the law has only the per-cell interface"));
         return;
@@ -185,8 +213,8 @@ void check_material_block(const Material& m, const std::vector<Mat3>& states, do
         }
     double e2 = 0, e3 = 0;
     for (double load : {1.0, 0.5}) {
-        e2 = std::max(e2, material_block_error<2>(m, *b, plane, load, M));
-        e3 = std::max(e3, material_block_error<3>(m, *b, states, load, M));
+        e2 = worse(e2, material_block_error<2>(m, *b, plane, load, M));
+        e3 = worse(e3, material_block_error<3>(m, *b, states, load, M));
     }
     out.push_back(row("block = per cell, plane strain (S, C)", "max|d| <= 1e-12 M|F|^2",
                       sci(e2) + " (" + std::to_string(plane.size()) + " states)", e2 <= 1e-12));
@@ -196,7 +224,6 @@ void check_material_block(const Material& m, const std::vector<Mat3>& states, do
     out.push_back(row("block with a point J < 0 -> Status::inadmissible", "2D and 3D",
                       std::string(status_name(s2)) + ", " + status_name(s3),
                       s2 == Status::inadmissible && s3 == Status::inadmissible));
-    const auto* z = dynamic_cast<const PlaneStrainBlock*>(&m);
     if (!z) {
         out.push_back(not_applicable("plane-strain block S_zz = per cell (ABI 2.3 PlaneStrainBlock)",
                                      "the law has no plane-strain block with S_zz"));
@@ -205,11 +232,15 @@ void check_material_block(const Material& m, const std::vector<Mat3>& states, do
     double ez = 0, es = 0;
     for (double load : {1.0, 0.5}) {
         const auto [zz, same] = plane_strain_zz_error(m, *b, *z, plane, load, M);
-        ez = std::max(ez, zz), es = std::max(es, same);
+        ez = worse(ez, zz), es = worse(es, same);
     }
-    out.push_back(row("plane-strain block S_zz = per cell S_zz", "max|d| <= 1e-12 M|F|^2",
+    out.push_back(row("plane-strain block S_zz = per cell S_zz, S_xz = S_yz = 0", "max|d| <= 1e-12 M|F|^2",
                       sci(ez) + " (" + std::to_string(plane.size()) + " states)", ez <= 1e-12));
-    out.push_back(row("plane-strain block with S_zz: S, C = stress_cells", "max|d| = 0", sci(es), es == 0));
+    out.push_back(
+        row("plane-strain block with S_zz: S, C = stress_cells (C null too)", "max|d| = 0", sci(es), es == 0));
+    const Status sz = refused_plane_strain_zz(m, *z, plane);
+    out.push_back(row("plane-strain block with S_zz, a point J < 0 -> Status::inadmissible", "2D", status_name(sz),
+                      sz == Status::inadmissible));
 }
 
 void check_viscosity_block(const Viscosity& m, const std::vector<Mat3>& rates, double M, double r0,

@@ -17,7 +17,7 @@
 /// stress() at plane-strain and 3D states, a block against its points one by one). In 2D the
 /// plane-strain state is the in-plane block of F with F_zz = 1 and F_iz = F_zi = 0 implied,
 /// and of S and the tangent only the in-plane components are returned (S_zz is not used by
-/// the solve; the postprocessors call stress()).
+/// the solve; the postprocessors get it from a PlaneStrainBlock, the 3D block or stress()).
 ///
 /// Voigt order (tensor components, no doubled shears): 2D xx, yy, xy; 3D xx, yy, zz, xy, yz, xz.
 /// The tangent of point k is the nv × nv matrix D(p, q) = C(pair p, pair q), row-major at
@@ -89,17 +89,22 @@ public:
     virtual Status stress_cells(const RateCells<3>& in, CellStresses<3>& out) const noexcept = 0;
 };
 
-/// Optional companion of a MaterialBlock (ABI 2.3): the plane-strain block with the
-/// out-of-plane stress as well. The 2D solve does not use S_zz, but the postprocessing does
-/// (σ_zz = S_zz / det F in StepView::elastic_cauchy_stress, e.g. for von Mises), and without
-/// this interface the kernel evaluates it through the law's 3D block, with 3×3 algebra.
+/// Optional companion of a MaterialBlock (ABI 2.3; the kernel uses it only on a law that is
+/// also a MaterialBlock): the plane-strain block with the out-of-plane stress as well. The 2D
+/// solve does not use S_zz, but the postprocessing does (σ_zz = S_zz / det F in
+/// StepView::elastic_cauchy_stress, e.g. for von Mises); without this interface the kernel
+/// evaluates it through the law's 3D block with 3×3 algebra, or through stress() per cell.
 ///
 ///     class MyLaw final : public vfsim::Material, public vfsim::MaterialBlock,
 ///                         public vfsim::PlaneStrainBlock { ... };
 ///
 /// Contract: S and the tangent exactly as MaterialBlock::stress_cells(MaterialCells<2>) returns
-/// them, and S_zz[k] (Pa) what stress() returns as S(2, 2) at point k's plane-strain state;
-/// `vfsim conform` checks both. The status rules of MaterialBlock::stress_cells.
+/// them (out.C may be null: no tangent wanted), and S_zz[k] (Pa) what stress() returns as
+/// S(2, 2) at point k's plane-strain state. Only a law whose out-of-plane shears S_xz, S_yz are
+/// zero at every plane-strain state may have it (an isotropic law, or one whose anisotropy lies
+/// in the plane): the kernel takes σ_xz = σ_yz = 0. The status rules of
+/// MaterialBlock::stress_cells (J ≤ 0 or a non-finite F refuses the block). `vfsim conform`
+/// checks all of it.
 class PlaneStrainBlock {
 public:
     virtual ~PlaneStrainBlock();

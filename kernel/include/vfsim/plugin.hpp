@@ -31,7 +31,8 @@
 // evaluated cell by cell, as before); a 2.2 library is refused by a 2.1 kernel.
 // ABI 2.3: the optional PlaneStrainBlock interface (cell_block.hpp), a plane-strain block that
 // also returns S_zz for the postprocessing, found with dynamic_cast. A 2.2 library loads
-// unchanged (its σ_zz comes from its 3D block); a 2.3 library is refused by a 2.2 kernel.
+// unchanged (its σ_zz comes from its 3D block, or from stress() per cell); a 2.3 library is
+// refused by a 2.2 kernel.
 #define VFSIM_ABI_MAJOR 2
 #define VFSIM_ABI_MINOR 3
 

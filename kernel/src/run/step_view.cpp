@@ -117,13 +117,15 @@ bool SystemStepView::plane_strain_elastic(const PlaneStrainBlock& block, bool hi
 
 // σ_el = F S Fᵀ / det F of every cell, at the committed history of the level. A group whose
 // block call refuses a state is evaluated cell by cell, so only the refused cells are NaN.
+// The blocks are used even when the assembly is told to go cell by cell
+// (System::allow_block_evaluation): conformance makes both give the same stresses.
 void SystemStepView::evaluate_elastic() const {
     group_cells();
     sigma_el_.resize(static_cast<size_t>(num_cells()));
     if (history_scratch_.size() != sys_.history().size()) history_scratch_.resize(sys_.history().size());
     for (const auto& [law, cells] : material_groups_) {
         const bool history = law->history_size() > 0;
-        if (dim() == 2)
+        if (dim() == 2 && dynamic_cast<const MaterialBlock*>(law))  // a companion of MaterialBlock only
             if (const auto* ps = dynamic_cast<const PlaneStrainBlock*>(law))
                 if (plane_strain_elastic(*ps, history, cells)) continue;
         const int n = static_cast<int>(cells.size());
