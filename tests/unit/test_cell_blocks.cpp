@@ -326,6 +326,26 @@ void step_view_matches(const std::function<Mesh()>& mesh, Offer offer) {
         CHECK(law.calls3 == (zz_path ? 0 : level));
         CHECK(law.calls2 == 0);
     }
+
+    // A cell turned inside out: the block refuses it, the group goes cell by cell, and only that
+    // cell's σ_el is NaN, as on the per-cell path (the other cells keep their values).
+    Vector u = Vector::Zero(n), v = Vector::Zero(n);
+    const auto& cell = blocks->mesh().cells[4];  // an even cell: the swollen cover's law
+    const Vec3 x0 = blocks->mesh().nodes[cell[0]];
+    for (int i = 0; i < blocks->dim(); ++i)
+        u[blocks->dofs().dof(cell[0], i)] =
+            3.0 * (blocks->mesh().nodes[cell[1]][i] - x0[i]) + 3.0 * (blocks->mesh().nodes[cell[2]][i] - x0[i]);
+    vb.set_level(3, 0.0, u, v), vc.set_level(3, 0.0, u, v);
+    int nan_blocks = 0, nan_cells = 0, differ = 0;
+    for (int c = 0; c < blocks->mesh().num_cells(); ++c) {
+        const Mat3 se = vb.elastic_cauchy_stress(c), sc = vc.elastic_cauchy_stress(c);
+        nan_blocks += se.hasNaN(), nan_cells += sc.hasNaN();
+        if (!sc.hasNaN()) differ += (se - sc).norm() > 1e-12 * std::max(1.0, sc.norm());
+    }
+    CHECK(vb.elastic_cauchy_stress(4).hasNaN());
+    CHECK(nan_cells >= 1);
+    CHECK(nan_blocks == nan_cells);
+    CHECK(differ == 0);
 }
 
 }  // namespace
