@@ -27,8 +27,7 @@ const std::string& SystemStepView::cell_region(int c) const { return sys_.region
 
 namespace {
 
-/// (I, J) of the 3D Voigt components of vfsim/cell_block.hpp: xx, yy, zz, xy, yz, xz.
-constexpr int kVoigt3[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
+constexpr auto kVoigt3 = cells::voigt_pairs<3>();  // xx, yy, zz, xy, yz, xz (vfsim/cell_block.hpp)
 
 Mat3 from_voigt(const double* v) {
     Mat3 t;
@@ -53,6 +52,8 @@ Mat3 SystemStepView::strain_rate(int c) const {
     return rate_[c];
 }
 
+// The block interfaces of each group are found once (dynamic_cast), not per level. A
+// PlaneStrainBlock counts only as the companion of a MaterialBlock (cell_block.hpp).
 void SystemStepView::group_cells() const {
     if (!material_groups_.empty() || num_cells() == 0) return;
     // Groups in order of first appearance, so the evaluation order does not depend on addresses.
@@ -61,13 +62,17 @@ void SystemStepView::group_cells() const {
     for (int c = 0; c < num_cells(); ++c) {
         const Material* m = &sys_.material(c);
         auto [im, fresh_m] = mi.emplace(m, material_groups_.size());
-        if (fresh_m) material_groups_.push_back({m, {}});
-        material_groups_[im->second].second.push_back(c);
+        if (fresh_m) {
+            MaterialGroup g{m, dynamic_cast<const MaterialBlock*>(m), nullptr, {}};
+            if (g.block && dim() == 2) g.plane_strain = dynamic_cast<const PlaneStrainBlock*>(m);
+            material_groups_.push_back(std::move(g));
+        }
+        material_groups_[im->second].cells.push_back(c);
         const Viscosity* v = sys_.regions()[sys_.cell_region()[c]].viscosity.get();
         if (!v) continue;
         auto [iv, fresh_v] = vi.emplace(v, viscosity_groups_.size());
-        if (fresh_v) viscosity_groups_.push_back({v, {}});
-        viscosity_groups_[iv->second].second.push_back(c);
+        if (fresh_v) viscosity_groups_.push_back({v, dynamic_cast<const ViscosityBlock*>(v), {}});
+        viscosity_groups_[iv->second].cells.push_back(c);
     }
 }
 
@@ -123,11 +128,11 @@ void SystemStepView::evaluate_elastic() const {
     group_cells();
     sigma_el_.resize(static_cast<size_t>(num_cells()));
     if (history_scratch_.size() != sys_.history().size()) history_scratch_.resize(sys_.history().size());
-    for (const auto& [law, cells] : material_groups_) {
+    for (const MaterialGroup& g : material_groups_) {
+        const Material* law = g.law;
+        const std::vector<int>& cells = g.cells;
         const bool history = law->history_size() > 0;
-        if (dim() == 2 && dynamic_cast<const MaterialBlock*>(law))  // a companion of MaterialBlock only
-            if (const auto* ps = dynamic_cast<const PlaneStrainBlock*>(law))
-                if (plane_strain_elastic(*ps, history, cells)) continue;
+        if (g.plane_strain && plane_strain_elastic(*g.plane_strain, history, cells)) continue;
         const int n = static_cast<int>(cells.size());
         block_in_.resize(9 * static_cast<size_t>(n));
         block_out_.resize(6 * static_cast<size_t>(n));
@@ -137,13 +142,13 @@ void SystemStepView::evaluate_elastic() const {
                 for (int j = 0; j < 3; ++j) block_in_[9 * k + 3 * i + j] = F(i, j);
         }
         bool block_ok = false;
-        if (const auto* block = dynamic_cast<const MaterialBlock*>(law)) {
+        if (g.block) {
             MaterialCells<3> in;
             in.n = n, in.F = block_in_.data();
             if (history) block_history(cells, in.history, in.history_new, in.history_offset);
             CellStresses<3> out;
             out.S = block_out_.data();
-            block_ok = block->stress_cells(in, out) == Status::ok;
+            block_ok = g.block->stress_cells(in, out) == Status::ok;
         }
         for (int k = 0; k < n; ++k) {
             const int c = cells[k];
@@ -177,10 +182,11 @@ void SystemStepView::evaluate_viscous() const {
     rate_.resize(static_cast<size_t>(nc));
     sigma_v_.assign(static_cast<size_t>(nc), Mat3::Zero());
     for (int c = 0; c < nc; ++c) rate_[c] = sys_.strain_rate(c, *v_);
-    for (const auto& [law, cells] : viscosity_groups_) {
+    for (const ViscosityGroup& g : viscosity_groups_) {
+        const std::vector<int>& cells = g.cells;
         const int n = static_cast<int>(cells.size());
         bool block_ok = false;
-        if (const auto* block = dynamic_cast<const ViscosityBlock*>(law)) {
+        if (g.block) {
             block_in_.resize(6 * static_cast<size_t>(n));
             block_out_.resize(6 * static_cast<size_t>(n));
             for (int k = 0; k < n; ++k)
@@ -189,13 +195,13 @@ void SystemStepView::evaluate_viscous() const {
             in.n = n, in.rate = block_in_.data();
             CellStresses<3> out;
             out.S = block_out_.data();
-            block_ok = block->stress_cells(in, out) == Status::ok;
+            block_ok = g.block->stress_cells(in, out) == Status::ok;
         }
         for (int k = 0; k < n; ++k) {
             const int c = cells[k];
             if (block_ok) {
                 sigma_v_[c] = from_voigt(&block_out_[6 * k]);
-            } else if (law->stress(rate_[c], sigma_v_[c], nullptr) != Status::ok) {
+            } else if (g.law->stress(rate_[c], sigma_v_[c], nullptr) != Status::ok) {
                 sigma_v_[c] = Mat3::Constant(NAN);
             }
         }

@@ -9,7 +9,6 @@
 // the block interface (vfsim/cell_block.hpp) are called once per group of cells with the 3D
 // layout (a plane-strain F has F_zz = 1), which returns S_zz as stress() does, or in 2D once
 // per group with the plane-strain block and S_zz (PlaneStrainBlock) where the law has it.
-#include <utility>
 #include <vector>
 
 #include <vfsim/cell_block.hpp>
@@ -71,8 +70,19 @@ private:
     void block_history(const std::vector<int>& cells, const double*& h, double*& h_new, const int*& offset) const;
     mutable bool elastic_ready_ = false, viscous_ready_ = false;
     mutable std::vector<Mat3> sigma_el_, sigma_v_, rate_;
-    mutable std::vector<std::pair<const Material*, std::vector<int>>> material_groups_;
-    mutable std::vector<std::pair<const Viscosity*, std::vector<int>>> viscosity_groups_;
+    struct MaterialGroup {  ///< the cells of one elastic law and its block interfaces (null: none)
+        const Material* law;
+        const MaterialBlock* block;
+        const PlaneStrainBlock* plane_strain;  ///< 2D only, and only with `block`
+        std::vector<int> cells;
+    };
+    struct ViscosityGroup {
+        const Viscosity* law;
+        const ViscosityBlock* block;
+        std::vector<int> cells;
+    };
+    mutable std::vector<MaterialGroup> material_groups_;
+    mutable std::vector<ViscosityGroup> viscosity_groups_;
     mutable std::vector<double> block_in_, block_out_;  ///< flat block arrays (grow only)
     mutable std::vector<int> block_history_;
 };
