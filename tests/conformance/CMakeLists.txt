@@ -23,7 +23,8 @@ set_tests_properties(conform_every_shipped_plugin PROPERTIES LABELS conformance 
 
 # Broken plugins: built outside the default plugin folder, loaded by path only.
 set(VFSIM_BROKEN_DIR ${CMAKE_BINARY_DIR}/tests/conformance/broken)
-# name | check that must FAIL (a prefix of the row's name in the report)
+# name | check that must FAIL (a prefix of the row's name in the report) [| a shipped law's
+# source compiled in, so that every check but the broken one passes]
 set(broken_cases
   "broken_tangent_sign|tangent dP/dF vs central differences"
   "broken_asymmetric|S symmetric"
@@ -36,45 +37,30 @@ set(broken_cases
   "broken_swollen_tangent|tangent dP/dF vs central differences [parameter spread]"
   "broken_flow_exit_bernoulli|separation in the diverging channel"
   "broken_post_nondeterministic|deterministic"
-  "broken_post_no_restart|restart: save_state/load_state continue bitwise")
+  "broken_post_no_restart|restart: save_state/load_state continue bitwise"
+  # a block interface (ABI 2.2) that returns 2 S_xy in plane strain
+  "broken_block_shear|block = per cell, plane strain|materials/swelling_svk/swelling_svk.cpp"
+  # a plane-strain block with S_zz (ABI 2.3) by the small-strain rule S_zz = ν (S_xx + S_yy),
+  # which the swelling eigenstrain breaks
+  "broken_plane_strain_zz|plane-strain block S_zz = per cell S_zz|materials/swelling_svk/swelling_svk.cpp"
+  # a flow whose pressures are right but whose pressure derivative holds q fixed
+  "broken_flow_derivative|pressure derivative dp/dx vs central differences|flows/bernoulli_separation/bernoulli_separation.cpp")
 foreach(case IN LISTS broken_cases)
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 check)
-  vfsim_add_plugin(vfsim_${name} SOURCES broken/${name}.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
+  set(sources broken/${name}.cpp)
+  list(LENGTH parts n_parts)
+  if(n_parts GREATER 2)
+    list(GET parts 2 law_source)
+    list(APPEND sources ${CMAKE_SOURCE_DIR}/${law_source})
+  endif()
+  vfsim_add_plugin(vfsim_${name} SOURCES ${sources} OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
   add_test(NAME conform_fails_${name}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
             --expect-fail "${check}" $<TARGET_FILE:vfsim_${name}>)
   set_tests_properties(conform_fails_${name} PROPERTIES LABELS conformance TIMEOUT 120)
 endforeach()
-
-# A material whose block interface (ABI 2.2) returns 2 S_xy in plane strain (the shipped
-# swelling_svk law compiled in, so every per-cell check passes).
-vfsim_add_plugin(vfsim_broken_block_shear SOURCES broken/broken_block_shear.cpp
-  ${CMAKE_SOURCE_DIR}/materials/swelling_svk/swelling_svk.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
-add_test(NAME conform_fails_broken_block_shear
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
-          --expect-fail "block = per cell, plane strain" $<TARGET_FILE:vfsim_broken_block_shear>)
-set_tests_properties(conform_fails_broken_block_shear PROPERTIES LABELS conformance TIMEOUT 120)
-
-# A material whose plane-strain block with S_zz (ABI 2.3) uses the small-strain rule
-# S_zz = ν (S_xx + S_yy), which the swelling eigenstrain breaks (the shipped swelling_svk law
-# compiled in, so every other check passes).
-vfsim_add_plugin(vfsim_broken_plane_strain_zz SOURCES broken/broken_plane_strain_zz.cpp
-  ${CMAKE_SOURCE_DIR}/materials/swelling_svk/swelling_svk.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
-add_test(NAME conform_fails_broken_plane_strain_zz
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
-          --expect-fail "plane-strain block S_zz = per cell S_zz" $<TARGET_FILE:vfsim_broken_plane_strain_zz>)
-set_tests_properties(conform_fails_broken_plane_strain_zz PROPERTIES LABELS conformance TIMEOUT 120)
-
-# A flow whose pressures are right but whose pressure derivative holds q fixed (the
-# bernoulli_separation law compiled in, so every other flow check passes).
-vfsim_add_plugin(vfsim_broken_flow_derivative SOURCES broken/broken_flow_derivative.cpp
-  ${CMAKE_SOURCE_DIR}/flows/bernoulli_separation/bernoulli_separation.cpp OUTPUT_DIRECTORY ${VFSIM_BROKEN_DIR})
-add_test(NAME conform_fails_broken_flow_derivative
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.py $<TARGET_FILE:vfsim>
-          --expect-fail "pressure derivative dp/dx vs central differences" $<TARGET_FILE:vfsim_broken_flow_derivative>)
-set_tests_properties(conform_fails_broken_flow_derivative PROPERTIES LABELS conformance TIMEOUT 120)
 
 # A plugin built with the frozen ABI 1.0 headers of abi_v1_0/ (entry point vfsim_plugin_v1,
 # TypeEntry before `example`, the Flow interface) is refused at load time by the ABI-2 kernel

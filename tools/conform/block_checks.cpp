@@ -129,31 +129,29 @@ std::pair<double, double> plane_strain_zz_error(const Material& m, const Materia
     return {worst_zz, worst_same};
 }
 
-/// stress_cells_zz's status with point 1 of Fs reflected (det F < 0).
-Status refused_plane_strain_zz(const Material& m, const PlaneStrainBlock& z, std::vector<Mat3> Fs) {
+/// The states with point 1 reflected (det F < 0), for the refusal checks.
+std::vector<Mat3> with_reflected_point(std::vector<Mat3> Fs) {
     Fs[1].row(0) = -Fs[1].row(0);
-    BlockStates<2> st(m, Fs, 1.0);
+    return Fs;
+}
+
+/// The block's status with point 1 of Fs reflected.
+template <int Dim>
+Status refused_block(const Material& m, const MaterialBlock& b, const std::vector<Mat3>& Fs) {
+    BlockStates<Dim> st(m, with_reflected_point(Fs), 1.0);
+    std::vector<double> S(Fs.size() * voigt_size<Dim>());
+    CellStresses<Dim> out;
+    out.S = S.data();
+    return b.stress_cells(st.in, out);
+}
+
+/// stress_cells_zz's status with point 1 of Fs reflected.
+Status refused_plane_strain_zz(const Material& m, const PlaneStrainBlock& z, const std::vector<Mat3>& Fs) {
+    BlockStates<2> st(m, with_reflected_point(Fs), 1.0);
     std::vector<double> S(3 * Fs.size()), zz(Fs.size());
     CellStresses<2> out;
     out.S = S.data();
     return z.stress_cells_zz(st.in, out, zz.data());
-}
-
-/// The block's status with point 1 of Fs reflected (det F < 0).
-template <int Dim>
-Status refused_block(const MaterialBlock& b, std::vector<Mat3> Fs) {
-    Fs[1].row(0) = -Fs[1].row(0);
-    const int n = static_cast<int>(Fs.size());
-    std::vector<double> F(static_cast<size_t>(n) * Dim * Dim), S(static_cast<size_t>(n) * voigt_size<Dim>());
-    for (int k = 0; k < n; ++k)
-        for (int i = 0; i < Dim; ++i)
-            for (int J = 0; J < Dim; ++J) F[Dim * Dim * k + Dim * i + J] = Fs[k](i, J);
-    MaterialCells<Dim> in;
-    in.n = n;
-    in.F = F.data();
-    CellStresses<Dim> out;
-    out.S = S.data();
-    return b.stress_cells(in, out);
 }
 
 /// Worst |block − per cell| of σ_v / (M r0) and of D / M over the rates.
@@ -220,7 +218,7 @@ void check_material_block(const Material& m, const std::vector<Mat3>& states, do
                       sci(e2) + " (" + std::to_string(plane.size()) + " states)", e2 <= 1e-12));
     out.push_back(row("block = per cell, 3D (S, C)", "max|d| <= 1e-12 M|F|^2",
                       sci(e3) + " (" + std::to_string(states.size()) + " states)", e3 <= 1e-12));
-    const Status s2 = refused_block<2>(*b, plane), s3 = refused_block<3>(*b, states);
+    const Status s2 = refused_block<2>(m, *b, plane), s3 = refused_block<3>(m, *b, states);
     out.push_back(row("block with a point J < 0 -> Status::inadmissible", "2D and 3D",
                       std::string(status_name(s2)) + ", " + status_name(s3),
                       s2 == Status::inadmissible && s3 == Status::inadmissible));

@@ -3,12 +3,10 @@
 // the engineering shear 2S_xy instead of the tensor component S_xy in plane strain — a Voigt
 // mix-up the per-cell interface does not have. stress() is the shipped law's, so every
 // per-cell check passes; `vfsim conform` must fail "block = per cell, plane strain".
-#include <memory>
-
 #include <vfsim/cell_block.hpp>
 #include <vfsim/plugin.hpp>
 
-#include "../../../materials/swelling_svk/swelling_svk.hpp"
+#include "broken_svk.hpp"
 
 namespace {
 
@@ -33,20 +31,8 @@ private:
 };
 
 void register_all(vfsim::Registry& r) {
-    vfsim::ParamList p;
-    p.real("E", "Pa", "Young's modulus E").positive();
-    p.real("nu", "1", "Poisson ratio ν").range(-1.0, 0.5, true, true);
-    p.real("v", "1", "swelling ratio v = V/V0").fallback(1.0).positive();
-    r.add<vfsim::Material>("broken_block_shear",
-                           "swelling SVK whose block interface returns 2 S_xy in 2D (deliberately broken)", p,
-                           [](const vfsim::ParamValues& v) {
-                               vfsim::laws::SwellingSVKParameters q;
-                               q.E = v.real("E");
-                               q.nu = v.real("nu");
-                               q.v = v.real("v");
-                               return std::make_unique<BlockShear>(q);
-                           },
-                           {{"E", 2.5e3}, {"nu", 0.4}, {"v", 1.3}});
+    broken::register_svk_material<BlockShear>(
+        r, "broken_block_shear", "swelling SVK whose block interface returns 2 S_xy in 2D (deliberately broken)");
 }
 
 }  // namespace

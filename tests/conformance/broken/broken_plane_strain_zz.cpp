@@ -4,12 +4,10 @@
 // unswollen linear-elastic solid, wrong here, where the swelling adds Ē_zz = ½(v^(−2/3) − 1).
 // Its in-plane S and C and every per-cell check are the shipped law's; `vfsim conform` must
 // fail "plane-strain block S_zz = per cell S_zz".
-#include <memory>
-
 #include <vfsim/cell_block.hpp>
 #include <vfsim/plugin.hpp>
 
-#include "../../../materials/swelling_svk/swelling_svk.hpp"
+#include "broken_svk.hpp"
 
 namespace {
 
@@ -39,21 +37,9 @@ private:
 };
 
 void register_all(vfsim::Registry& r) {
-    vfsim::ParamList p;
-    p.real("E", "Pa", "Young's modulus E").positive();
-    p.real("nu", "1", "Poisson ratio ν").range(-1.0, 0.5, true, true);
-    p.real("v", "1", "swelling ratio v = V/V0").fallback(1.0).positive();
-    r.add<vfsim::Material>(
-        "broken_plane_strain_zz",
-        "swelling SVK whose plane-strain block returns S_zz = nu (S_xx + S_yy) (deliberately broken)", p,
-        [](const vfsim::ParamValues& v) {
-            vfsim::laws::SwellingSVKParameters q;
-            q.E = v.real("E");
-            q.nu = v.real("nu");
-            q.v = v.real("v");
-            return std::make_unique<PlaneStrainZZ>(q);
-        },
-        {{"E", 2.5e3}, {"nu", 0.4}, {"v", 1.3}});
+    broken::register_svk_material<PlaneStrainZZ>(
+        r, "broken_plane_strain_zz",
+        "swelling SVK whose plane-strain block returns S_zz = nu (S_xx + S_yy) (deliberately broken)");
 }
 
 }  // namespace
