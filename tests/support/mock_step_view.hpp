@@ -74,6 +74,25 @@ public:
     int num_contact_facets(int) const override { return static_cast<int>(facets.size()); }
     ContactFacet contact_facet(int, int i) const override { return facets.at(i); }
     double pressure_power() const override { return power; }
+
+    /// true: the view also hands out every cell's tensors at once (StepView bulk calls, ABI
+    /// 2.4), the Voigt components (xx, yy, zz, xy, yz, xz) of the cells' members as they stand;
+    /// false (default): null, so a postprocessor takes the per-cell calls.
+    bool bulk = false;
+    const double* elastic_cauchy_stresses() const override { return voigt(&MockCell::sigma_el, el_); }
+    const double* viscous_stresses() const override { return voigt(&MockCell::sigma_v, sv_); }
+    const double* strain_rates() const override { return voigt(&MockCell::rate, rate_); }
+
+private:
+    const double* voigt(Mat3 MockCell::*member, std::vector<double>& out) const {
+        if (!bulk) return nullptr;
+        static constexpr int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
+        out.resize(6 * cells.size());
+        for (size_t c = 0; c < cells.size(); ++c)
+            for (int p = 0; p < 6; ++p) out[6 * c + p] = (cells[c].*member)(pair[p][0], pair[p][1]);
+        return out.data();
+    }
+    mutable std::vector<double> el_, sv_, rate_;
 };
 
 /// The run a mock view belongs to: it publishes glottal_width_m (slot 0) and flow_rate_m2_s

@@ -317,6 +317,45 @@ void step_view_matches(const std::function<Mesh()>& mesh, Offer offer) {
             CHECK((r.array() == vc.strain_rate(c).array()).all());
             CHECK(std::abs(se(2, 2)) > 0);  // σ_zz of the swollen plane-strain state is not zero
         }
+        // The bulk calls (ABI 2.4) hand out the same store: every component of every cell,
+        // bit for bit, in the Voigt order xx, yy, zz, xy, yz, xz; the strain rate is the
+        // element's own sym ∇v, and the inline F of System::deformation_gradients its per-cell F.
+        static constexpr int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
+        const int nc = blocks->mesh().num_cells();
+        for (const SystemStepView* view : {&vb, &vc}) {
+            const double *el = view->elastic_cauchy_stresses(), *vs = view->viscous_stresses(),
+                         *er = view->strain_rates();
+            REQUIRE(el != nullptr);
+            REQUIRE(vs != nullptr);
+            REQUIRE(er != nullptr);
+            int mismatches = 0;
+            for (int c = 0; c < nc; ++c) {
+                const Mat3 se = view->elastic_cauchy_stress(c), sv = view->viscous_stress(c), r = view->strain_rate(c);
+                const Mat3 r_elem = cells->strain_rate(c, v);
+                for (int p = 0; p < 6; ++p) {
+                    const int I = pair[p][0], J = pair[p][1];
+                    mismatches += el[6 * c + p] != se(I, J) || el[6 * c + p] != se(J, I);
+                    mismatches += vs[6 * c + p] != sv(I, J) || er[6 * c + p] != r(I, J);
+                    mismatches += er[6 * c + p] != r_elem(I, J) || er[6 * c + p] != r_elem(J, I);
+                }
+            }
+            CHECK(mismatches == 0);
+        }
+        std::vector<int> all(nc);
+        for (int c = 0; c < nc; ++c) all[c] = c;
+        std::vector<double> F9(9 * nc), F4(4 * nc);
+        blocks->deformation_gradients(all.data(), nc, u, false, F9.data());
+        if (plane) blocks->deformation_gradients(all.data(), nc, u, true, F4.data());
+        int f_mismatches = 0;
+        for (int c = 0; c < nc; ++c) {
+            const Mat3 F = blocks->deformation_gradient(c, u);
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) {
+                    f_mismatches += F9[9 * c + 3 * i + j] != F(i, j);
+                    if (plane && i < 2 && j < 2) f_mismatches += F4[4 * c + 2 * i + j] != F(i, j);
+                }
+        }
+        CHECK(f_mismatches == 0);
         INFO("level " << level << ": max |σ_el,blocks − σ_el,per cell| " << worst << " Pa of " << scale);
         CHECK(scale > 10.0);
         CHECK(worst <= 1e-12 * scale);

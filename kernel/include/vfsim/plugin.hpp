@@ -33,8 +33,11 @@
 // also returns S_zz for the postprocessing, found with dynamic_cast. A 2.2 library loads
 // unchanged (its σ_zz comes from its 3D block, or from stress() per cell); a 2.3 library is
 // refused by a 2.2 kernel.
+// ABI 2.4: StepView::elastic_cauchy_stresses(), viscous_stresses() and strain_rates(), every
+// cell's tensors in one call (appended, non-pure, null by default). A 2.3 library loads
+// unchanged; a 2.4 library is refused by a 2.3 kernel.
 #define VFSIM_ABI_MAJOR 2
-#define VFSIM_ABI_MINOR 3
+#define VFSIM_ABI_MINOR 4
 
 #define VFSIM_STR2(x) #x
 #define VFSIM_STR(x) VFSIM_STR2(x)

@@ -72,6 +72,16 @@ public:
     /// Zero without a coupling that loads a surface. Appended in ABI 2.2 (NaN by default for a
     /// view that does not know it).
     virtual double pressure_power() const { return std::numeric_limits<double>::quiet_NaN(); }
+
+    /// The same tensors for all cells at once (ABI 2.4), for a postprocessor that reads every
+    /// cell at every level: σ_el and σ_v (Pa) and ε̇ (1/s), six Voigt components per cell,
+    /// value [6c + p] with p in the order of vfsim/cell_block.hpp (xx, yy, zz, xy, yz, xz), equal
+    /// to the per-cell calls above. The pointer stays valid until the view moves to another
+    /// level. Null (the default) when the view keeps no such store, e.g. a test double: then use
+    /// the per-cell calls. Appended, so views built against ABI 2.3 keep compiling.
+    virtual const double* elastic_cauchy_stresses() const { return nullptr; }
+    virtual const double* viscous_stresses() const { return nullptr; }
+    virtual const double* strain_rates() const { return nullptr; }
 };
 
 /// What a postprocessor may ask of the run when it is set up.

@@ -192,6 +192,40 @@ Mat3 System::strain_rate(int c, const Vector& v) const {
     return mesh_.dim == 3 ? tet_.strain_rate(c, v) : tri_.strain_rate(c, v);
 }
 
+void System::deformation_gradients(const int* cells, int n, const Vector& u, bool plane, double* f) const {
+    if (plane) {
+        if (mesh_.dim != 2) throw Error("internal: System::deformation_gradients(plane) on a 3D mesh");
+        for (int k = 0; k < n; ++k) cells::deformation_gradient<2>(tri_, cells[k], u, f + 4 * k);
+        return;
+    }
+    if (mesh_.dim == 3) {
+        for (int k = 0; k < n; ++k) cells::deformation_gradient<3>(tet_, cells[k], u, f + 9 * k);
+        return;
+    }
+    for (int k = 0; k < n; ++k) {
+        double g[4];
+        cells::deformation_gradient<2>(tri_, cells[k], u, g);
+        double* F = f + 9 * k;
+        F[0] = g[0], F[1] = g[1], F[2] = 0.0;
+        F[3] = g[2], F[4] = g[3], F[5] = 0.0;
+        F[6] = 0.0, F[7] = 0.0, F[8] = 1.0;
+    }
+}
+
+void System::strain_rates(const Vector& v, double* r) const {
+    const int nc = mesh_.num_cells();
+    if (mesh_.dim == 3) {
+        for (int c = 0; c < nc; ++c) cells::strain_rate<3>(tet_, c, v, r + 6 * c);
+        return;
+    }
+    for (int c = 0; c < nc; ++c) {
+        double* e = r + 6 * c;
+        double d[3];  // xx, yy, xy
+        cells::strain_rate<2>(tri_, c, v, d);
+        e[0] = d[0], e[1] = d[1], e[2] = 0.0, e[3] = d[2], e[4] = 0.0, e[5] = 0.0;
+    }
+}
+
 double System::pressure_power(const Vector& u, const Vector& v) const {
     if (pressures_.empty()) return 0.0;
     Vector R = Vector::Zero(num_dofs());

@@ -185,6 +185,13 @@ public:
     Mat3 deformation_gradient(int c, const Vector& u) const;
     /// Small strain rate (1/s, 3×3; zero z row/column in 2D) of cell c for velocity v.
     Mat3 strain_rate(int c, const Vector& v) const;
+    /// F (1) of the n cells `cells` for displacement u into f, row-major: the in-plane 2×2
+    /// block (4 values per cell; 2D only) when `plane`, else 3×3 (9 per cell; F_zz = 1 in 2D).
+    /// The values of deformation_gradient() bit for bit, computed inline.
+    void deformation_gradients(const int* cells, int n, const Vector& u, bool plane, double* f) const;
+    /// ε̇ (1/s) of every cell for velocity v into r: six Voigt components per cell in the order
+    /// of vfsim/cell_block.hpp (zz = yz = xz = 0 in 2D); the values of strain_rate() bit for bit.
+    void strain_rates(const Vector& v, double* r) const;
     /// Power of the follower pressures (the PressureTerms' nodal pressures as they stand) on
     /// the body, −Σ ∫_Γ(u) p n·v ds over the current facets of displacement u, for velocity v:
     /// the rate of work of the couplings' loads (W per unit depth in 2D, W in 3D). The same

@@ -35,21 +35,29 @@ Mat3 from_voigt(const double* v) {
     return t;
 }
 
+void to_voigt(const Mat3& t, double* v) {
+    for (int p = 0; p < 6; ++p) v[p] = t(kVoigt3[p][0], kVoigt3[p][1]);
+}
+
 }  // namespace
 
-Mat3 SystemStepView::elastic_cauchy_stress(int c) const {
+Mat3 SystemStepView::elastic_cauchy_stress(int c) const { return from_voigt(elastic_cauchy_stresses() + 6 * c); }
+Mat3 SystemStepView::viscous_stress(int c) const { return from_voigt(viscous_stresses() + 6 * c); }
+Mat3 SystemStepView::strain_rate(int c) const { return from_voigt(strain_rates() + 6 * c); }
+
+const double* SystemStepView::elastic_cauchy_stresses() const {
     if (!elastic_ready_) evaluate_elastic();
-    return sigma_el_[c];
+    return sigma_el_.data();
 }
 
-Mat3 SystemStepView::viscous_stress(int c) const {
+const double* SystemStepView::viscous_stresses() const {
     if (!viscous_ready_) evaluate_viscous();
-    return sigma_v_[c];
+    return sigma_v_.data();
 }
 
-Mat3 SystemStepView::strain_rate(int c) const {
+const double* SystemStepView::strain_rates() const {
     if (!viscous_ready_) evaluate_viscous();
-    return rate_[c];
+    return rate_.data();
 }
 
 // The block interfaces of each group are found once (dynamic_cast), not per level. A
@@ -93,11 +101,7 @@ bool SystemStepView::plane_strain_elastic(const PlaneStrainBlock& block, bool hi
     const size_t n = cells.size();
     block_in_.resize(4 * n);
     block_out_.resize(4 * n);
-    for (size_t k = 0; k < n; ++k) {
-        const Mat3 F = sys_.deformation_gradient(cells[k], *u_);
-        block_in_[4 * k] = F(0, 0), block_in_[4 * k + 1] = F(0, 1);
-        block_in_[4 * k + 2] = F(1, 0), block_in_[4 * k + 3] = F(1, 1);
-    }
+    sys_.deformation_gradients(cells.data(), static_cast<int>(n), *u_, true, block_in_.data());
     MaterialCells<2> in;
     in.n = static_cast<int>(n), in.F = block_in_.data();
     if (history) block_history(cells, in.history, in.history_new, in.history_offset);
@@ -110,12 +114,12 @@ bool SystemStepView::plane_strain_elastic(const PlaneStrainBlock& block, bool hi
         const double J = f[0] * f[3] - f[1] * f[2];
         const double a00 = f[0] * S[0] + f[1] * S[2], a01 = f[0] * S[2] + f[1] * S[1];  // F S
         const double a10 = f[2] * S[0] + f[3] * S[2], a11 = f[2] * S[2] + f[3] * S[1];
-        Mat3& sigma = sigma_el_[cells[k]];
-        sigma.setZero();
-        sigma(0, 0) = (a00 * f[0] + a01 * f[1]) / J;
-        sigma(1, 1) = (a10 * f[2] + a11 * f[3]) / J;
-        sigma(0, 1) = sigma(1, 0) = (a00 * f[2] + a01 * f[3]) / J;
-        sigma(2, 2) = S_zz[k] / J;
+        double* sigma = &sigma_el_[6 * static_cast<size_t>(cells[k])];  // xx, yy, zz, xy, yz, xz
+        sigma[0] = (a00 * f[0] + a01 * f[1]) / J;
+        sigma[1] = (a10 * f[2] + a11 * f[3]) / J;
+        sigma[2] = S_zz[k] / J;
+        sigma[3] = (a00 * f[2] + a01 * f[3]) / J;
+        sigma[4] = sigma[5] = 0.0;
     }
     return true;
 }
@@ -126,7 +130,7 @@ bool SystemStepView::plane_strain_elastic(const PlaneStrainBlock& block, bool hi
 // (System::allow_block_evaluation): conformance makes both give the same stresses.
 void SystemStepView::evaluate_elastic() const {
     group_cells();
-    sigma_el_.resize(static_cast<size_t>(num_cells()));
+    sigma_el_.resize(6 * static_cast<size_t>(num_cells()));
     if (history_scratch_.size() != sys_.history().size()) history_scratch_.resize(sys_.history().size());
     for (const MaterialGroup& g : material_groups_) {
         const Material* law = g.law;
@@ -136,11 +140,7 @@ void SystemStepView::evaluate_elastic() const {
         const int n = static_cast<int>(cells.size());
         block_in_.resize(9 * static_cast<size_t>(n));
         block_out_.resize(6 * static_cast<size_t>(n));
-        for (int k = 0; k < n; ++k) {
-            const Mat3 F = sys_.deformation_gradient(cells[k], *u_);
-            for (int i = 0; i < 3; ++i)
-                for (int j = 0; j < 3; ++j) block_in_[9 * k + 3 * i + j] = F(i, j);
-        }
+        sys_.deformation_gradients(cells.data(), n, *u_, false, block_in_.data());
         bool block_ok = false;
         if (g.block) {
             MaterialCells<3> in;
@@ -152,6 +152,7 @@ void SystemStepView::evaluate_elastic() const {
         }
         for (int k = 0; k < n; ++k) {
             const int c = cells[k];
+            double* sigma = &sigma_el_[6 * static_cast<size_t>(c)];
             const Mat3 F = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&block_in_[9 * k]);
             Mat3 S;
             if (block_ok) {
@@ -165,11 +166,11 @@ void SystemStepView::evaluate_elastic() const {
                     p.history_new = history_scratch_.data() + h;
                 }
                 if (law->stress(p, S, nullptr) != Status::ok) {
-                    sigma_el_[c] = Mat3::Constant(NAN);
+                    for (int q = 0; q < 6; ++q) sigma[q] = NAN;
                     continue;
                 }
             }
-            sigma_el_[c] = F * S * F.transpose() / F.determinant();
+            to_voigt(F * S * F.transpose() / F.determinant(), sigma);
         }
     }
     elastic_ready_ = true;
@@ -178,10 +179,10 @@ void SystemStepView::evaluate_elastic() const {
 // ε̇ and σ_v of every cell (σ_v = 0 in a region without a viscous law).
 void SystemStepView::evaluate_viscous() const {
     group_cells();
-    const int nc = num_cells();
-    rate_.resize(static_cast<size_t>(nc));
-    sigma_v_.assign(static_cast<size_t>(nc), Mat3::Zero());
-    for (int c = 0; c < nc; ++c) rate_[c] = sys_.strain_rate(c, *v_);
+    const size_t nc = static_cast<size_t>(num_cells());
+    rate_.resize(6 * nc);
+    sys_.strain_rates(*v_, rate_.data());
+    sigma_v_.assign(6 * nc, 0.0);
     for (const ViscosityGroup& g : viscosity_groups_) {
         const std::vector<int>& cells = g.cells;
         const int n = static_cast<int>(cells.size());
@@ -190,7 +191,7 @@ void SystemStepView::evaluate_viscous() const {
             block_in_.resize(6 * static_cast<size_t>(n));
             block_out_.resize(6 * static_cast<size_t>(n));
             for (int k = 0; k < n; ++k)
-                for (int p = 0; p < 6; ++p) block_in_[6 * k + p] = rate_[cells[k]](kVoigt3[p][0], kVoigt3[p][1]);
+                for (int p = 0; p < 6; ++p) block_in_[6 * k + p] = rate_[6 * static_cast<size_t>(cells[k]) + p];
             RateCells<3> in;
             in.n = n, in.rate = block_in_.data();
             CellStresses<3> out;
@@ -198,12 +199,16 @@ void SystemStepView::evaluate_viscous() const {
             block_ok = g.block->stress_cells(in, out) == Status::ok;
         }
         for (int k = 0; k < n; ++k) {
-            const int c = cells[k];
+            double* sigma = &sigma_v_[6 * static_cast<size_t>(cells[k])];
             if (block_ok) {
-                sigma_v_[c] = from_voigt(&block_out_[6 * k]);
-            } else if (g.law->stress(rate_[c], sigma_v_[c], nullptr) != Status::ok) {
-                sigma_v_[c] = Mat3::Constant(NAN);
+                for (int p = 0; p < 6; ++p) sigma[p] = block_out_[6 * k + p];
+                continue;
             }
+            Mat3 S;
+            if (g.law->stress(from_voigt(&rate_[6 * static_cast<size_t>(cells[k])]), S, nullptr) == Status::ok)
+                to_voigt(S, sigma);
+            else
+                for (int p = 0; p < 6; ++p) sigma[p] = NAN;
         }
     }
     viscous_ready_ = true;

@@ -4,7 +4,8 @@
 // the level and the contact blocks' nodal pressures.
 //
 // The cell stresses of a level are evaluated once, for every cell, at the first request after
-// set_level(), and then read from a per-level store: von Mises, the viscous dissipation and the
+// set_level(), and then read from a per-level store (six Voigt components per cell, which the
+// bulk calls of ABI 2.4 hand out as they are): von Mises, the viscous dissipation and the
 // stress invariants all need σ_v and ε̇ of every cell, so they share one evaluation. Laws with
 // the block interface (vfsim/cell_block.hpp) are called once per group of cells with the 3D
 // layout (a plane-strain F has F_zz = 1), which returns S_zz as stress() does, or in 2D once
@@ -44,6 +45,9 @@ public:
     Mat3 elastic_cauchy_stress(int c) const override;
     Mat3 viscous_stress(int c) const override;
     Mat3 strain_rate(int c) const override;
+    const double* elastic_cauchy_stresses() const override;
+    const double* viscous_stresses() const override;
+    const double* strain_rates() const override;
     double density(int c) const override;
     double signal(int slot) const override { return signals_.value(slot); }
     int num_contact_facets(int contact) const override;
@@ -69,7 +73,7 @@ private:
     bool plane_strain_elastic(const PlaneStrainBlock& block, bool history, const std::vector<int>& cells) const;
     void block_history(const std::vector<int>& cells, const double*& h, double*& h_new, const int*& offset) const;
     mutable bool elastic_ready_ = false, viscous_ready_ = false;
-    mutable std::vector<Mat3> sigma_el_, sigma_v_, rate_;
+    mutable std::vector<double> sigma_el_, sigma_v_, rate_;  ///< 6 Voigt components per cell
     struct MaterialGroup {  ///< the cells of one elastic law and its block interfaces (null: none)
         const Material* law;
         const MaterialBlock* block;

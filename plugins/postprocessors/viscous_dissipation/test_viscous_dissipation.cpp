@@ -127,3 +127,30 @@ TEST_CASE("viscous_dissipation: a restarted run reports exactly what an uninterr
     ViscousDissipation other("cover");
     CHECK_THROWS_AS(other.load_state(whole->save_state().substr(0, 12)), vfsim::Error);
 }
+
+TEST_CASE("viscous_dissipation: the view's bulk tensors give what the per-cell calls give", "[viscous_dissipation]") {
+    // Full symmetric tensors (3D-like, all six components), so the doubled shears are checked.
+    auto sym3 = [](double xx, double yy, double zz, double xy, double yz, double xz) {
+        Mat3 m;
+        m << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+        return m;
+    };
+    MockStepView v;
+    v.cells.resize(3);
+    v.cells[0].area = 1e-6, v.cells[1].area = 3e-6, v.cells[2].area = 2e-6;
+    v.cells[2].region = "body";
+    auto fill = [&](MockStepView& s, int n) {
+        for (int c = 0; c < 3; ++c) {
+            s.cells[c].rate = sym3(10 * std::sin(0.3 * n + c), -4.0 * c, 0.3 * n, std::cos(0.2 * n), 1.0 + c, -0.5 * n);
+            s.cells[c].sigma_v = (0.5 + c) * s.cells[c].rate + Mat3::Identity() * (0.1 * n);
+        }
+    };
+    ViscousDissipation per_cell("cover"), bulk("cover");
+    const auto a = play(per_cell, v, 30, 1e-3, fill);
+    v.bulk = true;
+    const auto b = play(bulk, v, 30, 1e-3, fill);
+    CHECK(vfsim::testing::identical(a, b));
+    // σ_v : ε̇ in Voigt form is the full double contraction
+    const Mat3 s = sym3(1.0, 2.0, 3.0, 4.0, 5.0, 6.0), e = sym3(-2.0, 0.5, 7.0, 1.5, -3.0, 2.5);
+    CHECK(dissipation_rate(s, e) == Approx((s.array() * e.array()).sum()).epsilon(1e-15));
+}

@@ -8,10 +8,19 @@
 
 #include <vfsim/error.hpp>
 
+#include "../common/stress.hpp"
+
 namespace vfsim::post {
 
+double dissipation_rate_voigt(const double* s, const double* e) {
+    return s[0] * e[0] + s[1] * e[1] + s[2] * e[2] + 2.0 * (s[3] * e[3] + s[4] * e[4] + s[5] * e[5]);
+}
+
 double dissipation_rate(const Mat3& sigma_v, const Mat3& strain_rate) {
-    return (sigma_v.array() * strain_rate.array()).sum();
+    const double s[6] = {sigma_v(0, 0), sigma_v(1, 1), sigma_v(2, 2), sigma_v(0, 1), sigma_v(1, 2), sigma_v(0, 2)};
+    const double e[6] = {strain_rate(0, 0), strain_rate(1, 1), strain_rate(2, 2),
+                         strain_rate(0, 1), strain_rate(1, 2), strain_rate(0, 2)};
+    return dissipation_rate_voigt(s, e);
 }
 
 ViscousDissipation::ViscousDissipation(std::string region) : region_(std::move(region)) {
@@ -26,8 +35,10 @@ void ViscousDissipation::observe(const StepView& s, double*) {
         region_mean_ = TrapezoidMean{};
     }
     if (!in_window(s)) return;
+    const double* sv = cell_tensors(s, CellTensor::viscous_stress, sv_);
+    const double* rate = cell_tensors(s, CellTensor::strain_rate, rate_);
     for (int c = 0; c < s.num_cells(); ++c) {
-        w_[c] = dissipation_rate(s.viscous_stress(c), s.strain_rate(c));
+        w_[c] = dissipation_rate_voigt(sv + 6 * c, rate + 6 * c);
         cell_sum_[c] += w_[c];
     }
     region_mean_.add(s.time(), cells_.average(w_));

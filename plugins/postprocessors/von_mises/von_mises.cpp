@@ -13,9 +13,16 @@
 
 namespace vfsim::post {
 
+// The differences of the normal stresses, not σ − (tr σ/3) I: no cancellation against a large
+// hydrostatic part.
+double von_mises_voigt(const double* s) {
+    const double a = s[0] - s[1], b = s[1] - s[2], c = s[2] - s[0];
+    return std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+}
+
 double von_mises(const Mat3& sigma) {
-    const Mat3 dev = sigma - (sigma.trace() / 3.0) * Mat3::Identity();
-    return std::sqrt(1.5 * (dev.array() * dev.array()).sum());
+    const double s[6] = {sigma(0, 0), sigma(1, 1), sigma(2, 2), sigma(0, 1), sigma(1, 2), sigma(0, 2)};
+    return von_mises_voigt(s);
 }
 
 VonMises::VonMises(std::string region) : region_(std::move(region)) {
@@ -31,8 +38,12 @@ void VonMises::observe(const StepView& s, double*) {
         samples_ = 0;
     }
     if (!in_window(s)) return;
+    const double* el = cell_tensors(s, CellTensor::elastic_cauchy_stress, el_);
+    const double* v = cell_tensors(s, CellTensor::viscous_stress, v_);
     for (int c = 0; c < s.num_cells(); ++c) {
-        vm_[c] = von_mises(total_cauchy_stress(s, c));
+        double sigma[6];  // σ = σ_el + σ_v
+        for (int p = 0; p < 6; ++p) sigma[p] = el[6 * c + p] + v[6 * c + p];
+        vm_[c] = von_mises_voigt(sigma);
         cell_sum_[c] += vm_[c];
     }
     region_sum_ += cells_.average(vm_);
