@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <iostream>
+#include <limits>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -430,4 +431,24 @@ TEST_CASE("assembly in blocks equals the assembly cell by cell, 2D", "[blocks][k
 
 TEST_CASE("assembly in blocks equals the assembly cell by cell, 3D", "[blocks][kernel][kernel3d]") {
     assemblies_match([] { return testing::structured_box(1.0, 0.5, 0.5, 3, 2, 2, 0.2, 4); });
+}
+
+TEST_CASE("all_finite: Inf and NaN anywhere in a block are found, every finite value passes", "[blocks]") {
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> x = {0.0,
+                             -0.0,
+                             1.0,
+                             -3.5e300,
+                             std::numeric_limits<double>::max(),
+                             std::numeric_limits<double>::denorm_min(),
+                             -std::numeric_limits<double>::min()};
+    CHECK(vfsim::cells::all_finite(x.data(), static_cast<int>(x.size())));
+    CHECK(vfsim::cells::all_finite(x.data(), 0));
+    for (const double bad : {inf, -inf, nan, -nan}) {
+        for (size_t at = 0; at < x.size(); ++at) {
+            std::vector<double> y = x;
+            y[at] = bad;
+            CHECK_FALSE(vfsim::cells::all_finite(y.data(), static_cast<int>(y.size())));
+        }
+    }
 }

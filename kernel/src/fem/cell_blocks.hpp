@@ -8,6 +8,8 @@
 // allocates nothing.
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <map>
 #include <utility>
 #include <vector>
@@ -99,6 +101,20 @@ struct CellBlocks {
     }
 };
 
+/// True when no x[0..n) is Inf or NaN (its exponent bits are not all set). One integer OR per
+/// value and no branch, so it vectorises: a std::isfinite branch per value was a tenth of the
+/// block pass.
+inline bool all_finite(const double* x, int n) {
+    constexpr std::uint64_t exponent = 0x7ff0000000000000ULL;
+    std::uint64_t bad = 0;
+    for (int k = 0; k < n; ++k) {
+        std::uint64_t b;
+        std::memcpy(&b, x + k, sizeof b);
+        bad |= static_cast<std::uint64_t>((b & exponent) == exponent);
+    }
+    return bad == 0;
+}
+
 /// F = I + Σ_a u_a ⊗ ∇N_a (1) of cell c into f[Dim·i + J], summed in the order of
 /// P1Elements::deformation_gradient (so the values are the same bit for bit).
 template <int Dim>
@@ -156,8 +172,7 @@ bool evaluate_blocks(const P1Elements<Dim>& el, CellBlocks<Dim>& w, const double
         out.S = &w.S[nv * b.begin];
         out.C = tangent ? &w.C[nv * nv * b.begin] : nullptr;
         if (b.material->stress_cells(in, out) != Status::ok) return false;
-        for (int k = nv * b.begin; k < nv * b.end; ++k)
-            if (!std::isfinite(w.S[k])) return false;
+        if (!all_finite(&w.S[nv * b.begin], nv * (b.end - b.begin))) return false;
         if (!b.viscosity || !v) continue;
         for (int s = b.begin; s < b.end; ++s) strain_rate<Dim>(el, w.slot_cell[s], *v, &w.rate[nv * s]);
         RateCells<Dim> rin;
