@@ -38,6 +38,8 @@ set(broken_cases
   "broken_flow_exit_bernoulli|separation in the diverging channel"
   "broken_post_nondeterministic|deterministic"
   "broken_post_no_restart|restart: save_state/load_state continue bitwise"
+  # a postprocessor that reads the view's bulk stresses (ABI 2.4) with the in-plane stride 3
+  "broken_post_bulk_stride|bulk tensors = per-cell calls"
   # a block interface (ABI 2.2) that returns 2 S_xy in plane strain
   "broken_block_shear|block = per cell, plane strain|materials/swelling_svk/swelling_svk.cpp"
   # a plane-strain block with S_zz (ABI 2.3) by the small-strain rule S_zz = ν (S_xx + S_yy),

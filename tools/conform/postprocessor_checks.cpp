@@ -124,11 +124,23 @@ Mat3 cell_gradient(const Strip& s, int c, const std::vector<Vec3>& f) {
 
 class SyntheticStep final : public StepView {
 public:
-    SyntheticStep(const Strip& s, int step, int signals) : s_(s), step_(step), signals_(signals) {
+    /// `bulk`: also hand out every cell's tensors at once (StepView bulk calls, ABI 2.4), the
+    /// Voigt components of the per-cell values; otherwise null, as a view without a store.
+    SyntheticStep(const Strip& s, int step, int signals, bool bulk) : s_(s), step_(step), signals_(signals) {
         const double t = time();
         for (const Vec3& X : s.X) {
             u_.push_back(displacement_at(X, t));
             v_.push_back(velocity_at(X, t));
+        }
+        if (!bulk) return;
+        static constexpr int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
+        for (int c = 0; c < num_cells(); ++c) {
+            const Mat3 se = elastic_cauchy_stress(c), sv = viscous_stress(c), r = strain_rate(c);
+            for (const auto& p : pair) {
+                el_.push_back(se(p[0], p[1]));
+                sv_.push_back(sv(p[0], p[1]));
+                rate_.push_back(r(p[0], p[1]));
+            }
         }
     }
     int step() const override { return step_; }
@@ -190,10 +202,15 @@ public:
         return power;
     }
 
+    const double* elastic_cauchy_stresses() const override { return el_.empty() ? nullptr : el_.data(); }
+    const double* viscous_stresses() const override { return sv_.empty() ? nullptr : sv_.data(); }
+    const double* strain_rates() const override { return rate_.empty() ? nullptr : rate_.data(); }
+
 private:
     const Strip& s_;
     int step_, signals_;
     std::vector<Vec3> u_, v_;
+    std::vector<double> el_, sv_, rate_;  ///< bulk store (6 per cell), empty without
 };
 
 /// Every signal and contact block asked for exists; the names are remembered.
@@ -243,10 +260,11 @@ struct Pass {
     std::string error;  ///< what observe()/finish() threw
 };
 
-void observe_steps(Postprocessor& p, const Strip& s, int signals, int from, int to, std::size_t ncols, Pass& out) {
+void observe_steps(Postprocessor& p, const Strip& s, int signals, int from, int to, std::size_t ncols, Pass& out,
+                   bool bulk = false) {
     std::vector<double> buffer(ncols + guard_cells);
     for (int k = from; k <= to; ++k) {
-        const SyntheticStep view(s, k, signals);
+        const SyntheticStep view(s, k, signals, bulk);
         std::fill(buffer.begin(), buffer.end(), guard_value());
         p.observe(view, buffer.data());
         bool overwritten = false;
@@ -274,8 +292,8 @@ void make_fresh(const TypeEntry& e, const ParamValues& v, Fresh& f) {
     }
 }
 
-/// Steps 0 … total_steps and finish() on a fresh instance.
-Pass full_run(const TypeEntry& e, const ParamValues& v, const Strip& s) {
+/// Steps 0 … total_steps and finish() on a fresh instance; `bulk`: on views with the bulk store.
+Pass full_run(const TypeEntry& e, const ParamValues& v, const Strip& s, bool bulk = false) {
     Pass out;
     Fresh f;
     make_fresh(e, v, f);
@@ -284,7 +302,7 @@ Pass full_run(const TypeEntry& e, const ParamValues& v, const Strip& s) {
         return out;
     }
     try {
-        observe_steps(*f.p, s, static_cast<int>(f.setup.signals.size()), 0, n_steps, f.ncols, out);
+        observe_steps(*f.p, s, static_cast<int>(f.setup.signals.size()), 0, n_steps, f.ncols, out, bulk);
         f.p->finish(out.results);
     } catch (const std::exception& err) {
         out.error = err.what();
@@ -459,6 +477,17 @@ void check_postprocessor(const TypeEntry& e, const ParamValues& v, TypeReport& r
         out.push_back(row("deterministic (same run twice -> same bits)", "identical columns and results",
                           diff.empty() ? "same bits (serial and 2 threads)" : where + " differs: " + diff,
                           diff.empty()));
+    }
+
+    // --- the bulk calls of ABI 2.4: the kernel's view hands out every cell's tensors at once,
+    // a view of one's own may not; both must give the same run (a wrong stride or Voigt order
+    // in a postprocessor that reads the bulk arrays shows here)
+    {
+        const Pass b = full_run(e, v, strip, true);
+        const std::string diff = b.error.empty() ? difference(a, b, 0, cols) : "threw: " + b.error;
+        out.push_back(row("bulk tensors = per-cell calls (StepView ABI 2.4)",
+                          "same bits with and without the view's bulk store",
+                          diff.empty() ? "same bits" : "with the bulk store: " + diff, diff.empty()));
     }
 
     // --- restart equivalence: save after step k, continue in a fresh instance
