@@ -7,33 +7,21 @@
 //
 // as a plugin written for the 2D in-plane layout would do. `vfsim conform` must fail "bulk
 // tensors = per-cell calls".
-#include <algorithm>
-#include <cstring>
-#include <limits>
-
 #include <vfsim/plugin.hpp>
-#include <vfsim/postprocessor.hpp>
+
+#include "broken_post.hpp"
 
 namespace {
 
-class MeanSigmaXX final : public vfsim::Postprocessor {
+class MeanSigmaXX final : public vfsim::broken::MaxOfColumn {
 public:
-    std::vector<std::string> columns() const override { return {"mean_sigma_xx_pa"}; }
+    MeanSigmaXX() : MaxOfColumn("mean_sigma_xx_pa", "max_mean_sigma_xx_pa") {}
     void observe(const vfsim::StepView& s, double* row) override {
         double sum = 0;
         const double* el = s.elastic_cauchy_stresses();
         for (int c = 0; c < s.num_cells(); ++c) sum += el ? el[3 * c] : s.elastic_cauchy_stress(c)(0, 0);
-        row[0] = sum / s.num_cells();
-        max_ = std::max(max_, row[0]);
+        record(row, sum / s.num_cells());
     }
-    void finish(vfsim::Results& r) override { r.scalar("max_mean_sigma_xx_pa", max_); }
-    std::string save_state() const override { return std::string(reinterpret_cast<const char*>(&max_), sizeof max_); }
-    void load_state(const std::string& s) override {
-        if (s.size() == sizeof max_) std::memcpy(&max_, s.data(), sizeof max_);
-    }
-
-private:
-    double max_ = -std::numeric_limits<double>::infinity();
 };
 
 void register_all(vfsim::Registry& r) {

@@ -6,35 +6,24 @@
 // so the same run gives other bits a second time (what a sum over an unordered container, a
 // random tie-break or a static cache does in real code). `vfsim conform` must fail
 // "deterministic".
-#include <algorithm>
 #include <atomic>
-#include <cstring>
-#include <limits>
 
 #include <vfsim/plugin.hpp>
-#include <vfsim/postprocessor.hpp>
+
+#include "broken_post.hpp"
 
 namespace {
 
 std::atomic<long> calls{0};
 
-class Jitter final : public vfsim::Postprocessor {
+class Jitter final : public vfsim::broken::MaxOfColumn {
 public:
-    std::vector<std::string> columns() const override { return {"mean_uy_m"}; }
+    Jitter() : MaxOfColumn("mean_uy_m", "max_mean_uy_m") {}
     void observe(const vfsim::StepView& s, double* row) override {
         double sum = 0;
         for (int n = 0; n < s.num_nodes(); ++n) sum += s.displacement(n).y();
-        row[0] = sum / s.num_nodes() + 1e-12 * static_cast<double>(calls++);
-        max_ = std::max(max_, row[0]);
+        record(row, sum / s.num_nodes() + 1e-12 * static_cast<double>(calls++));
     }
-    void finish(vfsim::Results& r) override { r.scalar("max_mean_uy_m", max_); }
-    std::string save_state() const override { return std::string(reinterpret_cast<const char*>(&max_), sizeof max_); }
-    void load_state(const std::string& s) override {
-        if (s.size() == sizeof max_) std::memcpy(&max_, s.data(), sizeof max_);
-    }
-
-private:
-    double max_ = -std::numeric_limits<double>::infinity();
 };
 
 void register_all(vfsim::Registry& r) {
