@@ -121,13 +121,17 @@ template <int Dim>
 inline void deformation_gradient(const P1Elements<Dim>& el, int c, const Eigen::VectorXd& u, double* f) {
     const auto& g = el.grad[c];
     const auto& dof = el.cell_dof[c];
+    // Summed in a local array: f may alias u as far as the compiler knows, so summing in place
+    // stored and reloaded every term.
+    double F[Dim * Dim];
     for (int i = 0; i < Dim; ++i)
-        for (int J = 0; J < Dim; ++J) f[Dim * i + J] = i == J ? 1.0 : 0.0;
+        for (int J = 0; J < Dim; ++J) F[Dim * i + J] = i == J ? 1.0 : 0.0;
     for (int a = 0; a < Dim + 1; ++a)
         for (int i = 0; i < Dim; ++i) {
             const double ua = u[dof[Dim * a + i]];
-            for (int J = 0; J < Dim; ++J) f[Dim * i + J] += ua * g[a][J];
+            for (int J = 0; J < Dim; ++J) F[Dim * i + J] += ua * g[a][J];
         }
+    for (int k = 0; k < Dim * Dim; ++k) f[k] = F[k];
 }
 
 /// ε̇ = sym Σ_a v_a ⊗ ∇N_a (1/s) of cell c in Voigt order into r, summed in the order of
