@@ -133,10 +133,9 @@ public:
             v_.push_back(velocity_at(X, t));
         }
         if (!bulk) return;
-        static constexpr int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
         for (int c = 0; c < num_cells(); ++c) {
             const Mat3 se = elastic_cauchy_stress(c), sv = viscous_stress(c), r = strain_rate(c);
-            for (const auto& p : pair) {
+            for (const auto& p : voigt_pairs) {
                 el_.push_back(se(p[0], p[1]));
                 sv_.push_back(sv(p[0], p[1]));
                 rate_.push_back(r(p[0], p[1]));
@@ -162,7 +161,8 @@ public:
         const Mat3 E = 0.5 * (F.transpose() * F - Mat3::Identity());
         const double lambda = young * poisson / ((1 + poisson) * (1 - 2 * poisson)), mu = young / (2 * (1 + poisson));
         const Mat3 S = lambda * E.trace() * Mat3::Identity() + 2 * mu * E;
-        return F * S * F.transpose() / F.determinant();
+        const Mat3 sigma = F * S * F.transpose() / F.determinant();
+        return 0.5 * (sigma + sigma.transpose());  // symmetric to the bit, as a view's store is
     }
     Mat3 viscous_stress(int cell) const override { return 2 * eta * strain_rate(cell); }
     Mat3 strain_rate(int cell) const override {

@@ -5,37 +5,23 @@
 ///
 ///     σ = σ_el + σ_v            (Pa, 3×3 incl. σ_zz; physics-spec §3.3)
 ///
-/// from the region's own laws through the step view, so no postprocessor re-implements a law.
-#include <vector>
-
+/// from the region's own laws through the step view (its bulk arrays, cell_tensors() of
+/// vfsim/postprocessor.hpp), so no postprocessor re-implements a law.
 #include <vfsim/postprocessor.hpp>
 
 namespace vfsim::post {
 
-/// σ_el + σ_v of cell c at the view's level (Pa).
-inline Mat3 total_cauchy_stress(const StepView& s, int c) { return s.elastic_cauchy_stress(c) + s.viscous_stress(c); }
+/// σ = σ_el + σ_v of cell c (Pa) from the views' bulk arrays (vfsim/postprocessor.hpp
+/// cell_tensors()), as six Voigt components.
+inline void total_stress_voigt(const double* el, const double* v, int c, double* sigma) {
+    for (int p = 0; p < 6; ++p) sigma[p] = el[6 * c + p] + v[6 * c + p];
+}
 
-/// A per-cell tensor of the view.
-enum class CellTensor { elastic_cauchy_stress, viscous_stress, strain_rate };
-
-/// That tensor of every cell at the view's level, six Voigt components per cell, [6c + p] with p
-/// in the order xx, yy, zz, xy, yz, xz: the view's own store where it keeps one (the bulk calls
-/// of ABI 2.4, one virtual call per level), else gathered into `scratch` from the per-cell calls.
-inline const double* cell_tensors(const StepView& s, CellTensor which, std::vector<double>& scratch) {
-    const double* bulk = which == CellTensor::elastic_cauchy_stress ? s.elastic_cauchy_stresses()
-                         : which == CellTensor::viscous_stress      ? s.viscous_stresses()
-                                                                    : s.strain_rates();
-    if (bulk) return bulk;
-    static constexpr int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
-    const int nc = s.num_cells();
-    scratch.resize(6 * static_cast<size_t>(nc));
-    for (int c = 0; c < nc; ++c) {
-        const Mat3 t = which == CellTensor::elastic_cauchy_stress ? s.elastic_cauchy_stress(c)
-                       : which == CellTensor::viscous_stress      ? s.viscous_stress(c)
-                                                                  : s.strain_rate(c);
-        for (int p = 0; p < 6; ++p) scratch[6 * static_cast<size_t>(c) + p] = t(pair[p][0], pair[p][1]);
-    }
-    return scratch.data();
+/// The symmetric 3×3 tensor of six Voigt components (xx, yy, zz, xy, yz, xz).
+inline Mat3 from_voigt(const double* s) {
+    Mat3 m;
+    m << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
+    return m;
 }
 
 /// The principal invariants of a 3×3 stress (models spec §5 StressI1/I2/I3Field):

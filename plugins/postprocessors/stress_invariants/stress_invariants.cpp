@@ -26,23 +26,19 @@ void StressInvariantsMeasure::observe(const StepView& s, double*) {
     if (!in_window(s)) return;
     const double* el = cell_tensors(s, CellTensor::elastic_cauchy_stress, el_);
     const double* v = cell_tensors(s, CellTensor::viscous_stress, v_);
-    auto total = [&](int c) {  // σ = σ_el + σ_v from the Voigt components
-        const double* a = el + 6 * c;
-        const double* b = v + 6 * c;
-        Mat3 sigma;
-        sigma << a[0] + b[0], a[3] + b[3], a[5] + b[5], a[3] + b[3], a[1] + b[1], a[4] + b[4], a[5] + b[5], a[4] + b[4],
-            a[2] + b[2];
-        return sigma;
-    };
+    ph_.resize(static_cast<size_t>(s.num_cells()));
     for (int c = 0; c < s.num_cells(); ++c) {
-        const Mat3 sigma = total(c);
+        double voigt[6];
+        total_stress_voigt(el, v, c, voigt);
+        const Mat3 sigma = from_voigt(voigt);
         const StressInvariants inv = stress_invariants(sigma);
         sum_[0][c] += inv.i1;
         sum_[1][c] += inv.i2;
         sum_[2][c] += inv.i3;
-        sum_[3][c] += hydrostatic_pressure(sigma);
+        ph_[c] = hydrostatic_pressure(sigma);
+        sum_[3][c] += ph_[c];
     }
-    for (const int c : cells_.cells) max_ph_ = std::max(max_ph_, hydrostatic_pressure(total(c)));
+    for (const int c : cells_.cells) max_ph_ = std::max(max_ph_, ph_[c]);
     ++samples_;
 }
 

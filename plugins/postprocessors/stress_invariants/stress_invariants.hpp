@@ -48,7 +48,8 @@ private:
     std::array<std::vector<double>, 4> sum_;  ///< Σ_{n∈W_A} of I₁, I₂, I₃, p_h per cell
     double max_ph_ = 0;                       ///< max over W_A and the region's cells of p_h (Pa)
     long samples_ = 0;                        ///< #W_A observed
-    std::vector<double> el_, v_;              ///< scratch for a view without bulk stresses (stress.hpp)
+    std::vector<double> el_, v_;              ///< scratch for a view without bulk stresses (cell_tensors)
+    std::vector<double> ph_;                  ///< p_h of the current sample, per cell (Pa)
 };
 
 }  // namespace vfsim::post

@@ -8,8 +8,6 @@
 
 #include <vfsim/error.hpp>
 
-#include "../common/stress.hpp"
-
 namespace vfsim::post {
 
 double dissipation_rate_voigt(const double* s, const double* e) {

@@ -24,7 +24,8 @@
 
 namespace vfsim::post {
 
-/// σ_v : ε̇ (W/m³) from the viscous stress (Pa) and the strain rate (1/s).
+/// σ_v : ε̇ (W/m³) from the symmetric viscous stress (Pa) and strain rate (1/s); their upper
+/// triangles are read.
 double dissipation_rate(const Mat3& sigma_v, const Mat3& strain_rate);
 /// The same of symmetric tensors in Voigt components (xx, yy, zz, xy, yz, xz): the shears twice.
 double dissipation_rate_voigt(const double* sigma_v, const double* strain_rate);
@@ -44,7 +45,7 @@ private:
     std::string region_;
     RegionCells cells_;
     std::vector<double> w_;          ///< w of the current sample, per cell (W/m³)
-    std::vector<double> sv_, rate_;  ///< scratch for a view without bulk tensors (stress.hpp)
+    std::vector<double> sv_, rate_;  ///< scratch for a view without bulk tensors (cell_tensors)
     std::vector<double> cell_sum_;   ///< Σ_{n∈W_A} w(c, t_n) (W/m³)
     TrapezoidMean region_mean_;      ///< of w̄(t) over W_A
 };

@@ -41,8 +41,8 @@ void VonMises::observe(const StepView& s, double*) {
     const double* el = cell_tensors(s, CellTensor::elastic_cauchy_stress, el_);
     const double* v = cell_tensors(s, CellTensor::viscous_stress, v_);
     for (int c = 0; c < s.num_cells(); ++c) {
-        double sigma[6];  // σ = σ_el + σ_v
-        for (int p = 0; p < 6; ++p) sigma[p] = el[6 * c + p] + v[6 * c + p];
+        double sigma[6];
+        total_stress_voigt(el, v, c, sigma);
         vm_[c] = von_mises_voigt(sigma);
         cell_sum_[c] += vm_[c];
     }

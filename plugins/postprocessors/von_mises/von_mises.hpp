@@ -24,7 +24,7 @@
 
 namespace vfsim::post {
 
-/// sqrt(3/2 σ_dev : σ_dev) of a 3×3 stress σ (Pa).
+/// sqrt(3/2 σ_dev : σ_dev) of a symmetric 3×3 stress σ (Pa; its upper triangle is read).
 double von_mises(const Mat3& sigma);
 /// The same of a symmetric stress in Voigt components s = (xx, yy, zz, xy, yz, xz) (Pa):
 /// sqrt(½[(s_xx − s_yy)² + (s_yy − s_zz)² + (s_zz − s_xx)²] + 3(s_xy² + s_yz² + s_xz²)).
@@ -45,7 +45,7 @@ private:
     std::string region_;
     RegionCells cells_;
     std::vector<double> vm_;        ///< σ_vm of the current sample, per cell (Pa)
-    std::vector<double> el_, v_;    ///< scratch for a view without bulk stresses (stress.hpp)
+    std::vector<double> el_, v_;    ///< scratch for a view without bulk stresses (cell_tensors)
     std::vector<double> cell_sum_;  ///< Σ_{n∈W_A} σ_vm(c, t_n), per cell (Pa)
     double region_sum_ = 0;         ///< Σ_{n∈W_A} region average (Pa)
     long samples_ = 0;              ///< #W_A observed
