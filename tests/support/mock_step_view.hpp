@@ -86,10 +86,9 @@ public:
 private:
     const double* voigt(Mat3 MockCell::*member, std::vector<double>& out) const {
         if (!bulk) return nullptr;
-        static constexpr int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
         out.resize(6 * cells.size());
         for (size_t c = 0; c < cells.size(); ++c)
-            for (int p = 0; p < 6; ++p) out[6 * c + p] = (cells[c].*member)(pair[p][0], pair[p][1]);
+            for (int p = 0; p < 6; ++p) out[6 * c + p] = (cells[c].*member)(voigt_pairs[p][0], voigt_pairs[p][1]);
         return out.data();
     }
     mutable std::vector<double> el_, sv_, rate_;
@@ -192,6 +191,50 @@ inline bool identical(const MockResults& a, const MockResults& b) {
             if (!same_bits(v[i], b.fields.at(k)[i])) return false;
     }
     return true;
+}
+
+/// Synthetic stresses of sample n with all six components set, different per cell, so that a
+/// postprocessor reading the wrong Voigt slot or cell gives another answer (Pa): the view's
+/// cells' σ_el and σ_v, for the bulk-store tests.
+inline void full_stresses(MockStepView& s, int n) {
+    auto sym = [](double xx, double yy, double zz, double xy, double yz, double xz) {
+        Mat3 m;
+        m << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+        return m;
+    };
+    for (size_t k = 0; k < s.cells.size(); ++k) {
+        const double c = static_cast<double>(k);
+        s.cells[k].sigma_el = sym(100 * std::sin(0.3 * n + c), -40.0 * c, 17 * std::cos(0.1 * n), 9.0 * n, 5.0 * c - n,
+                                  3.0 * std::sin(n));
+        s.cells[k].sigma_v = sym(2.0 * n, -c, 0.5, 3 * std::sin(0.7 * n), 1.5, -2.0 * c);
+    }
+}
+
+/// play() on a fresh object from make() twice, on views without and with the bulk store
+/// (StepView ABI 2.4); true when both give the same bits. `bulk_run` gets the second results.
+template <class Make>
+bool same_with_bulk_store(const Make& make, MockStepView v, int total_steps, double dt,
+                          const std::function<void(MockStepView&, int)>& fill, MockResults& bulk_run) {
+    auto a = make();
+    v.bulk = false;
+    const MockResults per_cell = play(*a, v, total_steps, dt, fill);
+    auto b = make();
+    v.bulk = true;
+    bulk_run = play(*b, v, total_steps, dt, fill);
+    return identical(per_cell, bulk_run);
+}
+
+/// Mean over the window W_A (n ≥ ⌊(total_steps + 1)/2⌋) of f(cell c) after fill(view, n): the
+/// expected value of a per-cell field computed from the cells' own tensors.
+inline double window_mean(MockStepView v, int total_steps, const std::function<void(MockStepView&, int)>& fill, int c,
+                          const std::function<double(const MockCell&)>& f) {
+    double sum = 0;
+    int count = 0;
+    for (int n = (total_steps + 1) / 2; n <= total_steps; ++n, ++count) {
+        fill(v, n);
+        sum += f(v.cells.at(c));
+    }
+    return sum / count;
 }
 
 }  // namespace vfsim::testing

@@ -318,10 +318,10 @@ void step_view_matches(const std::function<Mesh()>& mesh, Offer offer) {
             CHECK((r.array() == vc.strain_rate(c).array()).all());
             CHECK(std::abs(se(2, 2)) > 0);  // σ_zz of the swollen plane-strain state is not zero
         }
-        // The bulk calls (ABI 2.4) hand out the same store: every component of every cell,
-        // bit for bit, in the Voigt order xx, yy, zz, xy, yz, xz; the strain rate is the
-        // element's own sym ∇v, and the inline F of System::deformation_gradients its per-cell F.
-        static constexpr int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
+        // The bulk calls (ABI 2.4) against the laws called here directly: σ_el = F S Fᵀ / det F
+        // and σ_v of the per-cell system's own law objects, in the Voigt order xx, yy, zz, xy,
+        // yz, xz (exactly, through the per-cell path; to round-off through the blocks); ε̇
+        // against the element's sym ∇v bit for bit.
         const int nc = blocks->mesh().num_cells();
         for (const SystemStepView* view : {&vb, &vc}) {
             const double *el = view->elastic_cauchy_stresses(), *vs = view->viscous_stresses(),
@@ -329,18 +329,34 @@ void step_view_matches(const std::function<Mesh()>& mesh, Offer offer) {
             REQUIRE(el != nullptr);
             REQUIRE(vs != nullptr);
             REQUIRE(er != nullptr);
-            int mismatches = 0;
+            double el_worst = 0, el_scale = 0, v_worst = 0, v_scale = 0;
+            int rate_mismatches = 0;
             for (int c = 0; c < nc; ++c) {
-                const Mat3 se = view->elastic_cauchy_stress(c), sv = view->viscous_stress(c), r = view->strain_rate(c);
-                const Mat3 r_elem = cells->strain_rate(c, v);
+                StressPoint sp;
+                sp.F = cells->deformation_gradient(c, u);
+                Mat3 S;
+                REQUIRE(cells->material(c).stress(sp, S, nullptr) == Status::ok);
+                const Mat3 sigma = sp.F * S * sp.F.transpose() / sp.F.determinant();
+                const Mat3 rate = cells->strain_rate(c, v);
+                Mat3 Sv = Mat3::Zero();
+                if (const auto& visc = cells->regions()[cells->cell_region()[c]].viscosity)
+                    REQUIRE(visc->stress(rate, Sv, nullptr) == Status::ok);
                 for (int p = 0; p < 6; ++p) {
-                    const int I = pair[p][0], J = pair[p][1];
-                    mismatches += el[6 * c + p] != se(I, J) || el[6 * c + p] != se(J, I);
-                    mismatches += vs[6 * c + p] != sv(I, J) || er[6 * c + p] != r(I, J);
-                    mismatches += er[6 * c + p] != r_elem(I, J) || er[6 * c + p] != r_elem(J, I);
+                    const int I = voigt_pairs[p][0], J = voigt_pairs[p][1];
+                    el_worst = std::max(el_worst, std::abs(el[6 * c + p] - sigma(I, J)));
+                    el_scale = std::max(el_scale, std::abs(sigma(I, J)));
+                    v_worst = std::max(v_worst, std::abs(vs[6 * c + p] - Sv(I, J)));
+                    v_scale = std::max(v_scale, std::abs(Sv(I, J)));
+                    rate_mismatches += er[6 * c + p] != rate(I, J) || er[6 * c + p] != rate(J, I);
                 }
             }
-            CHECK(mismatches == 0);
+            INFO("bulk σ_el off by " << el_worst << " of " << el_scale << " Pa, σ_v by " << v_worst << " of " << v_scale
+                                     << " Pa");
+            CHECK(el_scale > 10.0);
+            CHECK(v_scale > 0.0);
+            CHECK(el_worst <= (view == &vc ? 0.0 : 1e-12 * el_scale));
+            CHECK(v_worst <= 1e-13 * v_scale);
+            CHECK(rate_mismatches == 0);
         }
         std::vector<int> all(nc);
         for (int c = 0; c < nc; ++c) all[c] = c;

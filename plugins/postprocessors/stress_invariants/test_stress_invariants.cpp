@@ -137,3 +137,20 @@ TEST_CASE("stress_invariants: a restarted run reports exactly what an uninterrup
     StressInvariantsMeasure other("cover");
     CHECK_THROWS_AS(other.load_state(""), vfsim::Error);
 }
+
+TEST_CASE("stress_invariants: the view's bulk stresses give what the per-cell calls give", "[stress_invariants]") {
+    MockStepView v;
+    v.cells.resize(3);
+    for (int c = 0; c < 3; ++c) v.cells[c].area = (c + 1) * 1e-6;
+    v.cells[2].region = "body";
+    const auto fill = vfsim::testing::full_stresses;
+    vfsim::testing::MockResults b;
+    CHECK(vfsim::testing::same_with_bulk_store([] { return std::make_unique<StressInvariantsMeasure>("cover"); }, v, 30,
+                                               1e-3, fill, b));
+    const auto& field = b.fields.at("stress_i3_mean_pa3");  // I₃ = det σ reads all six slots
+    REQUIRE(field.size() == 3);
+    for (int c = 0; c < 3; ++c)
+        CHECK(field[c] == Approx(vfsim::testing::window_mean(v, 30, fill, c, [](const vfsim::testing::MockCell& m) {
+                              return (m.sigma_el + m.sigma_v).determinant();
+                          })).epsilon(1e-12));
+}

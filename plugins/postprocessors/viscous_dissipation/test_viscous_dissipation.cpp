@@ -145,11 +145,15 @@ TEST_CASE("viscous_dissipation: the view's bulk tensors give what the per-cell c
             s.cells[c].sigma_v = (0.5 + c) * s.cells[c].rate + Mat3::Identity() * (0.1 * n);
         }
     };
-    ViscousDissipation per_cell("cover"), bulk("cover");
-    const auto a = play(per_cell, v, 30, 1e-3, fill);
-    v.bulk = true;
-    const auto b = play(bulk, v, 30, 1e-3, fill);
-    CHECK(vfsim::testing::identical(a, b));
+    vfsim::testing::MockResults b;
+    CHECK(vfsim::testing::same_with_bulk_store([] { return std::make_unique<ViscousDissipation>("cover"); }, v, 30,
+                                               1e-3, fill, b));
+    const auto& field = b.fields.at("viscous_dissipation_mean_w_m3");  // against the full contraction
+    REQUIRE(field.size() == 3);
+    for (int c = 0; c < 3; ++c)
+        CHECK(field[c] == Approx(vfsim::testing::window_mean(v, 30, fill, c, [](const vfsim::testing::MockCell& m) {
+                              return (m.sigma_v.array() * m.rate.array()).sum();
+                          })).epsilon(1e-13));
     // σ_v : ε̇ in Voigt form is the full double contraction
     const Mat3 s = sym3(1.0, 2.0, 3.0, 4.0, 5.0, 6.0), e = sym3(-2.0, 0.5, 7.0, 1.5, -3.0, 2.5);
     CHECK(dissipation_rate(s, e) == Approx((s.array() * e.array()).sum()).epsilon(1e-15));

@@ -137,19 +137,16 @@ TEST_CASE("von_mises: the view's bulk stresses give what the per-cell calls give
     v.cells.resize(4);
     for (int c = 0; c < 4; ++c) v.cells[c].area = (c + 1) * 1e-6;
     v.cells[3].region = "body";
-    auto fill = [](MockStepView& s, int n) {
-        for (int c = 0; c < 4; ++c) {
-            s.cells[c].sigma_el = sym(100 * std::sin(0.3 * n + c), -40.0 * c, 17 * std::cos(0.1 * n), 9.0 * n,
-                                      5.0 * c - n, 3.0 * std::sin(n));
-            s.cells[c].sigma_v = sym(2.0 * n, -c, 0.5, 3 * std::sin(0.7 * n), 1.5, -2.0 * c);
-        }
-    };
-    VonMises per_cell("cover"), bulk("cover");
-    const auto a = play(per_cell, v, 30, 1e-3, fill);
-    v.bulk = true;
-    const auto b = play(bulk, v, 30, 1e-3, fill);
-    CHECK(vfsim::testing::identical(a, b));
-    CHECK(a.at("vm_cover_mean_pa") > 0);
+    const auto fill = vfsim::testing::full_stresses;
+    vfsim::testing::MockResults b;
+    CHECK(
+        vfsim::testing::same_with_bulk_store([] { return std::make_unique<VonMises>("cover"); }, v, 30, 1e-3, fill, b));
+    const auto& field = b.fields.at("von_mises_mean_pa");  // against the textbook formula
+    REQUIRE(field.size() == 4);
+    for (int c = 0; c < 4; ++c)
+        CHECK(field[c] == Approx(vfsim::testing::window_mean(v, 30, fill, c, [](const MockCell& m) {
+                              return textbook(m.sigma_el + m.sigma_v);
+                          })).epsilon(1e-13));
     // and the Voigt formula is the textbook one: sqrt(3/2 σ_dev : σ_dev)
     const Mat3 s = sym(120.0, -35.0, 60.0, 42.0, -17.0, 8.0);
     const Mat3 dev = s - (s.trace() / 3.0) * Mat3::Identity();
