@@ -91,9 +91,7 @@ Mat3 swollen_stress(const Mat3& F, double a, double c_v, double lambda, double m
 template <int Dim>
 void voigt_tangent(double c_v_a, double lambda, double mu, double* D) {
     constexpr int nv = voigt_size<Dim>();
-    constexpr std::array<std::array<int, 2>, 6> pair =
-        Dim == 2 ? std::array<std::array<int, 2>, 6>{{{0, 0}, {1, 1}, {0, 1}}}
-                 : std::array<std::array<int, 2>, 6>{{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}};
+    constexpr auto pair = voigt_pairs<Dim>();
     const Tensor4 C = c_v_a * isotropic_tangent(lambda, mu);
     for (int p = 0; p < nv; ++p)
         for (int q = 0; q < nv; ++q) D[nv * p + q] = C(3 * pair[p][0] + pair[p][1], 3 * pair[q][0] + pair[q][1]);

@@ -87,8 +87,7 @@ private:
     const double* voigt(Mat3 MockCell::*member, std::vector<double>& out) const {
         if (!bulk) return nullptr;
         out.resize(6 * cells.size());
-        for (size_t c = 0; c < cells.size(); ++c)
-            for (int p = 0; p < 6; ++p) out[6 * c + p] = (cells[c].*member)(voigt_pairs[p][0], voigt_pairs[p][1]);
+        for (size_t c = 0; c < cells.size(); ++c) to_voigt(cells[c].*member, &out[6 * c]);
         return out.data();
     }
     mutable std::vector<double> el_, sv_, rate_;

@@ -50,19 +50,11 @@ Mat3 random_F(std::mt19937& g, int dim) {
     return F;
 }
 
-template <int Dim>
-constexpr std::array<std::array<int, 2>, 6> pairs() {
-    if constexpr (Dim == 2)
-        return {{{0, 0}, {1, 1}, {0, 1}}};
-    else
-        return {{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}};
-}
-
 /// The block of n random states against stress() point by point: every component equal (==).
 template <int Dim>
 void material_block_matches(const laws::SwellingSVK& law, double load) {
     constexpr int nv = voigt_size<Dim>();
-    constexpr auto pr = pairs<Dim>();
+    constexpr auto pr = voigt_pairs<Dim>();
     std::mt19937 g(Dim * 100 + static_cast<unsigned>(10 * load));
     const int n = 50;
     std::vector<double> F(static_cast<size_t>(n) * Dim * Dim), S(n * nv), C(n * nv * nv);
@@ -130,7 +122,7 @@ void material_block_matches(const laws::SwellingSVK& law, double load) {
 template <int Dim>
 void viscosity_block_matches(const laws::KelvinVoigt& law) {
     constexpr int nv = voigt_size<Dim>();
-    constexpr auto pr = pairs<Dim>();
+    constexpr auto pr = voigt_pairs<Dim>();
     std::mt19937 g(7 + Dim);
     std::uniform_real_distribution<double> d(-300.0, 300.0);
     const int n = 40;
@@ -342,7 +334,7 @@ void step_view_matches(const std::function<Mesh()>& mesh, Offer offer) {
                 if (const auto& visc = cells->regions()[cells->cell_region()[c]].viscosity)
                     REQUIRE(visc->stress(rate, Sv, nullptr) == Status::ok);
                 for (int p = 0; p < 6; ++p) {
-                    const int I = voigt_pairs[p][0], J = voigt_pairs[p][1];
+                    const int I = voigt_pairs<3>()[p][0], J = voigt_pairs<3>()[p][1];
                     el_worst = std::max(el_worst, std::abs(el[6 * c + p] - sigma(I, J)));
                     el_scale = std::max(el_scale, std::abs(sigma(I, J)));
                     v_worst = std::max(v_worst, std::abs(vs[6 * c + p] - Sv(I, J)));

@@ -17,14 +17,6 @@ namespace vfsim::conform {
 
 namespace {
 
-template <int Dim>
-constexpr std::array<std::array<int, 2>, 6> pairs() {
-    if constexpr (Dim == 2)
-        return {{{0, 0}, {1, 1}, {0, 1}}};
-    else
-        return {{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}};
-}
-
 /// max(worst, d) where a NaN d counts as the worst possible (a block that leaves an output
 /// unwritten, or writes NaN, must not pass as agreeing).
 double worse(double worst, double d) { return d <= worst ? worst : (std::isnan(d) ? INFINITY : d); }
@@ -72,7 +64,7 @@ template <int Dim>
 double material_block_error(const Material& m, const MaterialBlock& b, const std::vector<Mat3>& Fs, double load,
                             double M) {
     constexpr int nv = voigt_size<Dim>();
-    constexpr auto pr = pairs<Dim>();
+    constexpr auto pr = voigt_pairs<Dim>();
     const int n = static_cast<int>(Fs.size());
     BlockStates<Dim> st(m, Fs, load);
     std::vector<double> S(static_cast<size_t>(n) * nv, NAN), C(static_cast<size_t>(n) * nv * nv, NAN);
@@ -159,7 +151,7 @@ template <int Dim>
 double viscosity_block_error(const Viscosity& m, const ViscosityBlock& b, const std::vector<Mat3>& rates, double M,
                              double r0) {
     constexpr int nv = voigt_size<Dim>();
-    constexpr auto pr = pairs<Dim>();
+    constexpr auto pr = voigt_pairs<Dim>();
     const int n = static_cast<int>(rates.size());
     std::vector<double> r(static_cast<size_t>(n) * nv), S(r.size(), NAN), D(static_cast<size_t>(n) * nv * nv, NAN);
     for (int k = 0; k < n; ++k)

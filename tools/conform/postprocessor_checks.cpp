@@ -133,13 +133,12 @@ public:
             v_.push_back(velocity_at(X, t));
         }
         if (!bulk) return;
+        const std::size_t n = s.cells.size();
+        el_.resize(6 * n), sv_.resize(6 * n), rate_.resize(6 * n);
         for (int c = 0; c < num_cells(); ++c) {
-            const Mat3 se = elastic_cauchy_stress(c), sv = viscous_stress(c), r = strain_rate(c);
-            for (const auto& p : voigt_pairs) {
-                el_.push_back(se(p[0], p[1]));
-                sv_.push_back(sv(p[0], p[1]));
-                rate_.push_back(r(p[0], p[1]));
-            }
+            to_voigt(elastic_cauchy_stress(c), &el_[6 * static_cast<std::size_t>(c)]);
+            to_voigt(viscous_stress(c), &sv_[6 * static_cast<std::size_t>(c)]);
+            to_voigt(strain_rate(c), &rate_[6 * static_cast<std::size_t>(c)]);
         }
     }
     int step() const override { return step_; }

@@ -23,6 +23,8 @@
 /// The tangent of point k is the nv × nv matrix D(p, q) = C(pair p, pair q), row-major at
 /// C + nv·nv·k, i.e. the entries of the 9×9 tangent the kernel reads (material.hpp,
 /// viscosity.hpp); a block law must therefore have the minor symmetries the kernel assumes.
+#include <array>
+
 #include <vfsim/types.hpp>
 
 namespace vfsim {
@@ -32,6 +34,28 @@ template <int Dim>
 constexpr int voigt_size() {
     static_assert(Dim == 2 || Dim == 3, "plane strain (2) or 3D (3)");
     return Dim == 2 ? 3 : 6;
+}
+
+/// (I, J) of each Voigt component p in the order above: 2D xx, yy, xy; 3D xx, yy, zz, xy, yz, xz.
+template <int Dim>
+constexpr std::array<std::array<int, 2>, voigt_size<Dim>()> voigt_pairs() {
+    if constexpr (Dim == 2)
+        return {{{0, 0}, {1, 1}, {0, 1}}};
+    else
+        return {{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}};
+}
+
+/// The six 3D Voigt components of a symmetric 3×3 tensor into v (its upper triangle, I ≤ J).
+inline void to_voigt(const Mat3& t, double* v) {
+    constexpr auto pairs = voigt_pairs<3>();
+    for (int p = 0; p < 6; ++p) v[p] = t(pairs[p][0], pairs[p][1]);
+}
+
+/// The symmetric 3×3 tensor of six 3D Voigt components.
+inline Mat3 from_voigt(const double* v) {
+    Mat3 t;
+    t << v[0], v[3], v[5], v[3], v[1], v[4], v[5], v[4], v[2];
+    return t;
 }
 
 /// Input of a material block: the deformation gradients of n cells.

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include <vfsim/cell_block.hpp>
 #include <vfsim/types.hpp>
 
 namespace vfsim {
@@ -75,8 +76,8 @@ public:
 
     /// The same tensors for all cells at once (ABI 2.4), for a postprocessor that reads every
     /// cell at every level: σ_el and σ_v (Pa) and ε̇ (1/s) as 6·num_cells() values, six Voigt
-    /// components per cell, value [6c + p] with p in the order of voigt_pairs below (xx, yy,
-    /// zz, xy, yz, xz; the shears are the tensor components, not doubled), equal to the
+    /// components per cell, value [6c + p] with p in the order of voigt_pairs<3>() (cell_block.hpp: xx,
+    /// yy, zz, xy, yz, xz; the shears are the tensor components, not doubled), equal to the
     /// per-cell calls above (so a cell whose law refused its state is NaN). The first call of a
     /// level may evaluate the laws (one thread at a time, as the per-cell calls); the pointer is
     /// good until the view moves to another level, whose values it does not hold. Null (the
@@ -88,15 +89,12 @@ public:
     virtual const double* strain_rates() const { return nullptr; }
 };
 
-/// (I, J) of each Voigt component p of the bulk calls: xx, yy, zz, xy, yz, xz.
-inline constexpr int voigt_pairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
-
 /// One of the per-cell tensors of a StepView.
 enum class CellTensor { elastic_cauchy_stress, viscous_stress, strain_rate };
 
 /// That tensor of every cell at the view's level, six Voigt components per cell ([6c + p],
 /// StepView bulk calls): the view's own store where it keeps one, else gathered into `scratch`
-/// from the per-cell calls (the upper triangle of each, I ≤ J). Pa or 1/s as the tensor.
+/// from the per-cell calls (to_voigt: the upper triangle of each). Pa or 1/s as the tensor.
 inline const double* cell_tensors(const StepView& s, CellTensor which, std::vector<double>& scratch) {
     const double* bulk = which == CellTensor::elastic_cauchy_stress ? s.elastic_cauchy_stresses()
                          : which == CellTensor::viscous_stress      ? s.viscous_stresses()
@@ -104,13 +102,11 @@ inline const double* cell_tensors(const StepView& s, CellTensor which, std::vect
     if (bulk) return bulk;
     const int nc = s.num_cells();
     scratch.resize(6 * static_cast<std::size_t>(nc));
-    for (int c = 0; c < nc; ++c) {
-        const Mat3 t = which == CellTensor::elastic_cauchy_stress ? s.elastic_cauchy_stress(c)
-                       : which == CellTensor::viscous_stress      ? s.viscous_stress(c)
-                                                                  : s.strain_rate(c);
-        for (int p = 0; p < 6; ++p)
-            scratch[6 * static_cast<std::size_t>(c) + p] = t(voigt_pairs[p][0], voigt_pairs[p][1]);
-    }
+    for (int c = 0; c < nc; ++c)
+        to_voigt(which == CellTensor::elastic_cauchy_stress ? s.elastic_cauchy_stress(c)
+                 : which == CellTensor::viscous_stress      ? s.viscous_stress(c)
+                                                            : s.strain_rate(c),
+                 &scratch[6 * static_cast<std::size_t>(c)]);
     return scratch.data();
 }
 

@@ -22,15 +22,6 @@
 
 namespace vfsim::cells {
 
-/// (I, J) of each Voigt component: normal ones first, then xy (2D) or xy, yz, xz (3D).
-template <int Dim>
-constexpr std::array<std::array<int, 2>, P1Elements<Dim>::voigt> voigt_pairs() {
-    if constexpr (Dim == 2)
-        return {{{0, 0}, {1, 1}, {0, 1}}};
-    else
-        return {{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}};
-}
-
 template <int Dim>
 struct CellBlocks {
     static constexpr int nv = P1Elements<Dim>::voigt;

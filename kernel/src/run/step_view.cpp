@@ -25,22 +25,6 @@ CellNodes SystemStepView::cell_nodes(int c) const {
 
 const std::string& SystemStepView::cell_region(int c) const { return sys_.regions()[sys_.cell_region()[c]].name; }
 
-namespace {
-
-constexpr auto kVoigt3 = cells::voigt_pairs<3>();  // xx, yy, zz, xy, yz, xz (vfsim/cell_block.hpp)
-
-Mat3 from_voigt(const double* v) {
-    Mat3 t;
-    for (int p = 0; p < 6; ++p) t(kVoigt3[p][0], kVoigt3[p][1]) = t(kVoigt3[p][1], kVoigt3[p][0]) = v[p];
-    return t;
-}
-
-void to_voigt(const Mat3& t, double* v) {
-    for (int p = 0; p < 6; ++p) v[p] = t(kVoigt3[p][0], kVoigt3[p][1]);
-}
-
-}  // namespace
-
 Mat3 SystemStepView::elastic_cauchy_stress(int c) const { return from_voigt(elastic_cauchy_stresses() + 6 * c); }
 Mat3 SystemStepView::viscous_stress(int c) const { return from_voigt(viscous_stresses() + 6 * c); }
 Mat3 SystemStepView::strain_rate(int c) const { return from_voigt(strain_rates() + 6 * c); }

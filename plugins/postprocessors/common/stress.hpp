@@ -17,13 +17,6 @@ inline void total_stress_voigt(const double* el, const double* v, int c, double*
     for (int p = 0; p < 6; ++p) sigma[p] = el[6 * c + p] + v[6 * c + p];
 }
 
-/// The symmetric 3×3 tensor of six Voigt components (xx, yy, zz, xy, yz, xz).
-inline Mat3 from_voigt(const double* s) {
-    Mat3 m;
-    m << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
-    return m;
-}
-
 /// The principal invariants of a 3×3 stress (models spec §5 StressI1/I2/I3Field):
 /// I₁ = tr σ (Pa), I₂ = ½[(tr σ)² − tr(σ²)] (Pa²), I₃ = det σ (Pa³).
 struct StressInvariants {

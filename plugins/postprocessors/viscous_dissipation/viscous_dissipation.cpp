@@ -15,9 +15,9 @@ double dissipation_rate_voigt(const double* s, const double* e) {
 }
 
 double dissipation_rate(const Mat3& sigma_v, const Mat3& strain_rate) {
-    const double s[6] = {sigma_v(0, 0), sigma_v(1, 1), sigma_v(2, 2), sigma_v(0, 1), sigma_v(1, 2), sigma_v(0, 2)};
-    const double e[6] = {strain_rate(0, 0), strain_rate(1, 1), strain_rate(2, 2),
-                         strain_rate(0, 1), strain_rate(1, 2), strain_rate(0, 2)};
+    double s[6], e[6];
+    to_voigt(sigma_v, s);
+    to_voigt(strain_rate, e);
     return dissipation_rate_voigt(s, e);
 }
 

@@ -21,7 +21,8 @@ double von_mises_voigt(const double* s) {
 }
 
 double von_mises(const Mat3& sigma) {
-    const double s[6] = {sigma(0, 0), sigma(1, 1), sigma(2, 2), sigma(0, 1), sigma(1, 2), sigma(0, 2)};
+    double s[6];
+    to_voigt(sigma, s);
     return von_mises_voigt(s);
 }
 
