@@ -1,10 +1,10 @@
 #pragma once
 /// @file contact_update.hpp
 /// The contact stiffness of the current iterate added to a reused factorisation ([newton]
-/// contact_update = "woodbury"). With a stiff penalty law the slope p_c'(δ) changes by orders
-/// of magnitude as the penetration δ grows, so the contact stiffness K_c of the factorised J₀
-/// is soon far off, J₀ stops contracting and modified Newton refactorises every step or two. K_c is known exactly
-/// (facet_terms.hpp):
+/// contact_update = "woodbury"). Where a contact law's slope p_c'(δ) (vfsim/contact.hpp) changes
+/// by orders of magnitude as the penetration δ grows, the contact stiffness K_c of the factorised
+/// J₀ is soon far off, J₀ stops contracting and modified Newton refactorises every step or two.
+/// K_c is known exactly (facet_terms.hpp):
 ///     K_c[(a,i),(b,k)] = Σ_f |f| m_ab p_c'(δ_b) n_i n_k     (m_ab = 1/3, 1/6 on a line; 1/6, 1/12 on a triangle)
 /// so its change since J₀ is a sum of rank-one terms, one per node b whose slope moved:
 ///     ΔJ = Σ_b c_b w_b v_bᵀ,   c_b = p_c'(δ_b) − p_c'(δ_b)|J₀,   w_b = Σ_f |f| m_ab n at the dofs of a,   v_b = n at b
