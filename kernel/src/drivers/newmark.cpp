@@ -11,10 +11,21 @@ Newmark::Newmark(double gamma, double beta) : gamma_(gamma), beta_(beta) {
     if (!(beta > 0) || !(gamma > 0)) throw Error("Newmark: gamma and beta must be positive");
 }
 
+// One pass for both rates (it runs at every residual): the operations of the two formulas
+// above in their order, so the values are those of the two vector expressions bit for bit.
 void Newmark::update_rates(const Vector& u, double dt) {
     const double g = gamma_, b = beta_;
-    v_ = (g / (b * dt)) * (u - un_) - (g / b - 1.0) * vn_ - dt * (g / (2 * b) - 1.0) * an_;
-    a_ = (1.0 / (b * dt * dt)) * (u - un_ - dt * vn_) - (1.0 / (2 * b) - 1.0) * an_;
+    const double cv = g / (b * dt), dv = g / b - 1.0, ev = dt * (g / (2 * b) - 1.0);
+    const double ca = 1.0 / (b * dt * dt), da = 1.0 / (2 * b) - 1.0;
+    const Eigen::Index n = u.size();
+    v_.resize(n), a_.resize(n);
+    const double *x = u.data(), *x0 = un_.data(), *v0 = vn_.data(), *a0 = an_.data();
+    double *v = v_.data(), *a = a_.data();
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const double du = x[i] - x0[i];
+        v[i] = cv * du - dv * v0[i] - ev * a0[i];
+        a[i] = ca * (du - dt * v0[i]) - da * a0[i];
+    }
 }
 
 double reference_threshold(const Vector& v, const Vector& a, double dt, double gamma, double beta, double abs_tol,

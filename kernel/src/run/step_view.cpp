@@ -7,6 +7,17 @@
 
 namespace vfsim {
 
+namespace {
+// The block arrays are written before they are read: growing them only when a group is larger
+// than any before avoids the zero fill of resize() that alternating sizes cost at every level
+// (a memset of every array, 0.7 % of a CL0.25 run by callgrind).
+template <typename T>
+T* at_least(std::vector<T>& v, size_t n) {
+    if (v.size() < n) v.resize(n);
+    return v.data();
+}
+}  // namespace
+
 SystemStepView::SystemStepView(const System& sys, const SignalBus& signals, const ContactBlocks& contacts,
                                int total_steps, double dt)
     : sys_(sys), signals_(signals), contacts_(contacts), total_(total_steps), dt_(dt) {}
@@ -61,7 +72,10 @@ void SystemStepView::group_cells() const {
         }
         material_groups_[im->second].cells.push_back(c);
         const Viscosity* v = sys_.regions()[sys_.cell_region()[c]].viscosity.get();
-        if (!v) continue;
+        if (!v) {
+            inviscid_cells_.push_back(c);
+            continue;
+        }
         auto [iv, fresh_v] = vi.emplace(v, viscosity_groups_.size());
         if (fresh_v) viscosity_groups_.push_back({v, dynamic_cast<const ViscosityBlock*>(v), {}});
         viscosity_groups_[iv->second].cells.push_back(c);
@@ -72,7 +86,7 @@ void SystemStepView::group_cells() const {
 // writes its new values to the scratch, which is discarded).
 void SystemStepView::block_history(const std::vector<int>& cells, const double*& h, double*& h_new,
                                    const int*& offset) const {
-    block_history_.resize(cells.size());
+    at_least(block_history_, cells.size());
     for (size_t k = 0; k < cells.size(); ++k) block_history_[k] = sys_.history_offset(cells[k]);
     h = sys_.history().data(), h_new = history_scratch_.data(), offset = block_history_.data();
 }
@@ -83,8 +97,8 @@ void SystemStepView::block_history(const std::vector<int>& cells, const double*&
 bool SystemStepView::plane_strain_elastic(const PlaneStrainBlock& block, bool history,
                                           const std::vector<int>& cells) const {
     const size_t n = cells.size();
-    block_in_.resize(4 * n);
-    block_out_.resize(4 * n);
+    at_least(block_in_, 4 * n);
+    at_least(block_out_, 4 * n);
     sys_.deformation_gradients(cells.data(), static_cast<int>(n), *u_, true, block_in_.data());
     MaterialCells<2> in;
     in.n = static_cast<int>(n), in.F = block_in_.data();
@@ -122,8 +136,8 @@ void SystemStepView::evaluate_elastic() const {
         const bool history = law->history_size() > 0;
         if (g.plane_strain && plane_strain_elastic(*g.plane_strain, history, cells)) continue;
         const int n = static_cast<int>(cells.size());
-        block_in_.resize(9 * static_cast<size_t>(n));
-        block_out_.resize(6 * static_cast<size_t>(n));
+        at_least(block_in_, 9 * static_cast<size_t>(n));
+        at_least(block_out_, 6 * static_cast<size_t>(n));
         sys_.deformation_gradients(cells.data(), n, *u_, false, block_in_.data());
         bool block_ok = false;
         if (g.block) {
@@ -166,14 +180,16 @@ void SystemStepView::evaluate_viscous() const {
     const size_t nc = static_cast<size_t>(num_cells());
     rate_.resize(6 * nc);
     sys_.strain_rates(*v_, rate_.data());
-    sigma_v_.assign(6 * nc, 0.0);
+    sigma_v_.resize(6 * nc);
+    for (int c : inviscid_cells_)
+        for (int p = 0; p < 6; ++p) sigma_v_[6 * static_cast<size_t>(c) + p] = 0.0;
     for (const ViscosityGroup& g : viscosity_groups_) {
         const std::vector<int>& cells = g.cells;
         const int n = static_cast<int>(cells.size());
         bool block_ok = false;
         if (g.block) {
-            block_in_.resize(6 * static_cast<size_t>(n));
-            block_out_.resize(6 * static_cast<size_t>(n));
+            at_least(block_in_, 6 * static_cast<size_t>(n));
+            at_least(block_out_, 6 * static_cast<size_t>(n));
             for (int k = 0; k < n; ++k)
                 for (int p = 0; p < 6; ++p) block_in_[6 * k + p] = rate_[6 * static_cast<size_t>(cells[k]) + p];
             RateCells<3> in;

@@ -87,6 +87,7 @@ private:
     };
     mutable std::vector<MaterialGroup> material_groups_;
     mutable std::vector<ViscosityGroup> viscosity_groups_;
+    mutable std::vector<int> inviscid_cells_;           ///< cells of regions without a viscous law (σ_v = 0)
     mutable std::vector<double> block_in_, block_out_;  ///< flat block arrays (grow only)
     mutable std::vector<int> block_history_;
 };

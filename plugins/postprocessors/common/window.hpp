@@ -89,7 +89,7 @@ struct RegionCells {
 inline RegionCells find_region(const StepView& s, const std::string& region, const std::string& who) {
     RegionCells r;
     std::set<std::string> present;
-    for (int c = 0; c < s.num_cells(); ++c) {
+    for (int c = 0, nc = s.num_cells(); c < nc; ++c) {
         const std::string& name = s.cell_region(c);
         present.insert(name);
         if (name != region) continue;

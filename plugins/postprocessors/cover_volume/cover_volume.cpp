@@ -20,7 +20,7 @@ void CoverVolume::observe(const StepView& s, double*) {
     const RegionCells cells = find_region(s, region_, "cover_volume");  // throws if empty
     ref_area_ = cells.total_area;
     volume_ = total_volume_ = mass_ = total_mass_ = 0;
-    for (int c = 0; c < s.num_cells(); ++c) {
+    for (int c = 0, nc = s.num_cells(); c < nc; ++c) {
         const double A = s.cell_measure(c);
         // 2D: the in-plane J (F_zz = 1 anyway); 3D: det F, the measures being volumes (m³)
         const Mat3 F = s.deformation_gradient(c);

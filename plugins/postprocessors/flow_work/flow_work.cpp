@@ -11,7 +11,7 @@ namespace vfsim::post {
 
 double body_dissipation_rate(const StepView& s) {
     double d = 0;
-    for (int c = 0; c < s.num_cells(); ++c)
+    for (int c = 0, nc = s.num_cells(); c < nc; ++c)
         d += s.cell_measure(c) * (s.viscous_stress(c).array() * s.strain_rate(c).array()).sum();
     return d;
 }

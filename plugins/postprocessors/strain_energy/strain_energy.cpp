@@ -56,7 +56,7 @@ void StrainEnergy::observe(const StepView& s, double*) {
         samples_ = 0;
     }
     if (!in_window(s)) return;
-    for (int c = 0; c < s.num_cells(); ++c) {
+    for (int c = 0, nc = s.num_cells(); c < nc; ++c) {
         const Mat3 F = s.deformation_gradient(c), sigma = s.elastic_cauchy_stress(c);
         w_[c] = strain_energy_density(F, sigma);
         sum_w_[c] += w_[c];

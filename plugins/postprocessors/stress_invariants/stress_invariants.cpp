@@ -27,7 +27,7 @@ void StressInvariantsMeasure::observe(const StepView& s, double*) {
     const double* el = cell_tensors(s, CellTensor::elastic_cauchy_stress, el_);
     const double* v = cell_tensors(s, CellTensor::viscous_stress, v_);
     ph_.resize(static_cast<size_t>(s.num_cells()));
-    for (int c = 0; c < s.num_cells(); ++c) {
+    for (int c = 0, nc = s.num_cells(); c < nc; ++c) {
         double voigt[6];
         total_stress_voigt(el, v, c, voigt);
         const Mat3 sigma = from_voigt(voigt);

@@ -35,7 +35,7 @@ void ViscousDissipation::observe(const StepView& s, double*) {
     if (!in_window(s)) return;
     const double* sv = cell_tensors(s, CellTensor::viscous_stress, sv_);
     const double* rate = cell_tensors(s, CellTensor::strain_rate, rate_);
-    for (int c = 0; c < s.num_cells(); ++c) {
+    for (int c = 0, nc = s.num_cells(); c < nc; ++c) {
         w_[c] = dissipation_rate_voigt(sv + 6 * c, rate + 6 * c);
         cell_sum_[c] += w_[c];
     }

@@ -41,7 +41,7 @@ void VonMises::observe(const StepView& s, double*) {
     if (!in_window(s)) return;
     const double* el = cell_tensors(s, CellTensor::elastic_cauchy_stress, el_);
     const double* v = cell_tensors(s, CellTensor::viscous_stress, v_);
-    for (int c = 0; c < s.num_cells(); ++c) {
+    for (int c = 0, nc = s.num_cells(); c < nc; ++c) {
         double sigma[6];
         total_stress_voigt(el, v, c, sigma);
         vm_[c] = von_mises_voigt(sigma);
