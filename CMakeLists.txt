@@ -19,18 +19,8 @@ set(VFSIM_PLUGIN_SUBDIR lib/vfsim/plugins)
 set(VFSIM_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/${VFSIM_PLUGIN_SUBDIR})
 
 # The version `vfsim --version`, run.log and summary.json report: the project version and, when
-# the source is a git checkout, `git describe` at configure time (empty otherwise).
-set(VFSIM_GIT_DESCRIBE "")
+# the source is a git checkout, `git describe` at build time (kernel/CMakeLists.txt).
 find_package(Git QUIET)
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty
-                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                  OUTPUT_VARIABLE VFSIM_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
-                  RESULT_VARIABLE vfsim_git_result ERROR_QUIET)
-  if(NOT vfsim_git_result EQUAL 0)
-    set(VFSIM_GIT_DESCRIBE "")
-  endif()
-endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)

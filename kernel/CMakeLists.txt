@@ -14,8 +14,19 @@ target_link_libraries(vfsim_kernel
   PRIVATE Boost::filesystem tomlplusplus::tomlplusplus SuiteSparse::KLU ${CMAKE_DL_LIBS})
 target_compile_definitions(vfsim_kernel PRIVATE
   VFSIM_PLUGIN_SUBDIR="${VFSIM_PLUGIN_SUBDIR}" VFSIM_VERSION="${PROJECT_VERSION}")
-# Only version.cpp sees the git description: a new commit recompiles one file.
-set_source_files_properties(src/version.cpp PROPERTIES COMPILE_DEFINITIONS VFSIM_GIT_DESCRIBE="${VFSIM_GIT_DESCRIBE}")
+# The git description, refreshed at every build (cmake/VfsimGitDescribe.cmake); only
+# version.cpp includes it, so a new commit recompiles one file.
+set(VFSIM_GIT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/vfsim_git_describe.h)
+add_custom_target(vfsim_git_describe
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${VFSIM_GIT_HEADER}
+          -DGIT_EXECUTABLE=${GIT_EXECUTABLE} -P ${PROJECT_SOURCE_DIR}/cmake/VfsimGitDescribe.cmake
+  BYPRODUCTS ${VFSIM_GIT_HEADER}
+  COMMENT "git describe for the version string"
+  VERBATIM)
+add_dependencies(vfsim_kernel vfsim_git_describe)
+set_source_files_properties(src/version.cpp PROPERTIES
+  INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR}/generated
+  OBJECT_DEPENDS ${VFSIM_GIT_HEADER})
 target_compile_features(vfsim_kernel PUBLIC cxx_std_20)
 set_target_properties(vfsim_kernel PROPERTIES EXPORT_NAME kernel)
 vfsim_warnings(vfsim_kernel)

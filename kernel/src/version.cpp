@@ -1,5 +1,7 @@
 #include "version.hpp"
 
+#include "vfsim_git_describe.h"  // generated at build time: VFSIM_GIT_DESCRIBE
+
 namespace vfsim {
 
 std::string version_string() {

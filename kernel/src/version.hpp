@@ -4,8 +4,8 @@
 
 namespace vfsim {
 
-/// "0.1.0" (the CMake project version), followed by " (git <describe>)" when the tree was
-/// configured from a git checkout.
+/// "0.1.0" (the CMake project version), followed by " (git <describe>)" when the tree is a git
+/// checkout: `git describe --always --dirty` at the time of the build.
 std::string version_string();
 
 }  // namespace vfsim
