@@ -50,9 +50,28 @@ double ContactBlocks::pressure(const System& sys, int k, int n, const Vector& u)
     return p;
 }
 
+const std::vector<int>& ContactBlocks::nodes(const System& sys, int k) const {
+    if (nodes_.size() != blocks_.size()) nodes_.assign(blocks_.size(), {});
+    std::vector<int>& list = nodes_[k];
+    if (!list.empty()) return list;
+    std::vector<char> seen(sys.mesh().nodes.size(), 0);
+    for (int f : sys.contacts()[blocks_[k].term].facets) {
+        const std::array<int, 3> n = sys.facets()[f].nodes();
+        for (int i = 0; i < sys.dim(); ++i)
+            if (!seen[n[i]]) seen[n[i]] = 1, list.push_back(n[i]);
+    }
+    return list;
+}
+
+void ContactBlocks::node_pressures(const System& sys, int k, const Vector& u, std::vector<double>& p) const {
+    if (p.size() != sys.mesh().nodes.size()) p.assign(sys.mesh().nodes.size(), 0.0);
+    for (int n : nodes(sys, k)) p[n] = pressure(sys, k, n, u);
+}
+
 void ContactBlocks::measure(const System& sys, const Vector& u, SignalBus& bus) const {
     for (int k = 0; k < static_cast<int>(blocks_.size()); ++k) {
         const ContactTerm& c = sys.contacts()[blocks_[k].term];
+        node_pressures(sys, k, u, node_p_);  // once per node, not once per facet of the node
         double force = 0, length = 0;
         const int nf = sys.dim();  // nodes per facet
         for (int f : c.facets) {
@@ -60,7 +79,7 @@ void ContactBlocks::measure(const System& sys, const Vector& u, SignalBus& bus) 
             const std::array<int, 3> nodes = of.nodes();
             double sum = 0, top = 0;
             for (int i = 0; i < nf; ++i) {
-                const double p = pressure(sys, k, nodes[i], u);
+                const double p = node_p_[nodes[i]];
                 sum += p;
                 top = std::max(top, p);
             }

@@ -39,13 +39,20 @@ public:
     void measure(const System& sys, const Vector& u, SignalBus& bus) const;
     /// p_c (Pa) of the law of block k at node n for displacement u; 0 before the plane is placed.
     double pressure(const System& sys, int k, int node, const Vector& u) const;
+    /// pressure() at every node of block k's facets into p[node] (p sized to the mesh's nodes;
+    /// the other entries are left as they are): each node once, where a per-facet loop meets
+    /// every node twice in 2D.
+    void node_pressures(const System& sys, int k, const Vector& u, std::vector<double>& p) const;
 
     const std::vector<ContactBlock>& blocks() const { return blocks_; }
     /// Index of the block `name`; throws vfsim::Error listing the blocks.
     int index(const std::string& name) const;
 
 private:
+    const std::vector<int>& nodes(const System& sys, int k) const;  ///< block k's nodes, each once
     std::vector<ContactBlock> blocks_;
+    mutable std::vector<std::vector<int>> nodes_;  ///< per block, built on first use
+    mutable std::vector<double> node_p_;           ///< measure()'s nodal pressures (Pa)
 };
 
 }  // namespace vfsim

@@ -90,6 +90,9 @@ private:
     mutable std::vector<int> inviscid_cells_;           ///< cells of regions without a viscous law (σ_v = 0)
     mutable std::vector<double> block_in_, block_out_;  ///< flat block arrays (grow only)
     mutable std::vector<int> block_history_;
+    // Per contact block, the nodal pressures (Pa) of the level, filled by the first contact_facet().
+    mutable std::vector<std::vector<double>> contact_p_;
+    mutable std::vector<char> contact_ready_;
 };
 
 }  // namespace vfsim
