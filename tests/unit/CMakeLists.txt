@@ -7,6 +7,7 @@ vfsim_add_test(test_tensor_helpers SOURCES test_tensor_helpers.cpp LIBS vfsim_ke
 vfsim_add_test(test_reader_limits SOURCES test_reader_limits.cpp LIBS vfsim_kernel_internal)
 vfsim_add_test(test_lu_ordering SOURCES test_lu_ordering.cpp LIBS vfsim_kernel_internal)
 vfsim_add_test(test_newton_broyden SOURCES test_newton_broyden.cpp LIBS vfsim_kernel_internal)
+vfsim_add_test(test_newton_record SOURCES test_newton_record.cpp LIBS vfsim_kernel_internal)
 vfsim_add_test(test_reference_convergence SOURCES test_reference_convergence.cpp LIBS vfsim_kernel_internal)
 vfsim_add_test(test_contact_update SOURCES test_contact_update.cpp
   ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp LIBS vfsim_kernel_internal)

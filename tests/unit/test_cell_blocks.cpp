@@ -5,6 +5,7 @@
 // eigenstrain load, and the message naming a refused cell.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <limits>
 #include <random>
@@ -396,7 +397,66 @@ void step_view_matches(const std::function<Mesh()>& mesh, Offer offer) {
     CHECK(differ == 0);
 }
 
+/// System::keep_kinematics: after an assembly at (u, v), deformation_gradients(u) and
+/// strain_rates(v) copy the assembly's slots (the values computed afresh from copies of u, v,
+/// bit for bit); another assembly, another vector or an assembly without velocity (no rates in
+/// the slots) computes again.
+void kept_kinematics_match(const std::function<Mesh()>& mesh) {
+    auto sys = two_region_system(mesh(), Offer::blocks);
+    REQUIRE(sys->evaluates_in_blocks());
+    const int n = sys->num_dofs(), nc = sys->mesh().num_cells();
+    const bool plane = sys->dim() == 2;
+    std::mt19937 g(11);
+    std::uniform_real_distribution<double> d(-1, 1);
+    Vector u(n), v(n), a = Vector::Zero(n);
+    for (int i = 0; i < n; ++i) u[i] = 0.02 * d(g), v[i] = d(g);
+    std::vector<int> all(nc);
+    for (int c = 0; c < nc; ++c) all[c] = c;
+    auto kinematics = [&](const Vector& uu, const Vector& vv) {
+        std::vector<double> out(9 * nc + 4 * nc + 6 * nc);
+        sys->deformation_gradients(all.data(), nc, uu, false, out.data());
+        if (plane) sys->deformation_gradients(all.data(), nc, uu, true, out.data() + 9 * nc);
+        sys->strain_rates(vv, out.data() + 13 * nc);
+        return out;
+    };
+    AssemblyRequest q;
+    q.u = &u, q.v = &v, q.a = &a, q.c_v = 7.0, q.c_a = 30.0;
+    Vector R;
+    REQUIRE(sys->assemble(q, R, nullptr).ok());
+    sys->keep_kinematics(u, v);
+    const Vector u0 = u, v0 = v;
+    const std::vector<double> fresh = kinematics(u0, v0);  // other vectors: computed
+    CHECK(kinematics(u, v) == fresh);                      // kept: copied, the same bits
+    // Against the contract, to see which path runs: changed values of the kept vectors are
+    // not seen while the kept kinematics stand...
+    u *= 1.5, v *= 1.5;
+    CHECK(kinematics(u, v) == fresh);
+    // ... and are after the next assembly (at u, without velocity: F kept, ε̇ not).
+    q.v = nullptr;
+    REQUIRE(sys->assemble(q, R, nullptr).ok());
+    sys->keep_kinematics(u, v);
+    const std::vector<double> scaled = kinematics(Vector(u), Vector(v));
+    CHECK(scaled != fresh);
+    v = v0;  // ε̇ is computed from v as it is now; F stays the kept one of u
+    const std::vector<double> mixed = kinematics(u, v);
+    CHECK(std::equal(mixed.begin(), mixed.begin() + 13 * nc, scaled.begin()));
+    CHECK(std::equal(mixed.begin() + 13 * nc, mixed.end(), fresh.begin() + 13 * nc));
+    // An assembly without keep_kinematics() ends what was kept.
+    REQUIRE(sys->assemble(q, R, nullptr).ok());
+    u = u0;
+    CHECK(kinematics(u, v) == fresh);
+}
+
 }  // namespace
+
+TEST_CASE("kept kinematics: F and ε̇ of the last assembly, bit for bit, and only while they hold", "[blocks][kernel]") {
+    SECTION("2D") {
+        kept_kinematics_match([] { return testing::structured_rectangle(1.0, 0.5, 6, 4, 0.0, 0.2); });
+    }
+    SECTION("3D") {
+        kept_kinematics_match([] { return testing::structured_box(1.0, 0.5, 0.5, 3, 2, 2, 0.2, 4); });
+    }
+}
 
 TEST_CASE("step view: stresses in blocks equal the laws cell by cell", "[blocks][kernel]") {
     auto rectangle = [] { return testing::structured_rectangle(1.0, 0.5, 6, 4, 0.0, 0.2); };

@@ -12,6 +12,7 @@
 //   J = c_a M + c_v (C_visc + C_b) + K_el + K_surf + K_pres + K_cont + K_b
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -192,6 +193,15 @@ public:
     /// ε̇ (1/s) of every cell for velocity v into r: six Voigt components per cell in the order
     /// of vfsim/cell_block.hpp (zz = yz = xz = 0 in 2D); the values of strain_rate() bit for bit.
     void strain_rates(const Vector& v, double* r) const;
+    /// The last assembly was at displacement u and velocity v (these very vectors), which the
+    /// caller leaves unchanged until the next assembly: until then deformation_gradients() of u
+    /// and strain_rates() of v copy what that assembly's block evaluation computed (the same
+    /// functions, so the same values bit for bit) instead of computing them again. The time
+    /// loop says so of a converged step's state, for the postprocessors' step view. Any later
+    /// assembly, or another vector, goes back to computing.
+    void keep_kinematics(const Vector& u, const Vector& v) {
+        kept_u_ = &u, kept_v_ = &v, kept_serial_ = assembly_serial_;
+    }
     /// Power of the follower pressures (the PressureTerms' nodal pressures as they stand) on
     /// the body, −Σ ∫_Γ(u) p n·v ds over the current facets of displacement u, for velocity v:
     /// the rate of work of the couplings' loads (W per unit depth in 2D, W in 3D). The same
@@ -235,6 +245,11 @@ private:
     cells::CellBlocks<2> tri_blocks_;             ///< the cells grouped by law (2D; empty: cell by cell)
     cells::CellBlocks<3> tet_blocks_;             ///< the same in 3D
     bool allow_blocks_ = true;
+    // keep_kinematics(): which vectors the last assembly (number kept_serial_) was at.
+    std::uint64_t assembly_serial_ = 0, kept_serial_ = ~std::uint64_t{0};
+    const Vector *kept_u_ = nullptr, *kept_v_ = nullptr;
+    template <int Dim>
+    const cells::CellBlocks<Dim>* kept_blocks(const Vector* u, const Vector* v) const;
     SparseMatrix pattern_, mass_;
     /// M on its own nonzeros only (the Jacobian's pattern also couples the directions, which
     /// M does not: half its entries are zeros in 2D, two thirds in 3D), for the product M a.

@@ -52,6 +52,7 @@ NewtonRecord TimeLoop::solve(DynamicState& s, double h) {
     step_iterations_ += r.iterations;
     total_iterations += r.iterations;
     if (!r.converged) cache_.refresh = true;
+    solved_at_assembly_ = r.converged && r.at_last_assembly;
     if (r.converged) m_.system->commit_history();  // the materials' history at the solved level
     return r;
 }
@@ -172,6 +173,10 @@ StepOutcome TimeLoop::advance(DynamicState& s) {
     if (!ok) return out;
     m_.couplings.commit(*m_.system);
     if (out.cut_depth > 0) ++cut_steps;
+    // The state is the last solve's iterate, and the couplings do not assemble: the step view
+    // can take the cells' F and ε̇ from that assembly (Newmark's final rate update repeats the
+    // one of the assembly on the same values, so s.v is the velocity it used).
+    if (solved_at_assembly_) m_.system->keep_kinematics(s.u, s.v);
     return out;
 }
 

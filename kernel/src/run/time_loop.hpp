@@ -70,6 +70,7 @@ private:
     DynamicState level_n_;           ///< the level a step starts from (to go back to)
     std::vector<double> history_n_;  ///< the materials' history at level n (when a law has any)
     int step_iterations_ = 0, step_depth_ = 0;
+    bool solved_at_assembly_ = false;  ///< the last solve converged at its last assembly's iterate
     struct Failed {
         NewtonRecord r;
         double h = 0, t = 0;

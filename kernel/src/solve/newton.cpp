@@ -83,6 +83,7 @@ NewtonRecord iterate(const NewtonAssemble& assemble, Eigen::VectorXd& x,
         }
         if (norm <= s.abs_tol || norm <= s.rel_tol * rec.residuals.front()) {
             rec.converged = true;
+            rec.at_last_assembly = true;
             return rec;
         }
         if (k >= s.max_iterations) {

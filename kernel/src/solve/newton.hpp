@@ -71,6 +71,9 @@ struct NewtonRecord {
     std::vector<double> residuals;  ///< ‖R_k‖, k = 0 … iterations
     std::string failure;            ///< why it failed (empty if converged)
     bool fell_back = false;         ///< modified Newton failed; the result is plain Newton's
+    /// Converged at the iterate of the last assembly (the residual test passed there), not
+    /// after an update that was not assembled again (the stagnation stop).
+    bool at_last_assembly = false;
 };
 
 /// The problem: fill R (and J if non-null) at x; return an empty string on success or a
