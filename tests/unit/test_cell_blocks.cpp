@@ -197,8 +197,9 @@ struct Block23Material final : Block22Material, PlaneStrainBlock {
 enum class Offer { blocks, per_cell, abi22, abi23 };
 
 /// Two interleaved regions (even and odd cells: a swollen cover and a body), Kelvin–Voigt in
-/// both, with the elastic laws offered as `offer` says (per_cell: the viscosity too).
-std::unique_ptr<System> two_region_system(Mesh mesh, Offer offer) {
+/// both (in the cover only when not `body_viscous`), with the elastic laws offered as `offer`
+/// says (per_cell: the viscosity too).
+std::unique_ptr<System> two_region_system(Mesh mesh, Offer offer, bool body_viscous = true) {
     const bool per_cell = offer == Offer::per_cell;
     auto sys = std::make_unique<System>(std::move(mesh));
     const auto cover_law = std::make_shared<laws::SwellingSVK>(svk(2.5e3, 1.3, -0.8)),
@@ -216,9 +217,11 @@ std::unique_ptr<System> two_region_system(Mesh mesh, Offer offer) {
         for (int c = part; c < sys->mesh().num_cells(); c += 2) r.cells.push_back(c);
         const auto& law = part ? body : cover;
         r.material = per_cell ? std::make_shared<PerCellMaterial>(law) : law;
-        r.viscosity = per_cell ? std::make_shared<PerCellViscosity>(eta) : eta;
+        if (!part || body_viscous) {
+            r.viscosity = per_cell ? std::make_shared<PerCellViscosity>(eta) : eta;
+            r.viscosity_type = "kelvin_voigt";
+        }
         r.material_type = "swelling_svk";
-        r.viscosity_type = "kelvin_voigt";
         r.density = 1000.0;
         sys->add_region(std::move(r));
     }
@@ -399,10 +402,12 @@ void step_view_matches(const std::function<Mesh()>& mesh, Offer offer) {
 
 /// System::keep_kinematics: after an assembly at (u, v), deformation_gradients(u) and
 /// strain_rates(v) copy the assembly's slots (the values computed afresh from copies of u, v,
-/// bit for bit); another assembly, another vector or an assembly without velocity (no rates in
-/// the slots) computes again.
-void kept_kinematics_match(const std::function<Mesh()>& mesh) {
-    auto sys = two_region_system(mesh(), Offer::blocks);
+/// bit for bit), and so does the step view; another vector, a later assembly (kept or not),
+/// forget_kinematics(), an assembly without velocity or a region without a viscous law (no
+/// rates in the slots) computes again. The kept vectors are changed against the contract on
+/// purpose, to see which path runs.
+void kept_kinematics_match(const std::function<Mesh()>& mesh, bool body_viscous) {
+    auto sys = two_region_system(mesh(), Offer::blocks, body_viscous);
     REQUIRE(sys->evaluates_in_blocks());
     const int n = sys->num_dofs(), nc = sys->mesh().num_cells();
     const bool plane = sys->dim() == 2;
@@ -412,12 +417,17 @@ void kept_kinematics_match(const std::function<Mesh()>& mesh) {
     for (int i = 0; i < n; ++i) u[i] = 0.02 * d(g), v[i] = d(g);
     std::vector<int> all(nc);
     for (int c = 0; c < nc; ++c) all[c] = c;
+    struct Kin {
+        std::vector<double> F, rate;  // F: 3×3 then (2D) the in-plane block; ε̇: 6 per cell
+    };
     auto kinematics = [&](const Vector& uu, const Vector& vv) {
-        std::vector<double> out(9 * nc + 4 * nc + 6 * nc);
-        sys->deformation_gradients(all.data(), nc, uu, false, out.data());
-        if (plane) sys->deformation_gradients(all.data(), nc, uu, true, out.data() + 9 * nc);
-        sys->strain_rates(vv, out.data() + 13 * nc);
-        return out;
+        Kin k;
+        k.F.resize(13 * static_cast<size_t>(nc));
+        k.rate.resize(6 * static_cast<size_t>(nc));
+        sys->deformation_gradients(all.data(), nc, uu, false, k.F.data());
+        if (plane) sys->deformation_gradients(all.data(), nc, uu, true, k.F.data() + 9 * nc);
+        sys->strain_rates(vv, k.rate.data());
+        return k;
     };
     AssemblyRequest q;
     q.u = &u, q.v = &v, q.a = &a, q.c_v = 7.0, q.c_a = 30.0;
@@ -425,37 +435,71 @@ void kept_kinematics_match(const std::function<Mesh()>& mesh) {
     REQUIRE(sys->assemble(q, R, nullptr).ok());
     sys->keep_kinematics(u, v);
     const Vector u0 = u, v0 = v;
-    const std::vector<double> fresh = kinematics(u0, v0);  // other vectors: computed
-    CHECK(kinematics(u, v) == fresh);                      // kept: copied, the same bits
-    // Against the contract, to see which path runs: changed values of the kept vectors are
-    // not seen while the kept kinematics stand...
+    const Kin fresh = kinematics(u0, v0);  // other vectors: computed
+    Kin now = kinematics(u, v);            // kept: copied, the same bits
+    CHECK(now.F == fresh.F);
+    CHECK(now.rate == fresh.rate);
+
+    // The step view on the kept state gives the view's tensors on copies bit for bit.
+    {
+        SignalBus bus("signals");
+        ContactBlocks contacts;
+        SystemStepView kept(*sys, bus, contacts, 10, 1e-5), copies(*sys, bus, contacts, 10, 1e-5);
+        const Vector uc = u, vc = v;
+        kept.set_level(1, 0.0, u, v), copies.set_level(1, 0.0, uc, vc);
+        const size_t m = 6 * static_cast<size_t>(nc);
+        const double *ek = kept.elastic_cauchy_stresses(), *vk = kept.viscous_stresses(), *rk = kept.strain_rates();
+        const double *ec = copies.elastic_cauchy_stresses(), *vcs = copies.viscous_stresses(),
+                     *rc = copies.strain_rates();
+        CHECK(std::equal(ek, ek + m, ec));
+        CHECK(std::equal(vk, vk + m, vcs));
+        CHECK(std::equal(rk, rk + m, rc));
+    }
+
+    // Changed values of the kept vectors are not seen while the kept kinematics stand (ε̇ is
+    // computed when a region has no viscous law: the slots then hold no rate of every cell).
     u *= 1.5, v *= 1.5;
-    CHECK(kinematics(u, v) == fresh);
-    // ... and are after the next assembly (at u, without velocity: F kept, ε̇ not).
+    const Kin scaled = kinematics(Vector(u), Vector(v));
+    REQUIRE(scaled.F != fresh.F);
+    REQUIRE(scaled.rate != fresh.rate);
+    now = kinematics(u, v);
+    CHECK(now.F == fresh.F);
+    CHECK(now.rate == (body_viscous ? fresh : scaled).rate);
+
+    // An assembly without velocity, kept: F of that assembly, ε̇ computed (the slots still hold
+    // the rates of v0 from the first assembly, which would be wrong now).
     q.v = nullptr;
     REQUIRE(sys->assemble(q, R, nullptr).ok());
     sys->keep_kinematics(u, v);
-    const std::vector<double> scaled = kinematics(Vector(u), Vector(v));
-    CHECK(scaled != fresh);
-    v = v0;  // ε̇ is computed from v as it is now; F stays the kept one of u
-    const std::vector<double> mixed = kinematics(u, v);
-    CHECK(std::equal(mixed.begin(), mixed.begin() + 13 * nc, scaled.begin()));
-    CHECK(std::equal(mixed.begin() + 13 * nc, mixed.end(), fresh.begin() + 13 * nc));
-    // An assembly without keep_kinematics() ends what was kept.
+    u *= 2.0, v *= 2.0;
+    const Kin twice = kinematics(Vector(u), Vector(v));
+    REQUIRE(twice.F != scaled.F);
+    now = kinematics(u, v);
+    CHECK(now.F == scaled.F);
+    CHECK(now.rate == twice.rate);
+
+    // An assembly without keep_kinematics() ends what was kept, and so does forget_kinematics().
     REQUIRE(sys->assemble(q, R, nullptr).ok());
-    u = u0;
-    CHECK(kinematics(u, v) == fresh);
+    u = u0, v = v0;
+    now = kinematics(u, v);
+    CHECK(now.F == fresh.F);
+    CHECK(now.rate == fresh.rate);
+    REQUIRE(sys->assemble(q, R, nullptr).ok());  // at u0
+    sys->keep_kinematics(u, v);
+    sys->forget_kinematics();
+    u *= 1.5;
+    CHECK(kinematics(u, v).F == scaled.F);
 }
 
 }  // namespace
 
 TEST_CASE("kept kinematics: F and ε̇ of the last assembly, bit for bit, and only while they hold", "[blocks][kernel]") {
-    SECTION("2D") {
-        kept_kinematics_match([] { return testing::structured_rectangle(1.0, 0.5, 6, 4, 0.0, 0.2); });
-    }
-    SECTION("3D") {
-        kept_kinematics_match([] { return testing::structured_box(1.0, 0.5, 0.5, 3, 2, 2, 0.2, 4); });
-    }
+    auto rectangle = [] { return testing::structured_rectangle(1.0, 0.5, 6, 4, 0.0, 0.2); };
+    auto box = [] { return testing::structured_box(1.0, 0.5, 0.5, 3, 2, 2, 0.2, 4); };
+    SECTION("2D") { kept_kinematics_match(rectangle, true); }
+    SECTION("2D, a region without a viscous law") { kept_kinematics_match(rectangle, false); }
+    SECTION("3D") { kept_kinematics_match(box, true); }
+    SECTION("3D, a region without a viscous law") { kept_kinematics_match(box, false); }
 }
 
 TEST_CASE("step view: stresses in blocks equal the laws cell by cell", "[blocks][kernel]") {

@@ -62,5 +62,6 @@ TEST_CASE("NewtonRecord: at_last_assembly after the residual test, not after the
         r = solve(1e-300, 1e-300, reuse, x, x_assembled);
         REQUIRE(r.converged);
         CHECK_FALSE(r.at_last_assembly);
+        CHECK_FALSE((x.array() == x_assembled.array()).all());  // what the flag says
     }
 }

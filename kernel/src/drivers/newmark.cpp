@@ -11,8 +11,11 @@ Newmark::Newmark(double gamma, double beta) : gamma_(gamma), beta_(beta) {
     if (!(beta > 0) || !(gamma > 0)) throw Error("Newmark: gamma and beta must be positive");
 }
 
-// One pass for both rates (it runs at every residual): the operations of the two formulas
-// above in their order, so the values are those of the two vector expressions bit for bit.
+// One pass for both rates (it runs at every residual), in the operations and order of the
+// vector expressions it replaced, so the values are theirs bit for bit (without FMA contraction:
+// the build sets no -march):
+//   v = (γ/(βΔt))(u − uⁿ) − (γ/β − 1) u̇ⁿ − (Δt (γ/(2β) − 1)) üⁿ
+//   a = (1/(βΔt²))((u − uⁿ) − Δt u̇ⁿ) − (1/(2β) − 1) üⁿ      (the formulas of newmark.hpp)
 void Newmark::update_rates(const Vector& u, double dt) {
     const double g = gamma_, b = beta_;
     const double cv = g / (b * dt), dv = g / b - 1.0, ev = dt * (g / (2 * b) - 1.0);

@@ -39,11 +39,11 @@ struct CellBlocks {
     // Per slot, in the layouts of cell_block.hpp: F (1), S (Pa) and ∂S/∂E (Pa), ε̇ (1/s), σ_v (Pa)
     // and ∂σ_v/∂ε̇ (Pa·s).
     std::vector<double> F, S, C, rate, Sv, Dv;
-    /// What the last evaluation left in the slots: F of every cell (`kinematics`), and ε̇ of every
-    /// cell (`rates`: every block has a viscous law and a velocity was given). Cleared by each
-    /// assembly before it evaluates (System::assemble), set by a successful evaluate_blocks.
-    bool kinematics = false, rates = false;
-    bool all_viscous = false;  ///< every block has a viscous law
+    /// What the last evaluation left in the slots: F of every cell, and ε̇ of every cell (every
+    /// block has a viscous law and a velocity was given). Cleared by each assembly before it
+    /// evaluates (System::assemble), set by a successful evaluate_blocks.
+    bool slots_hold_F = false, slots_hold_rate = false;
+    bool all_viscous = false;  ///< every block has a viscous law (vacuously true without blocks)
 
     bool enabled() const { return !blocks.empty(); }
 
@@ -185,8 +185,8 @@ bool evaluate_blocks(const P1Elements<Dim>& el, CellBlocks<Dim>& w, const double
         vout.C = tangent ? &w.Dv[nv * nv * b.begin] : nullptr;
         if (b.viscosity->stress_cells(rin, vout) != Status::ok) return false;
     }
-    w.kinematics = true;
-    w.rates = v && w.all_viscous;
+    w.slots_hold_F = true;
+    w.slots_hold_rate = v && w.all_viscous;
     return true;
 }
 

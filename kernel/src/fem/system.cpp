@@ -201,9 +201,9 @@ const cells::CellBlocks<Dim>* System::kept_blocks(const Vector* u, const Vector*
         b = &tet_blocks_;
     else
         b = &tri_blocks_;
-    if (kept_serial_ != assembly_serial_ || !b->kinematics) return nullptr;
+    if (kept_serial_ != assembly_serial_ || !b->slots_hold_F) return nullptr;
     if (u && u != kept_u_) return nullptr;
-    if (v && (v != kept_v_ || !b->rates)) return nullptr;
+    if (v && (v != kept_v_ || !b->slots_hold_rate)) return nullptr;
     return b;
 }
 
@@ -410,7 +410,8 @@ AssemblyStatus System::assemble_terms(const P1Elements<Dim>& el, cells::CellBloc
 AssemblyStatus System::assemble(const AssemblyRequest& q, Vector& R, SparseMatrix* J) {
     if (!finalized_) throw Error("internal: System::assemble before finalize");
     ++assembly_serial_;  // what keep_kinematics() kept is of an earlier assembly now
-    tri_blocks_.kinematics = tri_blocks_.rates = tet_blocks_.kinematics = tet_blocks_.rates = false;
+    tri_blocks_.slots_hold_F = tri_blocks_.slots_hold_rate = false;
+    tet_blocks_.slots_hold_F = tet_blocks_.slots_hold_rate = false;
     R.setZero(num_dofs());
     double* K = nullptr;
     if (J) {

@@ -193,15 +193,18 @@ public:
     /// ε̇ (1/s) of every cell for velocity v into r: six Voigt components per cell in the order
     /// of vfsim/cell_block.hpp (zz = yz = xz = 0 in 2D); the values of strain_rate() bit for bit.
     void strain_rates(const Vector& v, double* r) const;
-    /// The last assembly was at displacement u and velocity v (these very vectors), which the
-    /// caller leaves unchanged until the next assembly: until then deformation_gradients() of u
-    /// and strain_rates() of v copy what that assembly's block evaluation computed (the same
-    /// functions, so the same values bit for bit) instead of computing them again. The time
-    /// loop says so of a converged step's state, for the postprocessors' step view. Any later
-    /// assembly, or another vector, goes back to computing.
+    /// u and v hold the values of displacement and velocity the last assembly was at (they may
+    /// be copies), and the caller leaves them unchanged until the next assembly or
+    /// forget_kinematics(): until then deformation_gradients() of the vector u and
+    /// strain_rates() of the vector v (recognised by address) copy what that assembly's block
+    /// evaluation computed (the same functions, so the same values bit for bit) instead of
+    /// computing them again. The time loop says so of a converged step's state, for the
+    /// postprocessors' step view. Any later assembly, or another vector, goes back to computing.
     void keep_kinematics(const Vector& u, const Vector& v) {
         kept_u_ = &u, kept_v_ = &v, kept_serial_ = assembly_serial_;
     }
+    /// Ends what keep_kinematics() kept (its vectors are about to change or go away).
+    void forget_kinematics() { kept_u_ = kept_v_ = nullptr, kept_serial_ = ~std::uint64_t{0}; }
     /// Power of the follower pressures (the PressureTerms' nodal pressures as they stand) on
     /// the body, −Σ ∫_Γ(u) p n·v ds over the current facets of displacement u, for velocity v:
     /// the rate of work of the couplings' loads (W per unit depth in 2D, W in 3D). The same

@@ -36,6 +36,7 @@ public:
     /// Put every plane at its position (after the static state and the couplings' setup).
     void place_planes(System& sys, const SignalBus& constants) const;
     /// Force (N/m) and contact length (m) of every block at displacement u, onto the bus.
+    /// Const, but it fills scratch members: one ContactBlocks per run, not shared by threads.
     void measure(const System& sys, const Vector& u, SignalBus& bus) const;
     /// p_c (Pa) of the law of block k at node n for displacement u; 0 before the plane is placed.
     double pressure(const System& sys, int k, int node, const Vector& u) const;

@@ -40,6 +40,8 @@ TimeLoop::TimeLoop(Model& m, SparseMatrix& J, KluSolver& solver, NewtonCache& ca
     };
 }
 
+TimeLoop::~TimeLoop() { m_.system->forget_kinematics(); }
+
 // One Newton solve over h. The integrator's coefficients in the Jacobian depend on h, so a
 // reused factorisation is refreshed whenever h differs from the last solve's; after a failure
 // the factorisation is of a rejected iterate and is refreshed too.

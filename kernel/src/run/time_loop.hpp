@@ -36,6 +36,11 @@ struct StepOutcome {
 class TimeLoop {
 public:
     TimeLoop(Model& m, SparseMatrix& J, KluSolver& solver, NewtonCache& cache);
+    /// Ends the kinematics a step kept in the system (System::keep_kinematics): they name the
+    /// state vectors of this loop's run.
+    ~TimeLoop();
+    TimeLoop(const TimeLoop&) = delete;
+    TimeLoop& operator=(const TimeLoop&) = delete;
     /// Advance s from level n to n+1 (nominal Δt). On failure s is left at level n.
     StepOutcome advance(DynamicState& s);
 
