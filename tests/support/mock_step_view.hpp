@@ -209,6 +209,16 @@ inline void full_stresses(MockStepView& s, int n) {
     }
 }
 
+/// A view of n cells for the bulk-store tests: areas (c + 1)·10⁻⁶ m², all in the cover but the
+/// last, in the body (a region the postprocessor must leave out).
+inline MockStepView cover_and_body(int n) {
+    MockStepView v;
+    v.cells.resize(n);
+    for (int c = 0; c < n; ++c) v.cells[c].area = (c + 1) * 1e-6;
+    v.cells[n - 1].region = "body";
+    return v;
+}
+
 /// play() on a fresh object from make() twice, on views without and with the bulk store
 /// (StepView ABI 2.4); true when both give the same bits. `bulk_run` gets the second results.
 template <class Make>

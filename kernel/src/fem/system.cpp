@@ -192,6 +192,27 @@ Mat3 System::strain_rate(int c, const Vector& v) const {
     return mesh_.dim == 3 ? tet_.strain_rate(c, v) : tri_.strain_rate(c, v);
 }
 
+namespace {
+// F (Dim² values) and ε̇ (Voigt) of cell c: copied from the slots of `kept` when given, else
+// computed by the functions that filled them.
+template <int Dim>
+void cell_F(const P1Elements<Dim>& el, const cells::CellBlocks<Dim>* kept, int c, const Vector& u, double* f) {
+    constexpr int nf = Dim * Dim;
+    if (kept)
+        std::copy_n(&kept->F[nf * kept->cell_slot[c]], nf, f);
+    else
+        cells::deformation_gradient<Dim>(el, c, u, f);
+}
+template <int Dim>
+void cell_rate(const P1Elements<Dim>& el, const cells::CellBlocks<Dim>* kept, int c, const Vector& v, double* r) {
+    constexpr int nv = P1Elements<Dim>::voigt;
+    if (kept)
+        std::copy_n(&kept->rate[nv * kept->cell_slot[c]], nv, r);
+    else
+        cells::strain_rate<Dim>(el, c, v, r);
+}
+}  // namespace
+
 // The blocks whose slots hold the kinematics of u (and of v when v is given) by
 // keep_kinematics(), or null.
 template <int Dim>
@@ -201,7 +222,7 @@ const cells::CellBlocks<Dim>* System::kept_blocks(const Vector* u, const Vector*
         b = &tet_blocks_;
     else
         b = &tri_blocks_;
-    if (kept_serial_ != assembly_serial_ || !b->slots_hold_F) return nullptr;
+    if (!kept_u_ || !b->slots_hold_F) return nullptr;
     if (u && u != kept_u_) return nullptr;
     if (v && (v != kept_v_ || !b->slots_hold_rate)) return nullptr;
     return b;
@@ -210,30 +231,19 @@ const cells::CellBlocks<Dim>* System::kept_blocks(const Vector* u, const Vector*
 void System::deformation_gradients(const int* cells, int n, const Vector& u, bool plane, double* f) const {
     if (plane) {
         if (mesh_.dim != 2) throw Error("internal: System::deformation_gradients(plane) on a 3D mesh");
-        if (const auto* b = kept_blocks<2>(&u, nullptr)) {
-            for (int k = 0; k < n; ++k)
-                for (int q = 0; q < 4; ++q) f[4 * k + q] = b->F[4 * b->cell_slot[cells[k]] + q];
-            return;
-        }
-        for (int k = 0; k < n; ++k) cells::deformation_gradient<2>(tri_, cells[k], u, f + 4 * k);
+        const auto* kept = kept_blocks<2>(&u, nullptr);
+        for (int k = 0; k < n; ++k) cell_F<2>(tri_, kept, cells[k], u, f + 4 * k);
         return;
     }
     if (mesh_.dim == 3) {
-        if (const auto* b = kept_blocks<3>(&u, nullptr)) {
-            for (int k = 0; k < n; ++k)
-                for (int q = 0; q < 9; ++q) f[9 * k + q] = b->F[9 * b->cell_slot[cells[k]] + q];
-            return;
-        }
-        for (int k = 0; k < n; ++k) cells::deformation_gradient<3>(tet_, cells[k], u, f + 9 * k);
+        const auto* kept = kept_blocks<3>(&u, nullptr);
+        for (int k = 0; k < n; ++k) cell_F<3>(tet_, kept, cells[k], u, f + 9 * k);
         return;
     }
     const auto* kept = kept_blocks<2>(&u, nullptr);
     for (int k = 0; k < n; ++k) {
         double g[4];
-        if (kept)
-            for (int q = 0; q < 4; ++q) g[q] = kept->F[4 * kept->cell_slot[cells[k]] + q];
-        else
-            cells::deformation_gradient<2>(tri_, cells[k], u, g);
+        cell_F<2>(tri_, kept, cells[k], u, g);
         double* F = f + 9 * k;
         F[0] = g[0], F[1] = g[1], F[2] = 0.0;
         F[3] = g[2], F[4] = g[3], F[5] = 0.0;
@@ -244,22 +254,15 @@ void System::deformation_gradients(const int* cells, int n, const Vector& u, boo
 void System::strain_rates(const Vector& v, double* r) const {
     const int nc = mesh_.num_cells();
     if (mesh_.dim == 3) {
-        if (const auto* b = kept_blocks<3>(nullptr, &v)) {
-            for (int c = 0; c < nc; ++c)
-                for (int q = 0; q < 6; ++q) r[6 * c + q] = b->rate[6 * b->cell_slot[c] + q];
-            return;
-        }
-        for (int c = 0; c < nc; ++c) cells::strain_rate<3>(tet_, c, v, r + 6 * c);
+        const auto* kept = kept_blocks<3>(nullptr, &v);
+        for (int c = 0; c < nc; ++c) cell_rate<3>(tet_, kept, c, v, r + 6 * c);
         return;
     }
     const auto* kept = kept_blocks<2>(nullptr, &v);
     for (int c = 0; c < nc; ++c) {
         double* e = r + 6 * c;
         double d[3];  // xx, yy, xy
-        if (kept)
-            for (int q = 0; q < 3; ++q) d[q] = kept->rate[3 * kept->cell_slot[c] + q];
-        else
-            cells::strain_rate<2>(tri_, c, v, d);
+        cell_rate<2>(tri_, kept, c, v, d);
         e[0] = d[0], e[1] = d[1], e[2] = 0.0, e[3] = d[2], e[4] = 0.0, e[5] = 0.0;
     }
 }
@@ -409,7 +412,7 @@ AssemblyStatus System::assemble_terms(const P1Elements<Dim>& el, cells::CellBloc
 
 AssemblyStatus System::assemble(const AssemblyRequest& q, Vector& R, SparseMatrix* J) {
     if (!finalized_) throw Error("internal: System::assemble before finalize");
-    ++assembly_serial_;  // what keep_kinematics() kept is of an earlier assembly now
+    forget_kinematics();  // what keep_kinematics() kept is of an earlier assembly now
     tri_blocks_.slots_hold_F = tri_blocks_.slots_hold_rate = false;
     tet_blocks_.slots_hold_F = tet_blocks_.slots_hold_rate = false;
     R.setZero(num_dofs());

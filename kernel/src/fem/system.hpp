@@ -12,7 +12,6 @@
 //   J = c_a M + c_v (C_visc + C_b) + K_el + K_surf + K_pres + K_cont + K_b
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -200,11 +199,9 @@ public:
     /// evaluation computed (the same functions, so the same values bit for bit) instead of
     /// computing them again. The time loop says so of a converged step's state, for the
     /// postprocessors' step view. Any later assembly, or another vector, goes back to computing.
-    void keep_kinematics(const Vector& u, const Vector& v) {
-        kept_u_ = &u, kept_v_ = &v, kept_serial_ = assembly_serial_;
-    }
+    void keep_kinematics(const Vector& u, const Vector& v) { kept_u_ = &u, kept_v_ = &v; }
     /// Ends what keep_kinematics() kept (its vectors are about to change or go away).
-    void forget_kinematics() { kept_u_ = kept_v_ = nullptr, kept_serial_ = ~std::uint64_t{0}; }
+    void forget_kinematics() { kept_u_ = kept_v_ = nullptr; }
     /// Power of the follower pressures (the PressureTerms' nodal pressures as they stand) on
     /// the body, −Σ ∫_Γ(u) p n·v ds over the current facets of displacement u, for velocity v:
     /// the rate of work of the couplings' loads (W per unit depth in 2D, W in 3D). The same
@@ -248,8 +245,7 @@ private:
     cells::CellBlocks<2> tri_blocks_;             ///< the cells grouped by law (2D; empty: cell by cell)
     cells::CellBlocks<3> tet_blocks_;             ///< the same in 3D
     bool allow_blocks_ = true;
-    // keep_kinematics(): which vectors the last assembly (number kept_serial_) was at.
-    std::uint64_t assembly_serial_ = 0, kept_serial_ = ~std::uint64_t{0};
+    // keep_kinematics(): the vectors the last assembly was at (null: none; every assembly clears them).
     const Vector *kept_u_ = nullptr, *kept_v_ = nullptr;
     template <int Dim>
     const cells::CellBlocks<Dim>* kept_blocks(const Vector* u, const Vector* v) const;

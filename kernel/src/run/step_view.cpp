@@ -1,6 +1,5 @@
 #include "run/step_view.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -26,7 +25,8 @@ SystemStepView::SystemStepView(const System& sys, const SignalBus& signals, cons
 void SystemStepView::set_level(int step, double t, const Vector& u, const Vector& v) {
     step_ = step, t_ = t, u_ = &u, v_ = &v;
     elastic_ready_ = viscous_ready_ = false;
-    std::fill(contact_ready_.begin(), contact_ready_.end(), 0);
+    contact_ready_.assign(contacts_.blocks().size(), 0);
+    contact_p_.resize(contacts_.blocks().size());
 }
 
 CellNodes SystemStepView::cell_nodes(int c) const {
@@ -226,8 +226,6 @@ ContactFacet SystemStepView::contact_facet(int k, int i) const {
     const OrientedFacet& of = sys_.facets()[sys_.contacts()[contacts_.blocks()[k].term].facets[i]];
     ContactFacet f;
     f.a = of.a, f.b = of.b, f.cell = of.cell, f.length = of.measure;
-    if (contact_p_.size() != contacts_.blocks().size()) contact_p_.resize(contacts_.blocks().size());
-    if (contact_ready_.size() != contact_p_.size()) contact_ready_.assign(contact_p_.size(), 0);
     if (!contact_ready_[k]) contacts_.node_pressures(sys_, k, *u_, contact_p_[k]), contact_ready_[k] = 1;
     f.pressure_a = contact_p_[k][of.a];
     f.pressure_b = contact_p_[k][of.b];

@@ -90,7 +90,8 @@ private:
     mutable std::vector<int> inviscid_cells_;           ///< cells of regions without a viscous law (σ_v = 0)
     mutable std::vector<double> block_in_, block_out_;  ///< flat block arrays (grow only)
     mutable std::vector<int> block_history_;
-    // Per contact block, the nodal pressures (Pa) of the level, filled by the first contact_facet().
+    // Per contact block (sized by set_level), the nodal pressures (Pa) of the level, filled by
+    // the block's first contact_facet() of the level.
     mutable std::vector<std::vector<double>> contact_p_;
     mutable std::vector<char> contact_ready_;
 };

@@ -139,10 +139,7 @@ TEST_CASE("stress_invariants: a restarted run reports exactly what an uninterrup
 }
 
 TEST_CASE("stress_invariants: the view's bulk stresses give what the per-cell calls give", "[stress_invariants]") {
-    MockStepView v;
-    v.cells.resize(3);
-    for (int c = 0; c < 3; ++c) v.cells[c].area = (c + 1) * 1e-6;
-    v.cells[2].region = "body";
+    const MockStepView v = vfsim::testing::cover_and_body(3);
     const auto fill = vfsim::testing::full_stresses;
     vfsim::testing::MockResults b;
     CHECK(vfsim::testing::same_with_bulk_store([] { return std::make_unique<StressInvariantsMeasure>("cover"); }, v, 30,

@@ -133,10 +133,7 @@ TEST_CASE("von_mises: a restarted run reports exactly what an uninterrupted one 
 
 TEST_CASE("von_mises: the view's bulk stresses give what the per-cell calls give", "[von_mises]") {
     // Full symmetric stresses (all six components), so every Voigt slot is read.
-    MockStepView v;
-    v.cells.resize(4);
-    for (int c = 0; c < 4; ++c) v.cells[c].area = (c + 1) * 1e-6;
-    v.cells[3].region = "body";
+    const MockStepView v = vfsim::testing::cover_and_body(4);
     const auto fill = vfsim::testing::full_stresses;
     vfsim::testing::MockResults b;
     CHECK(
