@@ -281,15 +281,16 @@ def part_failure() -> None:
 # ---------------------------------------------------------------------------------------------
 # (b), (c) interrupt and restart
 
-def interrupt(cmd: List[str], out_dir: str, sig: int, *, after_step: int, min_seconds: float):
-    """Start cmd, wait until its checkpoint is past after_step and min_seconds have passed,
-    send sig; returns (exit status, stderr)."""
+def interrupt(cmd: List[str], out_dir: str, sig: int, *, after_step: int):
+    """Start cmd, wait until its checkpoint is past after_step, send sig; returns (exit status,
+    stderr). Progress, not wall time: a wait in seconds let a faster build run so far that the
+    resumed run's next checkpoint was its last step, and SIGKILL came after the commit."""
     t0 = time.monotonic()
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     print(f"$ {shlex.join(cmd)} &", flush=True)
     while proc.poll() is None:
         step = checkpoint_step(out_dir)
-        if step is not None and step > after_step and time.monotonic() - t0 >= min_seconds:
+        if step is not None and step > after_step:
             break
         if time.monotonic() - t0 > 240:
             break
@@ -341,7 +342,7 @@ def part_restart() -> None:
     sets_of = {"exact": SHORT + ["newton.jacobian=exact"], "reuse": SHORT + ["newton.jacobian=reuse"],
                "woodbury": SHORT + ["newton.jacobian=reuse", 'newton.contact_update="woodbury"',
                                     'newton.convergence="reference"']}
-    first_signal_after = {"exact": (0, 1.0), "reuse": (0, 1.0), "woodbury": (6000, 0.0)}
+    first_signal_after = {"exact": 0, "reuse": 0, "woodbury": 6000}  # the step the first signal waits for
     refs = {}
     for mode, sets in sets_of.items():
         print(f"== reference: the default deck over 0.15 s, jacobian = {mode}, uninterrupted, no checkpoints")
@@ -356,15 +357,14 @@ def part_restart() -> None:
         work = out(f"interrupt_{mode}")
         rc, err = interrupt(command(deck(DEFAULT_DECK), work, sets_of[mode], ["--checkpoint-every",
                                                                                str(CHECKPOINT_EVERY)]),
-                            work, sig, after_step=first_signal_after[mode][0],
-                            min_seconds=first_signal_after[mode][1])
+                            work, sig, after_step=first_signal_after[mode])
         resume = interrupted_cleanly(rc, err, work, name)
         if resume is None:
             continue
         stopped_at = checkpoint_step(work)
         # The printed command continues; kill it hard after it wrote a checkpoint of its own
         # (the interval of the first run goes on), so the next restart reads the .partial file.
-        rc, err = interrupt(resume, work, signal.SIGKILL, after_step=stopped_at, min_seconds=0.0)
+        rc, err = interrupt(resume, work, signal.SIGKILL, after_step=stopped_at)
         check(rc == -signal.SIGKILL, f"the resumed run is killed (exit {rc})")
         check("restarted from" in err, "the resumed run says where it restarted")
         check(os.path.exists(os.path.join(work, "timeseries.csv.partial")), "SIGKILL leaves timeseries.csv.partial")
@@ -381,7 +381,7 @@ def part_restart() -> None:
     check(proc.returncode == EXIT_OK and os.path.exists(os.path.join(work, "fields", "step_000100.vtu")),
           "test set-up: a completed short run with fields every 100 steps")
     rc, _ = interrupt(command(deck(DEFAULT_DECK), work, SHORT, ["--checkpoint-every", "40"]), work, signal.SIGKILL,
-                      after_step=0, min_seconds=0.0)
+                      after_step=0)
     left = sorted(os.listdir(work))
     check(rc == -signal.SIGKILL and "summary.json" not in left and "timeseries.csv" not in left and
           "timing.json" not in left, f"no summary.json, timeseries.csv or timing.json of the earlier run is left: {left}")
