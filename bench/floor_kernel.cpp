@@ -1,17 +1,22 @@
 // The floor of a time step (issue 16): a lean kernel written only to measure what the same
 // problem costs without the framework — the deck's mesh, the same KLU (the same ordering),
 // precomputed shape gradients and scatter maps, the swelling Saint Venant–Kirchhoff +
-// Kelvin–Voigt law written out for the dimension at compile time, no plugins, no surfaces,
-// flows or contact. It times, in µs (median of batches):
+// Kelvin–Voigt law, the epithelium membrane, the follower pressure and the cubic-penalty
+// contact written out for the dimension at compile time (floor_surfaces.hpp), no plugins. It
+// times, in µs (median of batches):
 //
-//   residual      R = M ü + f_visc(u̇) + f_el(u)             (Dirichlet rows zero)
-//   residual+J    the same and J = c_a M + c_v C + K_el(u)   (c_a M + c_v C precomputed once)
+//   residual      R = M ü + f_visc(u̇) + f_el(u) + f_m(u) + f_p(u) + f_c(u)   (Dirichlet rows zero)
+//   residual+J    the same and J = c_a M + c_v C + K_m + K_el(u) + K_p(u) + K_c(u)
+//                 (c_a M + c_v C + K_m, the membrane being linear, precomputed once)
 //   solve         one solve with the reused factors
 //   refactor      one numeric refactorisation of J (KluSolver::factor, as vfsim calls it)
 //
-// and checks that its residual and Jacobian are vfsim's (System::assemble of a system with the
-// deck's regions and Dirichlet conditions and nothing else) on one state, to round-off: a floor
-// that computed something else would not be a floor. bench/run_bench.py turns the figures into
+// and checks that its residual and Jacobian are vfsim's (System::assemble of the deck's whole
+// system, with the flow's pressures of the static state and a contact plane lowered so that
+// nodes penetrate) on one state, to round-off: a floor that computed something else would not
+// be a floor. The timings use the flow's pressures and the deck's own plane (no node in
+// contact at the static state), as an open-phase step sees them. The flow's own evaluation,
+// once per step, is not in the floor. bench/run_bench.py turns the figures into
 // "floor ms per step" for vfsim's own iteration counts:
 //   floor = (it + 1)·residual + f·(residual+J − residual + refactor) + it·solve
 // with it solves and f factorisations per step.
@@ -19,7 +24,8 @@
 //   build/bench/bench_floor_kernel DECK [--set key=value ...] [--json] [--check] [--batches N]
 //
 // --check: only the comparison with vfsim (exit 1 if the relative difference exceeds 1e-12).
-// The law must be swelling_svk or swelling_svk_power with kelvin_voigt in every region.
+// The law must be swelling_svk or swelling_svk_power with kelvin_voigt in every region, the
+// surface laws epithelium_membrane and the contact law (one block at most) cubic_penalty.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -34,8 +40,10 @@
 #include <vfsim/error.hpp>
 
 #include "drivers/static_solve.hpp"
+#include "floor_surfaces.hpp"
 #include "input/deck.hpp"
 #include "plugins/loader.hpp"
+#include "run/outputs.hpp"
 #include "run/simulation.hpp"
 
 using namespace vfsim;
@@ -63,9 +71,10 @@ struct FloorKernel {
     std::vector<FloorLaw> law;                   ///< per cell
     std::vector<int> constrained;
     SparseMatrix mass;         ///< M without the zeros of the Jacobian's pattern (for M a)
-    std::vector<double> base;  ///< c_a M + c_v C_visc with identity Dirichlet rows, + trash slot
+    std::vector<double> base;  ///< c_a M + c_v C_visc + K_m with identity Dirichlet rows, + trash slot
+    floor_bench::FloorSurfaces<Dim> surf;
 
-    void build(const System& sys, const std::vector<FloorLaw>& region_law, double c_v, double c_a) {
+    void build(const System& sys, const Deck& deck, const std::vector<FloorLaw>& region_law, double c_v, double c_a) {
         const int nc = sys.mesh().num_cells();
         n = sys.num_dofs();
         const SparseMatrix& P = sys.pattern();
@@ -115,6 +124,8 @@ struct FloorKernel {
             const Eigen::Matrix<double, nd, nd> Ce = (c_v * area[c]) * B0.transpose() * dv.asDiagonal() * B0;
             for (int k = 0; k < nd * nd; ++k) base[nz[c][k]] += Ce(k / nd, k % nd);
         }
+        surf.build(sys, deck, n, nnz, value_index);
+        surf.add_constant(base);
         for (int col = 0; col < n; ++col)
             for (int k = P.outerIndexPtr()[col]; k < P.outerIndexPtr()[col + 1]; ++k) {
                 const int row = P.innerIndexPtr()[k];
@@ -185,6 +196,7 @@ struct FloorKernel {
             const auto& map = nz[c];
             for (int k = 0; k < nd * nd; ++k) K[map[k]] += Ke(k / nd, k % nd);
         }
+        surf.add(u, R, K);
         for (int dd : constrained) R[dd] = 0.0;
         return true;
     }
@@ -240,30 +252,10 @@ int run(Simulation& sim, const Deck& deck, bool json, bool check_only, int batch
     const double gamma = rs.gamma > 0 ? rs.gamma : 0.5, beta = rs.beta > 0 ? rs.beta : 0.25;
     const double c_v = gamma / (beta * dt), c_a = 1.0 / (beta * dt * dt);
     const std::vector<FloorLaw> laws = region_laws(deck, sys);
-    FloorKernel<Dim> fk;
-    fk.build(sys, laws, c_v, c_a);
-    const int n = fk.n;
+    const int n = sys.num_dofs();
 
-    // vfsim's residual of the same terms: a system with the deck's regions and Dirichlet rows only.
-    System ref(sys.mesh());
-    for (const Region& r : sys.regions()) ref.add_region(r);
-    {
-        std::vector<int> nodes;
-        for (int node = 0; node < static_cast<int>(sys.mesh().nodes.size()); ++node) nodes.push_back(node);
-        const auto& fixed = sys.constrained();
-        for (int i = 0; i < Dim; ++i) {
-            std::vector<int> fixed_nodes;
-            for (int node : nodes)
-                if (fixed[sys.dofs().dof(node, i)]) fixed_nodes.push_back(node);
-            std::array<bool, 3> comp{false, false, false};
-            comp[i] = true;
-            ref.constrain(fixed_nodes, comp);
-        }
-    }
-    ref.finalize();
-
-    // The state: the static swollen equilibrium (as the time steps see it) plus a small
-    // random perturbation, with random velocity and acceleration so every term counts.
+    // The static swollen equilibrium (as the time steps see it; u = 0 for --check), then the
+    // flow's pressures and the contact plane of that state, as the run sets them up.
     Vector u = Vector::Zero(n);
     SparseMatrix J = sys.pattern();
     KluSolver solver;
@@ -275,6 +267,26 @@ int run(Simulation& sim, const Deck& deck, bool json, bool check_only, int batch
             return 3;
         }
     }
+    Model& model = sim.model();
+    {
+        Summary scratch;
+        RunResults results(scratch);
+        model.couplings.setup(sys, u, dt, results, model.constants);
+        model.contacts.place_planes(sys, model.constants);
+        std::string why;
+        if (!model.couplings.start(sys, u, 0.0, model.signals, why) ||
+            !model.couplings.evaluate(sys, u, 1, dt, dt, model.signals, why)) {
+            std::fprintf(stderr, "bench_floor_kernel: the flow failed at the static state: %s\n", why.c_str());
+            return 3;
+        }
+        model.couplings.commit(sys);  // the flow's pressures onto the system's pressure terms
+    }
+    FloorKernel<Dim> fk;
+    fk.build(sys, deck, laws, c_v, c_a);
+    if (!sys.contacts().empty()) fk.surf.plane = sys.contacts()[0].plane;
+
+    // The state: that equilibrium plus a small random perturbation, with random velocity and
+    // acceleration so every term counts.
     std::mt19937 gen(16);
     std::uniform_real_distribution<double> U(-1.0, 1.0);
     double h = 1e300;  // a length below every cell's size
@@ -283,29 +295,53 @@ int run(Simulation& sim, const Deck& deck, bool json, bool check_only, int batch
     for (int d = 0; d < n; ++d) u[d] += 0.01 * h * U(gen), v[d] = 0.05 * U(gen), acc[d] = 100.0 * U(gen);
     for (int d : fk.constrained) u[d] = v[d] = acc[d] = 0;
 
+    // Floor against vfsim on this state, at the current contact plane: max |ΔR|/max |R| and
+    // max |ΔJ|/max |J|. Once at the deck's plane (no contact: the other terms are not hidden
+    // behind the penalty's large values) and once with the plane lowered to 5 % of the contact
+    // nodes' spread below the farthest one, so that nodes penetrate.
     Vector R(n + 1), Rref(n);
     std::vector<double> K(fk.nnz + 1);
-    if (!fk.evaluate(u, v, acc, R, K.data())) {
-        std::fprintf(stderr, "bench_floor_kernel: inverted cell in the test state\n");
-        return 3;
-    }
-    SparseMatrix Jref = ref.pattern();
+    SparseMatrix Jref = sys.pattern();
     AssemblyRequest q{&u, &v, &acc, c_v, c_a};
-    if (!ref.assemble(q, Rref, &Jref).ok()) {
-        std::fprintf(stderr, "bench_floor_kernel: vfsim's assembly failed on the test state\n");
-        return 3;
+    auto compare = [&](double& dR, double& dJ) {
+        if (!fk.evaluate(u, v, acc, R, K.data())) throw Error("bench_floor_kernel: inverted cell in the test state");
+        if (!sys.assemble(q, Rref, &Jref).ok())
+            throw Error("bench_floor_kernel: vfsim's assembly failed on the test state");
+        dR = std::max(dR, (R.head(n) - Rref).lpNorm<Eigen::Infinity>() / Rref.lpNorm<Eigen::Infinity>());
+        double d = 0, Jmax = 0;
+        for (int k = 0; k < fk.nnz; ++k) {
+            d = std::max(d, std::abs(K[k] - Jref.valuePtr()[k]));
+            Jmax = std::max(Jmax, std::abs(Jref.valuePtr()[k]));
+        }
+        dJ = std::max(dJ, d / Jmax);
+    };
+    double dR = 0, dJ = 0;
+    compare(dR, dJ);
+    int in_contact = 0, loaded = 0;
+    if (fk.surf.nodal_pressure)
+        for (double p : *fk.surf.nodal_pressure) loaded += p != 0;
+    if (!sys.contacts().empty()) {
+        const double plane = fk.surf.plane;
+        double lo = INFINITY, hi = -INFINITY;
+        for (size_t j = 0; j < fk.surf.contact_node.size(); ++j) {
+            double xn = 0;
+            for (int i = 0; i < Dim; ++i)
+                xn += (sys.mesh().nodes[fk.surf.contact_node[j]][i] + u[fk.surf.contact_dof[j][i]]) * fk.surf.normal[i];
+            lo = std::min(lo, xn), hi = std::max(hi, xn);
+        }
+        fk.surf.plane = sys.contacts()[0].plane = hi - 0.05 * (hi - lo);
+        compare(dR, dJ);
+        for (int node : fk.surf.contact_node) in_contact += fk.surf.pc[node] > 0;
+        fk.surf.plane = sys.contacts()[0].plane = plane;
+        fk.evaluate(u, v, acc, R, K.data());  // the timings' state again
     }
-    const double dR = (R.head(n) - Rref).lpNorm<Eigen::Infinity>() / Rref.lpNorm<Eigen::Infinity>();
-    double dJ = 0, Jmax = 0;
-    for (int k = 0; k < fk.nnz; ++k) {
-        dJ = std::max(dJ, std::abs(K[k] - Jref.valuePtr()[k]));
-        Jmax = std::max(Jmax, std::abs(Jref.valuePtr()[k]));
-    }
-    dJ /= Jmax;
     const bool same = dR <= 1e-12 && dJ <= 1e-12;
     if (check_only) {
-        std::printf("%d unknowns: floor vs vfsim, max |ΔR|/max |R| = %.2e, max |ΔJ|/max |J| = %.2e: %s\n", n, dR, dJ,
-                    same ? "same to round-off" : "DIFFERENT");
+        std::printf(
+            "%d unknowns, %zu membrane, %zu pressure (%d nodes loaded) and %zu contact facets (%d nodes in "
+            "contact): floor vs vfsim, max |ΔR|/max |R| = %.2e, max |ΔJ|/max |J| = %.2e: %s\n",
+            n, fk.surf.membrane.size(), fk.surf.pressure.size(), loaded, fk.surf.contact.size(), in_contact, dR, dJ,
+            same ? "same to round-off" : "DIFFERENT");
         return same ? 0 : 1;
     }
 
@@ -315,6 +351,9 @@ int run(Simulation& sim, const Deck& deck, bool json, bool check_only, int batch
     solver.factor(J);  // the symbolic analysis and a full factorisation of this pattern
     const double t_res = median_us(batches, reps_for(0.03 * n), [&] { fk.evaluate(u, v, acc, R, nullptr); });
     const double t_rj = median_us(batches, reps_for(0.1 * n), [&] { fk.evaluate(u, v, acc, R, K.data()); });
+    // vfsim's own assembly of the same state, for the comparison term by term.
+    const double t_vres = median_us(batches, reps_for(0.03 * n), [&] { sys.assemble(q, Rref, nullptr); });
+    const double t_vrj = median_us(batches, reps_for(0.1 * n), [&] { sys.assemble(q, Rref, &Jref); });
     std::copy(K.begin(), K.begin() + fk.nnz, J.valuePtr());
     const double t_ref = median_us(batches, reps_for(0.5 * n), [&] { solver.factor(J); });
     Vector b = R.head(n);
@@ -325,13 +364,15 @@ int run(Simulation& sim, const Deck& deck, bool json, bool check_only, int batch
     if (json)
         std::printf(
             "{\"unknowns\": %d, \"cells\": %d, \"residual_us\": %.3f, \"residual_jacobian_us\": %.3f, "
-            "\"solve_us\": %.3f, \"refactor_us\": %.3f, \"check_residual\": %.3e, \"check_jacobian\": %.3e}\n",
-            n, sys.mesh().num_cells(), t_res, t_rj, t_sol, t_ref, dR, dJ);
+            "\"solve_us\": %.3f, \"refactor_us\": %.3f, \"check_residual\": %.3e, \"check_jacobian\": %.3e, "
+            "\"vfsim_residual_us\": %.3f, \"vfsim_residual_jacobian_us\": %.3f}\n",
+            n, sys.mesh().num_cells(), t_res, t_rj, t_sol, t_ref, dR, dJ, t_vres, t_vrj);
     else
         std::printf(
             "%d unknowns, %d cells: residual %.1f µs, residual + Jacobian %.1f µs, solve %.1f µs, refactorisation "
-            "%.1f µs (floor vs vfsim: %.1e in R, %.1e in J)\n",
-            n, sys.mesh().num_cells(), t_res, t_rj, t_sol, t_ref, dR, dJ);
+            "%.1f µs (floor vs vfsim: %.1e in R, %.1e in J); vfsim's System::assemble of the same state: residual "
+            "%.1f µs, residual + Jacobian %.1f µs\n",
+            n, sys.mesh().num_cells(), t_res, t_rj, t_sol, t_ref, dR, dJ, t_vres, t_vrj);
     return same ? 0 : 1;
 }
 

@@ -13,9 +13,12 @@ wall time in assembly, factorisation, solve, flow and output/postprocessing, and
 resident memory (from /usr/bin/time -v). The reference implementation's 22.3 ms per step
 (physics-spec, issue notes) is quoted as a ratio. Case `reference` is the validation deck
 (tests/validation/reference_nu045.toml: the reference code's 296-node mesh, Δt = 5e-5 s) for
-t_end (0.1 s = 2000 steps), `3d` the 3D deck on its coarse mesh (t_end/10). The ms per step leave
-the static solve out: timing.json static_s, or with --vs (and for builds without static_s)
-the wall time of one t_end = 0 run of each build, so that both builds are measured alike.
+t_end (0.1 s = 2000 steps), `3d` the 3D deck on its coarse mesh (t_end/10). The ms per step are
+the time steps' loop alone: timing.json steps_s, without the static solve, the set-up and the
+final postprocessing and files (one-off costs of a run, which on the coarse mesh would add
+several percent to a 4000-step run). A build without steps_s (older commits) is measured as
+wall time minus the static solve (its static_s, or the wall time of a t_end = 0 run); with --vs
+both builds are measured that way unless both write steps_s, so that they are measured alike.
 
 Floor: bench_floor_kernel (bench/floor_kernel.cpp) times a lean kernel on the case's mesh; with
 a build's own counts per step (it solves, f factorisations) its floor is
@@ -102,20 +105,24 @@ def run_once(vfsim, sets, t_end, jacobian, out, deck=DEFAULT_DECK):
         if key not in STATIC_S:
             STATIC_S[key] = run_once(vfsim, sets, 0.0, jacobian, out + "-static", deck)["wall_s"]
         t["static_s"] = STATIC_S[key]
-    wall = t["wall_time_s"] - t.get("static_s", 0.0)  # the time steps only
+    wall = t["wall_time_s"] - t.get("static_s", 0.0)  # the time steps and the one-off costs around them
     if t_end == 0:
         return {"wall_s": t["wall_time_s"]}
     steps = s["steps"]
+    loop = t.get("steps_s", float("nan"))  # the time steps alone (NaN: a build without it)
     return {
-        "ms_per_step": 1e3 * wall / steps,
+        "ms_per_step": 1e3 * (loop if loop == loop else wall) / steps,
+        "ms_per_step_wall": 1e3 * wall / steps,
+        "has_steps_s": 1.0 if loop == loop else 0.0,
+        "loop_over_wall": (loop if loop == loop else wall) / wall,
         "iterations": s["newton_iterations_per_step_mean"],
         "factorisations": s.get("jacobian_factorisations", float("nan")),
         "factorisations_per_step": s.get("jacobian_factorisations", float("nan")) / steps,
-        "assembly": t["assembly_s"] / wall,
-        "factor": t["factorisation_s"] / wall,
-        "solve": t["solve_s"] / wall,
-        "flow": t["flow_s"] / wall,
-        "output": t["output_s"] / wall,
+        "assembly": t["assembly_s"] / (loop if loop == loop else wall),
+        "factor": t["factorisation_s"] / (loop if loop == loop else wall),
+        "solve": t["solve_s"] / (loop if loop == loop else wall),
+        "flow": t["flow_s"] / (loop if loop == loop else wall),
+        "output": t["output_s"] / (loop if loop == loop else wall),
         "rss_mb": rss_kb / 1024.0,
     }
 
@@ -167,6 +174,12 @@ def main():
                     d = own_deck if (own_deck and deck == DEFAULT_DECK) else deck
                     runs[label].append(run_once(exe, sets + extra, t_end, a.jacobian,
                                                 os.path.join(tmp, f"{ci}-{k}"), d))
+            if a.vs and not all(r["has_steps_s"] for rs in runs.values() for r in rs):
+                for rs in runs.values():  # measure both builds alike: wall time minus the static solve
+                    for r in rs:
+                        r["ms_per_step"] = r["ms_per_step_wall"]
+                        for key in ("assembly", "factor", "solve", "flow", "output"):
+                            r[key] *= r["loop_over_wall"]
             med = {label: {key: statistics.median(r[key] for r in rs) for key in rs[0]} for label, rs in runs.items()}
             for label, _, _, _ in builds:
                 print_row(label, case, n, med[label], floor)

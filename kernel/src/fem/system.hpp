@@ -155,6 +155,8 @@ public:
     SparseMatrix body_damping() const { return has_body_ ? body_damping_ : SparseMatrix(); }
     const std::vector<OrientedFacet>& facets() const { return facets_; }
     const std::vector<Region>& regions() const { return regions_; }
+    /// The surface laws on their facet groups (add_surface order).
+    const std::vector<SurfaceTerm>& surfaces() const { return surfaces_; }
     std::vector<ContactTerm>& contacts() { return contacts_; }
     const std::vector<ContactTerm>& contacts() const { return contacts_; }
     std::vector<PressureTerm>& pressures() { return pressures_; }

@@ -87,6 +87,9 @@ private:
     int static_iterations_ = 0;
     int log_every_ = 1;    ///< run.log gets the counts every this many steps (about 20 lines a run)
     double output_s_ = 0;  ///< wall time of recording and postprocessing (s)
+    /// Start of the time steps' loop: timing.json steps_s is the loop's wall time (s), without
+    /// the set-up before it and the postprocessors' finish and files after it.
+    Clock::time_point steps_t0_;
 };
 
 RunSession::RunSession(const Deck& deck, Model& m, const fs::path& out_dir, const RunOptions& opt)
@@ -312,6 +315,7 @@ int RunSession::time_steps(const Vector& u_static) {
         recorder_.record(s, 0);  // the first step is unloaded by the couplings (p⁰ = 0)
     }
     m_.set_traction_phase(true);
+    steps_t0_ = Clock::now();
     for (int n = s.step; n < m_.settings.steps; ++n) {
         if (const int sig = InterruptGuard::signal_received()) return interrupted(sig, s, loop);
         const StepOutcome o = loop.advance(s);
@@ -365,6 +369,7 @@ int RunSession::failed(const StepOutcome& o, const DynamicState& s, const TimeLo
 }
 
 int RunSession::completed(const DynamicState& s, const TimeLoop& loop) {
+    timing_.set("steps_s", std::chrono::duration<double>(Clock::now() - steps_t0_).count());
     const RunSettings& rs = m_.settings;
     recorder_.series().commit();
     if (rs.fields_every == 0 || s.step % rs.fields_every != 0) fields_->write(s.step, s.t, s.u, &s.v);

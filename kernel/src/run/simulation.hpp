@@ -55,6 +55,8 @@ public:
     const Deck& deck() const { return deck_; }
     System& system() { return *model_.system; }
     const Model& model() const { return model_; }
+    /// The model itself, for tools that drive its parts (bench/floor_kernel.cpp).
+    Model& model() { return model_; }
 
 private:
     Deck deck_;
