@@ -3,7 +3,7 @@
 the ratio to the floor kernel.
 
 usage: bench/run_bench.py [--vfsim build/bin/vfsim] [--vs OTHER_VFSIM [--vs-deck DECK]] [--t-end 0.05]
-                          [--jacobian exact|reuse] [--repeat 3] [--cases m5,reference,3d]
+                          [--jacobian exact|reuse] [--repeat 3] [--cases m5,reference,3d,tract]
                           [--set KEY=VALUE ...] [--vs-set KEY=VALUE ...] [--floor build/bench/bench_floor_kernel]
 
 For each mesh (clscale 1.0, 0.5, 0.25) it runs inputs/decks/m5_swelling.toml for t_end
@@ -13,7 +13,11 @@ wall time in assembly, factorisation, solve, flow and output/postprocessing, and
 resident memory (from /usr/bin/time -v). The reference implementation's 22.3 ms per step
 (physics-spec, issue notes) is quoted as a ratio. Case `reference` is the validation deck
 (tests/validation/reference_nu045.toml: the reference code's 296-node mesh, Δt = 5e-5 s) for
-t_end (0.1 s = 2000 steps), `3d` the 3D deck on its coarse mesh (t_end/10). The ms per step are
+t_end (0.1 s = 2000 steps), `3d` the 3D deck on its coarse mesh (t_end/10), `tract` the default
+deck, the tract deck one-way (its tract and sound computed from the glottal flow, the fold
+unloaded by it, so its motion is the default deck's bit for bit: what the tract itself costs)
+and the tract deck as shipped (coupled: the fold's own, different motion), for 10 t_end (the
+decks' 0.5 s), with their ratios to the default deck. The ms per step are
 the time steps' loop alone: timing.json steps_s, without the static solve, the set-up and the
 final postprocessing and files (one-off costs of a run, which on the coarse mesh would add
 several percent to a 4000-step run). A build without steps_s (older commits) is measured as
@@ -50,6 +54,11 @@ def unknowns(mesh):
 DEFAULT_DECK = os.path.join(ROOT, "inputs", "decks", "m5_swelling.toml")
 REFERENCE_DECK = os.path.join(ROOT, "tests", "validation", "reference_nu045.toml")
 DECK_3D = os.path.join(ROOT, "inputs", "decks", "m5_3d_swelling.toml")
+TRACT_DECK = os.path.join(ROOT, "inputs", "decks", "m5_swelling_tract.toml")
+# The tract deck with the flow's p_sup back to the constant: the tract and the sound are
+# computed from the glottal flow as before, but do not load the fold, whose motion is then the
+# default deck's bit for bit (what the tract itself costs).
+ONE_WAY = ['flow.0.p_sup_from=""', 'flow.0.p_sup_impedance_from=""']
 
 
 def case_list(names, t_end):
@@ -62,8 +71,13 @@ def case_list(names, t_end):
             out.append(("reference (296 nodes, dt 5e-5)", REFERENCE_DECK, [], 2 * t_end))
         elif name == "3d":
             out.append(("3D m5_ga3_3d_nz15_cl0.75.msh", DECK_3D, [], t_end / 10))
+        elif name == "tract":
+            # The decks' own 0.5 s (10 t_end): the coupled fold settles into its own motion.
+            out += [("default deck (clscale 0.5)", DEFAULT_DECK, [], 10 * t_end),
+                    ("tract deck, one-way (the tract does not load the fold)", TRACT_DECK, ONE_WAY, 10 * t_end),
+                    ("tract deck, coupled (as shipped)", TRACT_DECK, [], 10 * t_end)]
         else:
-            sys.exit(f"unknown case '{name}' (m5, reference, 3d)")
+            sys.exit(f"unknown case '{name}' (m5, reference, 3d, tract)")
     return out
 
 
@@ -163,10 +177,12 @@ def main():
     print("| case | unknowns | ms/step | vs reference 22.3 ms | floor ms/step | vfsim/floor | Newton it/step | "
           "factorisations/step | assembly | factor | solve | flow | output | peak RSS MB |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    ratios = []
+    ratios, tract, default_ms = [], [], float("nan")
     with tempfile.TemporaryDirectory() as tmp:
         for ci, (case, deck, sets, t_end) in enumerate(case_list(a.cases.split(","), a.t_end)):
-            floor = None if a.floor == "none" else floor_figures(a.floor, deck, sets)
+            # The tract decks' fold is the default deck's system: the same floor.
+            floor = None if a.floor == "none" else floor_figures(a.floor, DEFAULT_DECK if deck == TRACT_DECK else deck,
+                                                                 [] if deck == TRACT_DECK else sets)
             n = floor["unknowns"] if floor else (unknowns(case) if case in MESHES else "?")
             runs = {label: [] for label, _, _, _ in builds}
             for k in range(a.repeat):  # alternate the builds so a drift of the machine hits both
@@ -189,8 +205,14 @@ def main():
                       f"{floor['refactor_us']:.1f} us (same R, J as vfsim to {max(floor['check_residual'], floor['check_jacobian']):.0e}) |")
             if a.vs:
                 ratios.append((case, med["vs: "]["ms_per_step"] / med[""]["ms_per_step"]))
+            if deck == DEFAULT_DECK and not sets:
+                default_ms = med[""]["ms_per_step"]
+            elif deck == TRACT_DECK:
+                tract.append((case, med[""]["ms_per_step"] / default_ms))
     for case, r in ratios:
         print(f"{case}: the --vs build takes {r:.2f}x the time per step of --vfsim")
+    for case, r in tract:
+        print(f"{case}: {r:.3f}x the default deck's ms per step ({100 * (r - 1):+.1f} %)")
 
 
 if __name__ == "__main__":
