@@ -40,6 +40,7 @@
 #include <vfsim/error.hpp>
 
 #include "drivers/static_solve.hpp"
+#include "fem/node_mass.hpp"
 #include "floor_surfaces.hpp"
 #include "input/deck.hpp"
 #include "plugins/loader.hpp"
@@ -71,6 +72,7 @@ struct FloorKernel {
     std::vector<FloorLaw> law;                   ///< per cell
     std::vector<int> constrained;
     SparseMatrix mass;         ///< M without the zeros of the Jacobian's pattern (for M a)
+    NodeMass node_mass;        ///< M a node by node
     std::vector<double> base;  ///< c_a M + c_v C_visc + K_m with identity Dirichlet rows, + trash slot
     floor_bench::FloorSurfaces<Dim> surf;
 
@@ -79,7 +81,8 @@ struct FloorKernel {
         n = sys.num_dofs();
         const SparseMatrix& P = sys.pattern();
         nnz = static_cast<int>(P.nonZeros());
-        mass = sys.mass().pruned(0.0);       // M a on M's own nonzeros (vfsim's System does the same)
+        mass = sys.mass().pruned(0.0);  // M a on M's own nonzeros (vfsim's System does the same)
+        node_mass.build(mass, Dim);
         const SparseMatrix& M = sys.mass();  // on the Jacobian's pattern, for base
         area.resize(nc), grad.resize(nc), dof.resize(nc), rdof.resize(nc), nz.resize(nc), law.resize(nc);
         const auto& fixed = sys.constrained();
@@ -135,8 +138,11 @@ struct FloorKernel {
 
     /// R (size n + 1) and, if K (size nnz + 1), the values of J. False on an inverted cell.
     bool evaluate(const Vector& u, const Vector& v, const Vector& acc, Vector& R, double* K) const {
-        R.head(n).noalias() = mass.transpose() * acc;  // M symmetric: one dot product per row
-        R[n] = 0;
+        R.setZero();
+        if (node_mass.empty())
+            R.head(n).noalias() += mass.transpose() * acc;  // M symmetric: one dot product per row
+        else
+            node_mass.add_product<Dim>(acc, R);  // the same, node by node (fem/node_mass.hpp), as vfsim does
         if (K) std::memcpy(K, base.data(), sizeof(double) * (nnz + 1));
         const int nc = static_cast<int>(area.size());
         for (int c = 0; c < nc; ++c) {

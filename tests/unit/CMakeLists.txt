@@ -33,6 +33,8 @@ vfsim_add_test(test_cell_parameter SOURCES test_cell_parameter.cpp
   ${CMAKE_SOURCE_DIR}/materials/swelling_svk/swelling_svk.cpp LIBS vfsim_kernel_internal)
 target_compile_definitions(test_cell_parameter PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}")
+# The mass product node by node against Eigen's, bit for bit.
+vfsim_add_test(test_node_mass SOURCES test_node_mass.cpp LIBS vfsim_kernel_internal)
 # Block evaluation of the cell laws (ABI 2.2) against the per-cell interface, bit for bit.
 vfsim_add_test(test_cell_blocks SOURCES test_cell_blocks.cpp
   ${CMAKE_SOURCE_DIR}/materials/swelling_svk/swelling_svk.cpp

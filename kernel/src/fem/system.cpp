@@ -340,6 +340,7 @@ void System::finalize_elements(P1Elements<Dim>& el) {
     }
     // The same sums in the same order without the zeros, so M a is bitwise that of mass_.
     mass_product_ = mass_.pruned(0.0);
+    node_mass_.build(mass_product_, Dim);
 
     // Body laws: K_b = k M₁ and C_b = c M₁ per region, with the mass matrix's exact integration.
     std::vector<BodyCoefficients> body(regions_.size());
@@ -427,7 +428,12 @@ AssemblyStatus System::assemble(const AssemblyRequest& q, Vector& R, SparseMatri
         // M is symmetric (bitwise: M_ij and M_ji sum the same element terms in the same order),
         // so Mᵀa is Ma; as a product with the transpose it is one dot product per row instead of
         // a scatter into R, which store-forwarding made the hottest loop of the assembly.
-        R.noalias() += mass_product_.transpose() * (*q.a);
+        if (node_mass_.empty())
+            R.noalias() += mass_product_.transpose() * (*q.a);
+        else if (mesh_.dim == 3)
+            node_mass_.add_product<3>(*q.a, R);
+        else
+            node_mass_.add_product<2>(*q.a, R);
         if (K && q.c_a != 0) {
             const double* m = mass_.valuePtr();
             for (int k = 0; k < mass_.nonZeros(); ++k) K[k] += q.c_a * m[k];

@@ -25,6 +25,7 @@
 
 #include "fem/cell_blocks.hpp"
 #include "fem/dof_map.hpp"
+#include "fem/node_mass.hpp"
 #include "fem/p1_element.hpp"
 #include "mesh/mesh.hpp"
 
@@ -255,6 +256,7 @@ private:
     /// M on its own nonzeros only (the Jacobian's pattern also couples the directions, which
     /// M does not: half its entries are zeros in 2D, two thirds in 3D), for the product M a.
     SparseMatrix mass_product_;
+    NodeMass node_mass_;  ///< the same product node by node (empty: M is not M_s ⊗ I, use mass_product_)
     /// Body laws' constant matrices K_b = Σ k M₁ and C_b = Σ c M₁ (empty without body laws).
     SparseMatrix body_stiffness_, body_damping_;
     bool has_body_ = false;
