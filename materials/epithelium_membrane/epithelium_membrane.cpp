@@ -61,9 +61,9 @@ Status EpitheliumMembrane::triangle(const Facet& f, const FacetVector& u, FacetV
     return Status::ok;
 }
 
-Status EpitheliumMembrane::bar(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept {
+Status EpitheliumMembrane::bar_values(const Facet& f, const double* u, double* r, double* K) const noexcept {
     const Vec2 Xa = f.X[0].head<2>(), Xb = f.X[1].head<2>();
-    const Vec2 ua = u.segment<2>(0), ub = u.segment<2>(2);
+    const Vec2 ua = Eigen::Map<const Vec2>(u), ub = Eigen::Map<const Vec2>(u + 2);
     if (!Xa.allFinite() || !Xb.allFinite() || !ua.allFinite() || !ub.allFinite()) return Status::inadmissible;
     const Vec2 edge = Xb - Xa;
     const double L = edge.norm();
@@ -72,16 +72,48 @@ Status EpitheliumMembrane::bar(const Facet& f, const FacetVector& u, FacetVector
 
     const double eps_tt = t.dot(ub - ua) / L;
     const double N = axial_stiffness_ * eps_tt;
-    r.segment<2>(0) = -N * t;
-    r.segment<2>(2) = N * t;
+    const Vec2 ra = -N * t, rb = N * t;
+    r[0] = ra.x(), r[1] = ra.y(), r[2] = rb.x(), r[3] = rb.y();
 
     if (K) {
         const Mat2 tt = t * t.transpose();  // evaluated first: K is symmetric bit for bit
         const Mat2 ktt = (axial_stiffness_ / L) * tt;
-        K->block<2, 2>(0, 0) = ktt;
-        K->block<2, 2>(0, 2) = -ktt;
-        K->block<2, 2>(2, 0) = -ktt;
-        K->block<2, 2>(2, 2) = ktt;
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) {
+                K[4 * i + j] = K[4 * (i + 2) + j + 2] = ktt(i, j);
+                K[4 * i + j + 2] = K[4 * (i + 2) + j] = -ktt(i, j);
+            }
+    }
+    return Status::ok;
+}
+
+Status EpitheliumMembrane::bar(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept {
+    double ru[4], k[16];
+    const Status st = bar_values(f, u.data(), ru, K ? k : nullptr);
+    if (st != Status::ok) return st;
+    for (int p = 0; p < 4; ++p) r[p] = ru[p];
+    if (K)
+        for (int p = 0; p < 4; ++p)
+            for (int q = 0; q < 4; ++q) (*K)(p, q) = k[4 * p + q];
+    return Status::ok;
+}
+
+Status EpitheliumMembrane::facet_forces(int n, const Facet* f, const double* u, double* r, double* K) const noexcept {
+    for (int k = 0; k < n; ++k) {
+        if (f[k].dim == 2) {
+            const Status st = bar_values(f[k], u + 4 * k, r + 4 * k, K ? K + 16 * k : nullptr);
+            if (st != Status::ok) return st;
+            continue;
+        }
+        if (f[k].dim != 3) return Status::failed;
+        FacetVector uf = Eigen::Map<const FacetVector>(u + 9 * k), rf;
+        FacetMatrix Kf;
+        const Status st = triangle(f[k], uf, rf, K ? &Kf : nullptr);
+        if (st != Status::ok) return st;
+        for (int p = 0; p < 9; ++p) r[9 * k + p] = rf[p];
+        if (K)
+            for (int p = 0; p < 9; ++p)
+                for (int q = 0; q < 9; ++q) K[81 * k + 9 * p + q] = Kf(p, q);
     }
     return Status::ok;
 }

@@ -38,7 +38,7 @@ namespace vfsim::laws {
 /// E* = E/(1 − ν²) (Pa).
 inline double plane_stress_modulus(double E, double nu) { return E / (1 - nu * nu); }
 
-class EpitheliumMembrane final : public SurfaceLaw {
+class EpitheliumMembrane final : public SurfaceLaw, public SurfaceBlock {
 public:
     /// Throws vfsim::Error unless E > 0, ν ∈ (−1, ½) and d > 0 (all finite).
     EpitheliumMembrane(double E, double nu, double thickness);
@@ -46,12 +46,17 @@ public:
     /// triangle's r (N) and K (N/m) in 9 entries / 9×9. A degenerate facet gets Status::failed.
     Status facet_force(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept override;
     bool handles_dimension(int dim) const noexcept override { return dim == 2 || dim == 3; }
+    /// The same for n facets of one dim in one call (vfsim::SurfaceBlock), bit for bit.
+    Status facet_forces(int n, const Facet* f, const double* u, double* r, double* K) const noexcept override;
 
     /// Membrane stiffness E* d (N/m).
     double axial_stiffness() const { return axial_stiffness_; }
 
 private:
     Status bar(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept;
+    /// The bar on raw arrays: u, r of 4 entries, K (if non-null) 4×4 row-major. Both interfaces
+    /// call it, so they give the same bits.
+    Status bar_values(const Facet& f, const double* u, double* r, double* K) const noexcept;
     Status triangle(const Facet& f, const FacetVector& u, FacetVector& r, FacetMatrix* K) const noexcept;
 
     double axial_stiffness_;  ///< E* d

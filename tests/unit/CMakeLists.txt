@@ -33,6 +33,10 @@ vfsim_add_test(test_cell_parameter SOURCES test_cell_parameter.cpp
   ${CMAKE_SOURCE_DIR}/materials/swelling_svk/swelling_svk.cpp LIBS vfsim_kernel_internal)
 target_compile_definitions(test_cell_parameter PRIVATE VFSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   VFSIM_PLUGIN_DIR="${VFSIM_PLUGIN_OUTPUT_DIR}")
+# Surface laws in blocks (ABI 2.5) against their per-facet calls through the assembly, bit for bit.
+vfsim_add_test(test_surface_blocks SOURCES test_surface_blocks.cpp
+  ${CMAKE_SOURCE_DIR}/materials/epithelium_membrane/epithelium_membrane.cpp
+  ${CMAKE_SOURCE_DIR}/materials/linear_elastic/linear_elastic.cpp LIBS vfsim_kernel_internal)
 # The mass product node by node against Eigen's, bit for bit.
 vfsim_add_test(test_node_mass SOURCES test_node_mass.cpp LIBS vfsim_kernel_internal)
 # Block evaluation of the cell laws (ABI 2.2) against the per-cell interface, bit for bit.

@@ -69,6 +69,43 @@ std::vector<Sample> samples_3d() {
     return out;
 }
 
+/// The block interface (ABI 2.5) against facet_force() on the samples, bit for bit, with and
+/// without tangents, and a NaN displacement in the last facet refused.
+void check_block(const SurfaceLaw& m, const SurfaceBlock& block, const std::vector<Sample>& all,
+                 const std::string& prefix, std::vector<CheckResult>& out) {
+    const int n = all[0].f.size(), count = static_cast<int>(all.size());
+    std::vector<Facet> f;
+    std::vector<double> u, r(static_cast<size_t>(count) * n, NAN), r_only(r.size(), NAN), K(r.size() * n, NAN);
+    for (const Sample& s : all) {
+        f.push_back(s.f);
+        u.insert(u.end(), s.u.data(), s.u.data() + n);
+    }
+    const Status st = block.facet_forces(count, f.data(), u.data(), r.data(), K.data());
+    const Status st_r = block.facet_forces(count, f.data(), u.data(), r_only.data(), nullptr);
+    int differ = 0;
+    for (int k = 0; k < count; ++k) {
+        FacetVector rk;
+        FacetMatrix Kk;
+        if (m.facet_force(all[k].f, all[k].u, rk, &Kk) != Status::ok) {
+            ++differ;
+            continue;
+        }
+        for (int p = 0; p < n; ++p) {
+            differ += rk[p] != r[n * k + p] || rk[p] != r_only[n * k + p];
+            for (int q = 0; q < n; ++q) differ += Kk(p, q) != K[n * n * k + n * p + q];
+        }
+    }
+    out.push_back(row(prefix + "block facet_forces() = facet_force() per facet, bit for bit (r, K; r alone)",
+                      "Status::ok, 0 entries differ",
+                      st != Status::ok || st_r != Status::ok ? status_name(st != Status::ok ? st : st_r)
+                                                             : std::to_string(differ) + " differ",
+                      st == Status::ok && st_r == Status::ok && differ == 0));
+    u[static_cast<size_t>(n) * (count - 1)] = NAN;
+    const Status bad = block.facet_forces(count, f.data(), u.data(), r.data(), nullptr);
+    out.push_back(row(prefix + "block: NaN displacement in the last facet -> Status::inadmissible", "inadmissible",
+                      status_name(bad), bad == Status::inadmissible));
+}
+
 void check_dimension(const SurfaceLaw& m, const std::vector<Sample>& all, const std::string& prefix, TypeReport& r) {
     auto& out = r.checks;
     const int n = all[0].f.size();
@@ -171,6 +208,7 @@ void check_dimension(const SurfaceLaw& m, const std::vector<Sample>& all, const 
     });
     reentrant.name = prefix + reentrant.name;
     out.push_back(reentrant);
+    if (const auto* block = dynamic_cast<const SurfaceBlock*>(&m)) check_block(m, *block, all, prefix, out);
 }
 
 }  // namespace

@@ -36,8 +36,11 @@
 // ABI 2.4: StepView::elastic_cauchy_stresses(), viscous_stresses() and strain_rates(), every
 // cell's tensors in one call (appended, non-pure, null by default). A 2.3 library loads
 // unchanged; a 2.4 library is refused by a 2.3 kernel.
+// ABI 2.5: the optional SurfaceBlock interface (surface_law.hpp), a surface law's facets in one
+// call, found with dynamic_cast. A 2.4 library loads unchanged (its facets are evaluated one by
+// one, as before); a 2.5 library is refused by a 2.4 kernel.
 #define VFSIM_ABI_MAJOR 2
-#define VFSIM_ABI_MINOR 4
+#define VFSIM_ABI_MINOR 5
 
 #define VFSIM_STR2(x) #x
 #define VFSIM_STR(x) VFSIM_STR2(x)

@@ -44,4 +44,24 @@ public:
     virtual bool handles_dimension(int dim) const noexcept { return dim == 2 || dim == 3; }
 };
 
+/// Optional (plugin ABI 2.5): a surface law evaluated on all the facets of a group in one call.
+/// A SurfaceLaw may also derive from SurfaceBlock; the kernel finds it with dynamic_cast, so a
+/// library without it loads and runs as before (one facet_force() per facet). A per-facet call
+/// is latency-bound (a square root and divisions in a chain, a virtual call around them); a
+/// loop over the facets inside the law lets the facets' chains overlap.
+///
+///     class MyMembrane final : public vfsim::SurfaceLaw, public vfsim::SurfaceBlock { ... };
+///
+/// Contract: for each facet k < n the block returns what facet_force() returns for the same
+/// facet and displacements, bit for bit (`vfsim conform` checks it), with s = f[k].size()
+/// entries per facet (all facets of one call have one dim): u_k at u + s·k (m), r_k at r + s·k
+/// (N/m in 2D, N in 3D) and, if K is non-null, the s × s tangent row-major at K + s·s·k (N/m²
+/// in 2D, N/m in 3D). The first facet whose status is not ok ends the call with that status
+/// (the kernel then calls facet_force() facet by facet, which names it). Reentrant, never throws.
+class SurfaceBlock {
+public:
+    virtual ~SurfaceBlock();
+    virtual Status facet_forces(int n, const Facet* f, const double* u, double* r, double* K) const noexcept = 0;
+};
+
 }  // namespace vfsim

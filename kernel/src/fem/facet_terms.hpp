@@ -24,15 +24,36 @@ inline Eigen::Matrix<double, Dim, 1> current(const Mesh& mesh, const DofMap& dof
     return mesh.nodes[node].head<Dim>() + dofs.node_block<Dim>(u, node);
 }
 
-/// Surface laws on their facet groups.
+/// Surface laws on their facet groups: one block call per group when the law has the block
+/// interface (vfsim::SurfaceBlock), else one call per facet; both scatter facet by facet in the
+/// group's order, so the sums are the same. A block that refuses a facet sends its group to the
+/// per-facet calls, which name the facet.
 template <int Dim>
 AssemblyStatus surfaces(const P1Elements<Dim>& el, const std::vector<SurfaceTerm>& terms,
-                        const std::vector<Facet>& geometry, const Vector& u, Vector& R, double* K) {
+                        const std::vector<Facet>& geometry, SurfaceScratch& w, const Vector& u, Vector& R, double* K) {
     constexpr int nd = P1Elements<Dim>::facet_dofs;
     AssemblyStatus st;
     FacetVector uf = FacetVector::Zero(), rf;
     FacetMatrix Kf;
-    for (const SurfaceTerm& term : terms)
+    for (const SurfaceTerm& term : terms) {
+        if (term.block) {
+            const int n = static_cast<int>(term.facets.size());
+            for (int k = 0; k < n; ++k) {
+                const auto& dof = el.facet_dof[term.facets[k]];
+                for (int p = 0; p < nd; ++p) w.u[nd * k + p] = u[dof[p]];
+            }
+            double* Kb = K ? w.K.data() : nullptr;
+            if (term.block->facet_forces(n, term.geometry.data(), w.u.data(), w.r.data(), Kb) == Status::ok) {
+                for (int k = 0; k < n; ++k) {
+                    const int fi = term.facets[k];
+                    const auto& dof = el.facet_dof[fi];
+                    for (int p = 0; p < nd; ++p) R[dof[p]] += w.r[nd * k + p];
+                    if (K)
+                        for (int q = 0; q < nd * nd; ++q) K[el.facet_nz[fi][q]] += Kb[nd * nd * k + q];
+                }
+                continue;
+            }
+        }
         for (int fi : term.facets) {
             const auto& dof = el.facet_dof[fi];
             for (int k = 0; k < nd; ++k) uf[k] = u[dof[k]];
@@ -47,6 +68,7 @@ AssemblyStatus surfaces(const P1Elements<Dim>& el, const std::vector<SurfaceTerm
             if (K)
                 for (int k = 0; k < nd * nd; ++k) K[el.facet_nz[fi][k]] += Kf(k / nd, k % nd);
         }
+    }
     return st;
 }
 

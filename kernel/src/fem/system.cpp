@@ -147,6 +147,14 @@ void System::add_surface(SurfaceTerm s) {
     if (!s.law->handles_dimension(mesh_.dim))
         throw Error("the surface law on facet group '" + s.name + "' is not written for the " +
                     (mesh_.dim == 3 ? "triangle facets of a 3D" : "line facets of a 2D") + " mesh");
+    s.block = dynamic_cast<const SurfaceBlock*>(s.law.get());
+    s.geometry.clear();
+    if (s.block) {
+        for (int f : s.facets) s.geometry.push_back(facet_geometry_.at(f));
+        const size_t nd = static_cast<size_t>(mesh_.dim) * mesh_.dim, n = s.facets.size();
+        SurfaceScratch& w = surface_scratch_;
+        if (w.u.size() < n * nd) w.u.resize(n * nd), w.r.resize(n * nd), w.K.resize(n * nd * nd);
+    }
     surfaces_.push_back(std::move(s));
 }
 void System::add_pressure(PressureTerm p) {
@@ -403,7 +411,7 @@ AssemblyStatus System::assemble_terms(const P1Elements<Dim>& el, cells::CellBloc
                             : cells::assemble_per_cell(el, regions_, cell_region_, cell_material_, history, q, R, K);
     if (!st.ok()) return st;
     // Surface laws (e.g. a membrane) on facet groups.
-    st = facets::surfaces(el, surfaces_, facet_geometry_, u, R, K);
+    st = facets::surfaces(el, surfaces_, facet_geometry_, surface_scratch_, u, R, K);
     if (!st.ok()) return st;
     if (q.with_pressure) facets::pressures(el, facets_, mesh_, dofs_, pressures_, u, R, K);
     facets::tractions(el, facets_, tractions_, q.load, R);

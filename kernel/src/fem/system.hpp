@@ -68,6 +68,15 @@ struct SurfaceTerm {
     std::vector<int> facets;  ///< indices into System::facets
     std::shared_ptr<const SurfaceLaw> law;
     std::string law_type;  ///< plugin type name of the law, named when it refuses a state
+    // Set by System::add_surface:
+    const SurfaceBlock* block = nullptr;  ///< the law's block interface (ABI 2.5); null: facet by facet
+    std::vector<Facet> geometry;          ///< the facets' reference geometry in `facets` order (block calls)
+};
+
+/// Scratch of the block calls of the surface laws: u, r and K of a group's facets, sized by
+/// System::add_surface for the largest group, so an assembly allocates nothing.
+struct SurfaceScratch {
+    std::vector<double> u, r, K;
 };
 
 /// Rigid-plane contact on a facet group: penetration δ = x·n − plane, with the contact law's
@@ -233,6 +242,7 @@ private:
     std::vector<OrientedFacet> facets_;
     std::vector<Region> regions_;
     std::vector<SurfaceTerm> surfaces_;
+    SurfaceScratch surface_scratch_;
     std::vector<PressureTerm> pressures_;
     std::vector<TractionTerm> tractions_;
     std::vector<ContactTerm> contacts_;

@@ -22,6 +22,7 @@ MaterialBlock::~MaterialBlock() = default;
 PlaneStrainBlock::~PlaneStrainBlock() = default;
 ViscosityBlock::~ViscosityBlock() = default;
 SurfaceLaw::~SurfaceLaw() = default;
+SurfaceBlock::~SurfaceBlock() = default;
 Coupling::~Coupling() = default;
 PressureDerivative::~PressureDerivative() = default;
 TimeStepCheck::~TimeStepCheck() = default;
