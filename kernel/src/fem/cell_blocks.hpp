@@ -31,10 +31,11 @@ struct CellBlocks {
         const ViscosityBlock* viscosity = nullptr;  ///< null: the region has no viscous law
         int begin = 0, end = 0;                     ///< its slots [begin, end)
     };
-    std::vector<Block> blocks;      ///< empty: the laws are evaluated cell by cell
-    std::vector<int> cell_slot;     ///< slot of each cell
-    std::vector<int> slot_cell;     ///< cell of each slot
-    std::vector<int> slot_history;  ///< per slot: offset into the history arrays (-1: none)
+    std::vector<Block> blocks;                ///< empty: the laws are evaluated cell by cell
+    std::vector<int> cell_slot;               ///< slot of each cell
+    std::vector<int> slot_cell;               ///< cell of each slot
+    std::vector<int> slot_history;            ///< per slot: offset into the history arrays (-1: none)
+    std::vector<unsigned char> cell_viscous;  ///< per cell: its region has a viscous law
     bool has_history = false;
     // Per slot, in the layouts of cell_block.hpp: F (1), S (Pa) and ∂S/∂E (Pa), ε̇ (1/s), σ_v (Pa)
     // and ∂σ_v/∂ε̇ (Pa·s).
@@ -74,6 +75,8 @@ struct CellBlocks {
             members[it->second].push_back(c);
         }
         cell_slot.assign(nc, -1);
+        cell_viscous.assign(nc, 0);
+        for (int c = 0; c < nc; ++c) cell_viscous[c] = cell_viscosity[c] != nullptr;
         slot_cell.clear();
         slot_history.clear();
         has_history = false;
@@ -151,6 +154,35 @@ inline void strain_rate(const P1Elements<Dim>& el, int c, const Eigen::VectorXd&
     }
 }
 
+/// F (as deformation_gradient) and ε̇ (as strain_rate) of cell c from one gather of its
+/// gradients and unknowns: the same operations in the same order for each value, so the same
+/// bits, with the loads of ∇N and the dofs shared and nothing stored before both are summed
+/// (a store to f or r could alias the gradients as far as the compiler knows).
+template <int Dim>
+inline void kinematics(const P1Elements<Dim>& el, int c, const Eigen::VectorXd& u, const Eigen::VectorXd& v, double* f,
+                       double* r) {
+    const auto& g = el.grad[c];
+    const auto& dof = el.cell_dof[c];
+    double F[Dim * Dim];
+    double L[Dim][Dim] = {};
+    for (int i = 0; i < Dim; ++i)
+        for (int J = 0; J < Dim; ++J) F[Dim * i + J] = i == J ? 1.0 : 0.0;
+    for (int a = 0; a < Dim + 1; ++a)
+        for (int i = 0; i < Dim; ++i) {
+            const double ua = u[dof[Dim * a + i]], va = v[dof[Dim * a + i]];
+            for (int J = 0; J < Dim; ++J) {
+                F[Dim * i + J] += ua * g[a][J];
+                L[i][J] += va * g[a][J];
+            }
+        }
+    for (int k = 0; k < Dim * Dim; ++k) f[k] = F[k];
+    constexpr auto pairs = voigt_pairs<Dim>();
+    for (int p = 0; p < P1Elements<Dim>::voigt; ++p) {
+        const int I = pairs[p][0], J = pairs[p][1];
+        r[p] = 0.5 * (L[I][J] + L[J][I]);
+    }
+}
+
 /// The kinematics of every cell for displacement u (m) and velocity v (m/s; null: no viscous
 /// terms), and one call per block into its laws at eigen_load `load`, with tangents when
 /// `tangent`. False when a law refused a state or returned a non-finite stress: the caller then
@@ -160,7 +192,12 @@ bool evaluate_blocks(const P1Elements<Dim>& el, CellBlocks<Dim>& w, const double
                      const Eigen::VectorXd& u, const Eigen::VectorXd* v, double load, bool tangent) {
     constexpr int nv = CellBlocks<Dim>::nv, nf = CellBlocks<Dim>::nf;
     for (const auto& b : w.blocks) {
-        for (int s = b.begin; s < b.end; ++s) deformation_gradient<Dim>(el, w.slot_cell[s], u, &w.F[nf * s]);
+        const bool viscous = b.viscosity && v;
+        if (viscous)
+            for (int s = b.begin; s < b.end; ++s)
+                kinematics<Dim>(el, w.slot_cell[s], u, *v, &w.F[nf * s], &w.rate[nv * s]);
+        else
+            for (int s = b.begin; s < b.end; ++s) deformation_gradient<Dim>(el, w.slot_cell[s], u, &w.F[nf * s]);
         MaterialCells<Dim> in;
         in.n = b.end - b.begin;
         in.eigen_load = load;
@@ -175,8 +212,7 @@ bool evaluate_blocks(const P1Elements<Dim>& el, CellBlocks<Dim>& w, const double
         out.C = tangent ? &w.C[nv * nv * b.begin] : nullptr;
         if (b.material->stress_cells(in, out) != Status::ok) return false;
         if (!all_finite(&w.S[nv * b.begin], nv * (b.end - b.begin))) return false;
-        if (!b.viscosity || !v) continue;
-        for (int s = b.begin; s < b.end; ++s) strain_rate<Dim>(el, w.slot_cell[s], *v, &w.rate[nv * s]);
+        if (!viscous) continue;
         RateCells<Dim> rin;
         rin.n = in.n;
         rin.rate = &w.rate[nv * b.begin];

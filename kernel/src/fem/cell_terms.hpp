@@ -205,8 +205,7 @@ inline void from_voigt(const double* v, typename CellResponse<Dim>::MatD& M) {
 /// The residual alone in 2D from the slots of evaluated blocks (the most frequent assembly: every
 /// iteration with a reused Jacobian): add_cell's operations written out on the slot arrays, in
 /// the same order, so the values are the same bit for bit.
-inline void add_residuals_2d(const P1Elements<2>& el, const CellBlocks<2>& b, const std::vector<Region>& regions,
-                             const std::vector<int>& cell_region, bool with_v, Vector& R) {
+inline void add_residuals_2d(const P1Elements<2>& el, const CellBlocks<2>& b, bool with_v, Vector& R) {
     double* r = R.data();
     const int ncells = static_cast<int>(el.measure.size());
     for (int c = 0; c < ncells; ++c) {
@@ -224,7 +223,7 @@ inline void add_residuals_2d(const P1Elements<2>& el, const CellBlocks<2>& b, co
             f[2 * a] = A * (P00 * gx + P01 * gy);
             f[2 * a + 1] = A * (P10 * gx + P11 * gy);
         }
-        if (with_v && regions[cell_region[c]].viscosity) {
+        if (with_v && b.cell_viscous[c]) {
             const double* V = &b.Sv[3 * s];
             for (int a = 0; a < 3; ++a) {
                 const double gx = g[a].x(), gy = g[a].y();
@@ -249,7 +248,7 @@ AssemblyStatus assemble(const P1Elements<Dim>& el, CellBlocks<Dim>& blocks, cons
         return assemble_per_cell<Dim>(el, regions, cell_region, cell_material, history, q, R, K);
     if constexpr (Dim == 2)
         if (!K) {
-            add_residuals_2d(el, blocks, regions, cell_region, q.v != nullptr, R);
+            add_residuals_2d(el, blocks, q.v != nullptr, R);
             return {};
         }
     constexpr int nv = CellBlocks<Dim>::nv, nf = CellBlocks<Dim>::nf;

@@ -38,12 +38,12 @@ void register_all(vfsim::Registry& r) {
     p.real("E", "Pa", "Young's modulus E of the epithelium").positive();
     p.real("nu", "1", "Poisson ratio").fallback(0.4).range(-1.0, 0.5, true, true);
     p.real("thickness", "m", "thickness d").positive();
-    r.add<vfsim::SurfaceLaw>(
-        "broken_surface_block_stride", "epithelium membrane whose block reads u at stride 9 (deliberately broken)", p,
-        [](const vfsim::ParamValues& v) {
-            return std::make_unique<StrideBlock>(v.real("E"), v.real("nu"), v.real("thickness"));
-        },
-        {{"E", 50e3}, {"nu", 0.4}, {"thickness", 50e-6}});
+    r.add<vfsim::SurfaceLaw>("broken_surface_block_stride",
+                             "epithelium membrane whose block reads u at stride 9 (deliberately broken)", p,
+                             [](const vfsim::ParamValues& v) {
+                                 return std::make_unique<StrideBlock>(v.real("E"), v.real("nu"), v.real("thickness"));
+                             },
+                             {{"E", 50e3}, {"nu", 0.4}, {"thickness", 50e-6}});
 }
 
 }  // namespace
