@@ -45,8 +45,8 @@ set(broken_cases
   # a plane-strain block with S_zz (ABI 2.3) by the small-strain rule S_zz = ν (S_xx + S_yy),
   # which the swelling eigenstrain breaks
   "broken_plane_strain_zz|plane-strain block S_zz = per cell S_zz|materials/swelling_svk/swelling_svk.cpp"
-  # a surface block (ABI 2.5) that reads the facets' displacements at the FacetVector's stride 9
-  "broken_surface_block_stride|block facet_forces() = facet_force() per facet|materials/epithelium_membrane/epithelium_membrane.cpp"
+  # a surface block (ABI 2.5) that gives every facet the first facet's displacements
+  "broken_surface_block_offset|block facet_forces() = facet_force() per facet|materials/epithelium_membrane/epithelium_membrane.cpp"
   # a flow whose pressures are right but whose pressure derivative holds q fixed
   "broken_flow_derivative|pressure derivative dp/dx vs central differences|flows/bernoulli_separation/bernoulli_separation.cpp")
 foreach(case IN LISTS broken_cases)
