@@ -116,71 +116,57 @@ inline bool all_finite(const double* x, int n) {
     return bad == 0;
 }
 
-/// F = I + Σ_a u_a ⊗ ∇N_a (1) of cell c into f[Dim·i + J], summed in the order of
-/// P1Elements::deformation_gradient (so the values are the same bit for bit).
-template <int Dim>
-inline void deformation_gradient(const P1Elements<Dim>& el, int c, const Eigen::VectorXd& u, double* f) {
+/// The gradient sums of cell c from one gather of its ∇N and unknowns: with F, F = I + Σ_a u_a ⊗ ∇N_a
+/// (1) into f[Dim·i + J]; with the rate, ε̇ = sym Σ_a v_a ⊗ ∇N_a (1/s) in Voigt order into r.
+/// Summed in the order of P1Elements::deformation_gradient and strain_rate, so the values are
+/// the same bit for bit, and in local arrays stored only at the end: f and r may alias u, v or
+/// the gradients as far as the compiler knows, so summing in place stored and reloaded every term.
+template <int Dim, bool WithF, bool WithRate>
+inline void gradient_sums(const P1Elements<Dim>& el, int c, const Eigen::VectorXd* u, const Eigen::VectorXd* v,
+                          double* f, double* r) {
     const auto& g = el.grad[c];
     const auto& dof = el.cell_dof[c];
-    // Summed in a local array: f may alias u as far as the compiler knows, so summing in place
-    // stored and reloaded every term.
     double F[Dim * Dim];
-    for (int i = 0; i < Dim; ++i)
-        for (int J = 0; J < Dim; ++J) F[Dim * i + J] = i == J ? 1.0 : 0.0;
-    for (int a = 0; a < Dim + 1; ++a)
-        for (int i = 0; i < Dim; ++i) {
-            const double ua = u[dof[Dim * a + i]];
-            for (int J = 0; J < Dim; ++J) F[Dim * i + J] += ua * g[a][J];
-        }
-    for (int k = 0; k < Dim * Dim; ++k) f[k] = F[k];
-}
-
-/// ε̇ = sym Σ_a v_a ⊗ ∇N_a (1/s) of cell c in Voigt order into r, summed in the order of
-/// P1Elements::strain_rate.
-template <int Dim>
-inline void strain_rate(const P1Elements<Dim>& el, int c, const Eigen::VectorXd& v, double* r) {
-    const auto& g = el.grad[c];
-    const auto& dof = el.cell_dof[c];
     double L[Dim][Dim] = {};
+    if constexpr (WithF)
+        for (int i = 0; i < Dim; ++i)
+            for (int J = 0; J < Dim; ++J) F[Dim * i + J] = i == J ? 1.0 : 0.0;
     for (int a = 0; a < Dim + 1; ++a)
         for (int i = 0; i < Dim; ++i) {
-            const double va = v[dof[Dim * a + i]];
-            for (int J = 0; J < Dim; ++J) L[i][J] += va * g[a][J];
+            const int d = dof[Dim * a + i];
+            for (int J = 0; J < Dim; ++J) {
+                if constexpr (WithF) F[Dim * i + J] += (*u)[d] * g[a][J];
+                if constexpr (WithRate) L[i][J] += (*v)[d] * g[a][J];
+            }
         }
-    constexpr auto pairs = voigt_pairs<Dim>();
-    for (int p = 0; p < P1Elements<Dim>::voigt; ++p) {
-        const int I = pairs[p][0], J = pairs[p][1];
-        r[p] = 0.5 * (L[I][J] + L[J][I]);
+    if constexpr (WithF)
+        for (int k = 0; k < Dim * Dim; ++k) f[k] = F[k];
+    if constexpr (WithRate) {
+        constexpr auto pairs = voigt_pairs<Dim>();
+        for (int p = 0; p < P1Elements<Dim>::voigt; ++p) {
+            const int I = pairs[p][0], J = pairs[p][1];
+            r[p] = 0.5 * (L[I][J] + L[J][I]);
+        }
     }
 }
 
-/// F (as deformation_gradient) and ε̇ (as strain_rate) of cell c from one gather of its
-/// gradients and unknowns: the same operations in the same order for each value, so the same
-/// bits, with the loads of ∇N and the dofs shared and nothing stored before both are summed
-/// (a store to f or r could alias the gradients as far as the compiler knows).
+/// F (1) of cell c for displacement u into f (gradient_sums).
+template <int Dim>
+inline void deformation_gradient(const P1Elements<Dim>& el, int c, const Eigen::VectorXd& u, double* f) {
+    gradient_sums<Dim, true, false>(el, c, &u, nullptr, f, nullptr);
+}
+
+/// ε̇ (1/s, Voigt) of cell c for velocity v into r (gradient_sums).
+template <int Dim>
+inline void strain_rate(const P1Elements<Dim>& el, int c, const Eigen::VectorXd& v, double* r) {
+    gradient_sums<Dim, false, true>(el, c, nullptr, &v, nullptr, r);
+}
+
+/// F and ε̇ of cell c from one gather (gradient_sums).
 template <int Dim>
 inline void kinematics(const P1Elements<Dim>& el, int c, const Eigen::VectorXd& u, const Eigen::VectorXd& v, double* f,
                        double* r) {
-    const auto& g = el.grad[c];
-    const auto& dof = el.cell_dof[c];
-    double F[Dim * Dim];
-    double L[Dim][Dim] = {};
-    for (int i = 0; i < Dim; ++i)
-        for (int J = 0; J < Dim; ++J) F[Dim * i + J] = i == J ? 1.0 : 0.0;
-    for (int a = 0; a < Dim + 1; ++a)
-        for (int i = 0; i < Dim; ++i) {
-            const double ua = u[dof[Dim * a + i]], va = v[dof[Dim * a + i]];
-            for (int J = 0; J < Dim; ++J) {
-                F[Dim * i + J] += ua * g[a][J];
-                L[i][J] += va * g[a][J];
-            }
-        }
-    for (int k = 0; k < Dim * Dim; ++k) f[k] = F[k];
-    constexpr auto pairs = voigt_pairs<Dim>();
-    for (int p = 0; p < P1Elements<Dim>::voigt; ++p) {
-        const int I = pairs[p][0], J = pairs[p][1];
-        r[p] = 0.5 * (L[I][J] + L[J][I]);
-    }
+    gradient_sums<Dim, true, true>(el, c, &u, &v, f, r);
 }
 
 /// The kinematics of every cell for displacement u (m) and velocity v (m/s; null: no viscous
