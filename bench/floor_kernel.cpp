@@ -1,9 +1,9 @@
 // The floor of a time step (issue 16): a lean kernel written only to measure what the same
 // problem costs without the framework — the deck's mesh, the same KLU (the same ordering),
 // precomputed shape gradients and scatter maps, the swelling Saint Venant–Kirchhoff +
-// Kelvin–Voigt law, the epithelium membrane, the follower pressure and the cubic-penalty
-// contact written out for the dimension at compile time (floor_surfaces.hpp), no plugins. It
-// times, in µs (median of batches):
+// Kelvin–Voigt law, the follower pressure and the cubic-penalty contact written out for the
+// dimension at compile time, the linear membrane as each facet's constant stiffness
+// (floor_surfaces.hpp), no plugin called while timing. It times, in µs (median of batches):
 //
 //   residual      R = M ü + f_visc(u̇) + f_el(u) + f_m(u) + f_p(u) + f_c(u)   (Dirichlet rows zero)
 //   residual+J    the same and J = c_a M + c_v C + K_m + K_el(u) + K_p(u) + K_c(u)
@@ -25,7 +25,8 @@
 //
 // --check: only the comparison with vfsim (exit 1 if the relative difference exceeds 1e-12).
 // The law must be swelling_svk or swelling_svk_power with kelvin_voigt in every region, the
-// surface laws epithelium_membrane and the contact law (one block at most) cubic_penalty.
+// surface laws linear (the epithelium membrane) and the contact law (one block at most)
+// cubic_penalty.
 #include <algorithm>
 #include <array>
 #include <chrono>

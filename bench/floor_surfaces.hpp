@@ -1,9 +1,10 @@
 #pragma once
 // The facet terms of the floor kernel (bench/floor_kernel.cpp), written out for the dimension
-// like its cells: the deck's epithelium membrane (linear, so its facet stiffness is computed
-// once), the flow's follower pressure on the current facets (the nodal pressures the flow put
-// on the system) and the cubic-penalty contact against the deck's plane. The same formulas as
-// kernel/src/fem/facet_terms.hpp and the two plugins; floor_kernel.cpp checks the sum against
+// like its cells: the deck's surface laws (the epithelium membrane: linear, so each facet's
+// stiffness is the law's tangent at u = 0, asked for once at set-up), the flow's follower
+// pressure on the current facets (the nodal pressures the flow put on the system) and the
+// cubic-penalty contact against the deck's plane. The same formulas as
+// kernel/src/fem/facet_terms.hpp and the contact plugin; floor_kernel.cpp checks the sum against
 // vfsim's assembly of the whole system to round-off. Units: m, Pa, N/m (2D) or N (3D).
 #include <array>
 #include <cmath>
@@ -46,7 +47,7 @@ struct FloorSurfaces {
     };
     const vfsim::Mesh* mesh = nullptr;
     std::vector<FacetMap> membrane;
-    std::vector<FacetMatrix> membrane_K;  ///< constant: the bar (2D) or CST membrane (3D) is linear
+    std::vector<FacetMatrix> membrane_K;  ///< constant: the law's tangent at u = 0 (a linear law)
     std::vector<FacetMap> pressure;
     const std::vector<double>* nodal_pressure = nullptr;  ///< Pa per mesh node (the flow's)
     std::vector<FacetMap> contact;
@@ -75,20 +76,20 @@ struct FloorSurfaces {
             m.measure = of.measure;
             return m;
         };
-        const auto surfaces = deck_tables(deck, "surface");
-        if (surfaces.size() != sys.surfaces().size())
-            throw vfsim::Error("bench_floor_kernel: the deck's [[surface]] blocks are not the system's surfaces");
-        for (size_t s = 0; s < surfaces.size(); ++s) {
-            const toml::table& law = *(*surfaces[s])["law"].as_table();
-            if (law["type"].value_or(std::string()) != "epithelium_membrane")
-                throw vfsim::Error("bench_floor_kernel: the floor knows the surface law epithelium_membrane only");
-            const double E = law["E"].value_or(0.0), nu = law["nu"].value_or(0.0), d = law["thickness"].value_or(0.0);
-            const double ks = E / (1 - nu * nu) * d;  // N/m: plane-stress modulus times thickness
-            for (int fi : sys.surfaces()[s].facets) {
+        // The surface laws are linear (the membrane): each facet's stiffness, the law's own
+        // tangent at u = 0, is taken once here, outside the timings; r = K u after. A law that is
+        // not linear would make the comparison with vfsim fail.
+        for (const vfsim::SurfaceTerm& t : sys.surfaces())
+            for (int fi : t.facets) {
+                vfsim::FacetVector r;
+                vfsim::FacetMatrix K;
+                if (t.law->facet_force(sys.facet_geometry()[fi], vfsim::FacetVector::Zero(), r, &K) !=
+                    vfsim::Status::ok)
+                    throw vfsim::Error("bench_floor_kernel: surface " + t.name + ": the law refused u = 0 on facet " +
+                                       std::to_string(fi + 1));
                 membrane.push_back(facet_map(fi));
-                membrane_K.push_back(membrane_stiffness(sys.facets()[fi], ks, nu));
+                membrane_K.push_back(K.topLeftCorner<fd, fd>());
             }
-        }
         for (const vfsim::PressureTerm& t : sys.pressures()) {
             if (nodal_pressure && nodal_pressure != &t.nodal_pressure)
                 throw vfsim::Error("bench_floor_kernel: the floor knows one pressure surface only");
@@ -115,39 +116,6 @@ struct FloorSurfaces {
         }
         pc.assign(mesh->nodes.size(), 0.0);
         dpc.assign(mesh->nodes.size(), 0.0);
-    }
-
-    /// K_m of facet fi: (ks/L) [[t⊗t, −t⊗t], [−t⊗t, t⊗t]] (2D), A Bᵀ D B (3D) with D = ks
-    /// [[1, ν, 0], [ν, 1, 0], [0, 0, (1 − ν)/2]] on a basis of the facet's plane.
-    FacetMatrix membrane_stiffness(const vfsim::OrientedFacet& of, double ks, double nu) const {
-        FacetMatrix K;
-        if constexpr (Dim == 2) {
-            const Eigen::Vector2d edge = mesh->nodes[of.b].head<2>() - mesh->nodes[of.a].head<2>();
-            const double L = edge.norm();
-            const Eigen::Vector2d t = edge / L;
-            const Eigen::Matrix2d ktt = (ks / L) * t * t.transpose();
-            K << ktt, -ktt, -ktt, ktt;
-        } else {
-            const Vec3 X[3] = {mesh->nodes[of.a], mesh->nodes[of.b], mesh->nodes[of.c]};
-            const Vec3 e1 = X[1] - X[0], e2 = X[2] - X[0];
-            const Vec3 av = 0.5 * e1.cross(e2);
-            const double A = av.norm();
-            const Vec3 t1 = e1.normalized(), t2 = (av / A).cross(t1);
-            double xi[3], eta[3];
-            for (int j = 0; j < 3; ++j) xi[j] = t1.dot(X[j] - X[0]), eta[j] = t2.dot(X[j] - X[0]);
-            Eigen::Matrix<double, 3, 9> B;
-            for (int j = 0; j < 3; ++j) {
-                const int a = (j + 1) % 3, b = (j + 2) % 3;
-                const double gx = (eta[a] - eta[b]) / (2 * A), gy = (xi[b] - xi[a]) / (2 * A);
-                B.block<1, 3>(0, 3 * j) = gx * t1.transpose();
-                B.block<1, 3>(1, 3 * j) = gy * t2.transpose();
-                B.block<1, 3>(2, 3 * j) = gy * t1.transpose() + gx * t2.transpose();
-            }
-            Eigen::Matrix3d D;
-            D << 1, nu, 0, nu, 1, 0, 0, 0, 0.5 * (1 - nu);
-            K = A * B.transpose() * (ks * D) * B;
-        }
-        return K;
     }
 
     /// The membrane's constant stiffness into the constant part of J (size nnz + 1).

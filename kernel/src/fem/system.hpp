@@ -167,6 +167,8 @@ public:
     const std::vector<Region>& regions() const { return regions_; }
     /// The surface laws on their facet groups (add_surface order).
     const std::vector<SurfaceTerm>& surfaces() const { return surfaces_; }
+    /// What a surface law gets of each facet (indices of facets()).
+    const std::vector<Facet>& facet_geometry() const { return facet_geometry_; }
     std::vector<ContactTerm>& contacts() { return contacts_; }
     const std::vector<ContactTerm>& contacts() const { return contacts_; }
     std::vector<PressureTerm>& pressures() { return pressures_; }
