@@ -96,6 +96,8 @@ def floor_ms_per_step(f, iterations, factorisations_per_step):
     return 1e-3 * us
 
 
+PHASES = [("assembly", "assembly_s"), ("factor", "factorisation_s"), ("solve", "solve_s"), ("flow", "flow_s"),
+          ("output", "output_s")]  # the shares in the table, and their timing.json keys
 STATIC_S = {}  # (build, deck, sets) → static solve seconds of a build without timing.json static_s
 SAME_STATIC_ESTIMATE = False  # set with --vs: every build's static time from a t_end = 0 run
 
@@ -119,26 +121,30 @@ def run_once(vfsim, sets, t_end, jacobian, out, deck=DEFAULT_DECK):
         if key not in STATIC_S:
             STATIC_S[key] = run_once(vfsim, sets, 0.0, jacobian, out + "-static", deck)["wall_s"]
         t["static_s"] = STATIC_S[key]
-    wall = t["wall_time_s"] - t.get("static_s", 0.0)  # the time steps and the one-off costs around them
+    wall = t["wall_time_s"] - t.get("static_s", 0.0)
     if t_end == 0:
         return {"wall_s": t["wall_time_s"]}
     steps = s["steps"]
-    loop = t.get("steps_s", float("nan"))  # the time steps alone (NaN: a build without it)
     return {
-        "ms_per_step": 1e3 * (loop if loop == loop else wall) / steps,
-        "ms_per_step_wall": 1e3 * wall / steps,
-        "has_steps_s": 1.0 if loop == loop else 0.0,
-        "loop_over_wall": (loop if loop == loop else wall) / wall,
+        "loop_s": t.get("steps_s"),  # the time steps alone (None: a build without it)
+        "wall_steps_s": wall,  # the time steps and the one-off costs around them
+        "steps": steps,
         "iterations": s["newton_iterations_per_step_mean"],
         "factorisations": s.get("jacobian_factorisations", float("nan")),
         "factorisations_per_step": s.get("jacobian_factorisations", float("nan")) / steps,
-        "assembly": t["assembly_s"] / (loop if loop == loop else wall),
-        "factor": t["factorisation_s"] / (loop if loop == loop else wall),
-        "solve": t["solve_s"] / (loop if loop == loop else wall),
-        "flow": t["flow_s"] / (loop if loop == loop else wall),
-        "output": t["output_s"] / (loop if loop == loop else wall),
+        "phase_s": {key: t[name] for key, name in PHASES},
         "rss_mb": rss_kb / 1024.0,
     }
+
+
+def per_step(r, loop):
+    """ms per step and the phases' shares of the time of run r, timed by its loop (steps_s) or,
+    with loop False, by its wall time minus the static solve."""
+    time_s = r["loop_s"] if loop else r["wall_steps_s"]
+    out = {key: r[key] for key in ("iterations", "factorisations", "factorisations_per_step", "rss_mb")}
+    out["ms_per_step"] = 1e3 * time_s / r["steps"]
+    out.update({key: r["phase_s"][key] / time_s for key, _ in PHASES})
+    return out
 
 
 def print_row(label, case, n, med, floor):
@@ -190,13 +196,11 @@ def main():
                     d = own_deck if (own_deck and deck == DEFAULT_DECK) else deck
                     runs[label].append(run_once(exe, sets + extra, t_end, a.jacobian,
                                                 os.path.join(tmp, f"{ci}-{k}"), d))
-            if a.vs and not all(r["has_steps_s"] for rs in runs.values() for r in rs):
-                for rs in runs.values():  # measure both builds alike: wall time minus the static solve
-                    for r in rs:
-                        r["ms_per_step"] = r["ms_per_step_wall"]
-                        for key in ("assembly", "factor", "solve", "flow", "output"):
-                            r[key] *= r["loop_over_wall"]
-            med = {label: {key: statistics.median(r[key] for r in rs) for key in rs[0]} for label, rs in runs.items()}
+            # Every build of the case timed alike: by its loop if all write steps_s, else by wall time
+            # minus the static solve.
+            loop = all(r["loop_s"] is not None for rs in runs.values() for r in rs)
+            rows = {label: [per_step(r, loop) for r in rs] for label, rs in runs.items()}
+            med = {label: {key: statistics.median(r[key] for r in rs) for key in rs[0]} for label, rs in rows.items()}
             for label, _, _, _ in builds:
                 print_row(label, case, n, med[label], floor)
             if floor:
